@@ -60,9 +60,10 @@ async function settle(page) {
   }, null, { timeout: TIMEOUT, polling: 20 });
 }
 
-/** Change inputs (one 'change' event at the end) and return data-ms-geometric of the update. */
+/** Change inputs (one 'change' event at the end) and return data-ms-geometric of the update
+ *  (with `.sampling`, data-ms-sampling: the part until the pool's last band arrived). */
 async function modelChange(page, values) {
-  await page.evaluate(() => { delete document.body.dataset.msGeometric; });
+  await page.evaluate(() => { delete document.body.dataset.msGeometric; delete document.body.dataset.msSampling; });
   await page.evaluate((vals) => {
     let last;
     for (const [id, v] of Object.entries(vals)) {
@@ -73,9 +74,9 @@ async function modelChange(page, values) {
     last.dispatchEvent(new Event('change', { bubbles: true }));
   }, values);
   await page.waitForFunction(() => document.body.dataset.msGeometric !== undefined, null, { timeout: TIMEOUT, polling: 10 });
-  const ms = await page.evaluate(() => Number(document.body.dataset.msGeometric));
+  const [ms, sampling] = await page.evaluate(() => [document.body.dataset.msGeometric, document.body.dataset.msSampling].map(Number));
   await settle(page);
-  return ms;
+  return Object.assign(new Number(ms), { sampling });
 }
 
 async function pointerMoves(page, n = 60) {
@@ -120,11 +121,13 @@ async function main() {
     const longGranular = await longest();
     await page.close();
     const pool = {};
+    const sampling = {};
     for (const n of [1, 2]) {
       const p = await open(browser, `${url}?workers=${n}`);
       const ts = [];
       for (let k = 0; k < ROUNDS; k++) ts.push(await granular41(p, 1.3 + 0.05 * k));
-      pool[n] = median(ts);
+      pool[n] = median(ts.map(Number));
+      sampling[n] = median(ts.map((t) => t.sampling));
       await p.close();
     }
     const load = os.loadavg().map((v) => v.toFixed(1)).join(', ');
@@ -134,7 +137,8 @@ async function main() {
       ['one pointer move while dragging → numbers and redraw', '≤ 16 ms', `${median(moves).toFixed(2)} ms median, ${Math.max(...moves).toFixed(2)} ms max of ${moves.length}`],
       ['longest main-thread task during these updates (viscous / dragging / granular)', '≤ 50 ms',
         `${longViscous.toFixed(0)} / ${longMoves.toFixed(0)} / ${longGranular.toFixed(0)} ms`],
-      ['pool of 2 workers vs 1 (granular 41×41)', '≥ 1.7×', `${(pool[1] / pool[2]).toFixed(2)}× (${(pool[1] / 1000).toFixed(2)} s → ${(pool[2] / 1000).toFixed(2)} s)`],
+      ['pool of 2 workers vs 1 (granular 41×41), whole update', '≥ 1.7×', `${(pool[1] / pool[2]).toFixed(2)}× (${(pool[1] / 1000).toFixed(2)} s → ${(pool[2] / 1000).toFixed(2)} s)`],
+      ['pool of 2 workers vs 1 (granular 41×41), sampling only', '≥ 1.7×', `${(sampling[1] / sampling[2]).toFixed(2)}× (${(sampling[1] / 1000).toFixed(2)} s → ${(sampling[2] / 1000).toFixed(2)} s)`],
     ];
     const table = [
       MARK,

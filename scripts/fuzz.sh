@@ -32,7 +32,10 @@ for t in $TARGETS; do
   rm -f "$corpus"/README.md
   # 4 KiB inputs: seeds are cut to their head (every reader's grammar fits in it) and a run
   # stays fast enough for 10^6 executions (64 KiB ran at 6-30 exec/s on a loaded machine).
-  cargo +nightly fuzz build -O "$t"
+  # The physics target runs without AddressSanitizer: geophase has no `unsafe`, a solve costs
+  # milliseconds, and ASan's ~3x would put 10^6 runs at 1.6 h instead of about 35 min.
+  sanitizer=address; [ "$t" = physics ] && sanitizer=none
+  cargo +nightly fuzz build -O -s "$sanitizer" "$t"
   mkdir -p "artifacts/$t"
   "target/x86_64-unknown-linux-gnu/release/$t" "$corpus" -runs="$RUNS" -max_len=4096 \
     -rss_limit_mb=2048 -artifact_prefix="artifacts/$t/" -print_final_stats=1 2>&1 \

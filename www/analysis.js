@@ -41,9 +41,11 @@ export class Analyses {
     return this.cache.get(key);
   }
 
-  /** Sample (over the pool) and assemble; `onProgress(rows, m)`; rejects `.cancelled`. */
-  async build({ params, key }, { onProgress, signal }) {
+  /** Sample (over the pool) and assemble; `onProgress(rows, m)`, `onSampled()` once every
+   *  band is in (the pool's share of the update, for the benchmark); rejects `.cancelled`. */
+  async build({ params, key }, { onProgress, onSampled, signal }) {
     const bands = await this.pool.sampleGrid(params, params.grid, { onProgress, signal });
+    onSampled?.();
     await breathe();
     if (signal?.aborted) throw Object.assign(new Error('cancelled'), { cancelled: true });
     const analysis = new this.gp.Analysis(params, bands);

@@ -128,6 +128,7 @@ export async function onModel() {
       entry = await app.analyses.build(described, {
         signal: work.signal,
         onProgress: (done, total) => work === state.work && progress(done, total),
+        onSampled: () => timing('sampling', performance.now() - t0),
       });
     }
     if (work.signal.aborted) throw Object.assign(new Error('cancelled'), { cancelled: true });

@@ -46,6 +46,13 @@ impl D {
         self.chain(self.v.cos(), -self.v.sin())
     }
 
+    /// (sin x, cos x) from one `sin_cos`: half the transcendental calls of `sin` and `cos`
+    /// apart, which each need both.
+    pub fn sin_cos(self) -> (D, D) {
+        let (s, c) = self.v.sin_cos();
+        (self.chain(s, c), self.chain(c, -s))
+    }
+
     /// |x|, with the one-sided derivative of x ≥ 0 at the kink (a measure-zero set).
     pub fn abs(self) -> D {
         let s = if self.v < 0.0 { -1.0 } else { 1.0 };

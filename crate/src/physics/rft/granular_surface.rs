@@ -72,12 +72,15 @@ impl GranularSurface {
         })
     }
 
-    /// The fitted tangential force f_t(ψ) (unscaled).
+    /// The fitted tangential force f_t(ψ) (unscaled). The second harmonic comes from the
+    /// double-angle formulas (sin 2x = 2 sin x cos x, cos 2x = 1 − 2 sin² x): one `sin_cos`
+    /// per node instead of four sines and four cosines, the law's main cost.
     fn tangential(psi: D) -> D {
         let [a0, a1, b1, a2, b2] = FOURIER;
-        let x = psi * W;
-        let x2 = x * 2.0;
-        a0 + a1 * x.cos() + b1 * x.sin() + a2 * x2.cos() + b2 * x2.sin()
+        let (sin, cos) = (psi * W).sin_cos();
+        let sin2 = sin * cos * 2.0;
+        let cos2 = (sin * sin) * -2.0 + 1.0;
+        a0 + a1 * cos + b1 * sin + a2 * cos2 + b2 * sin2
     }
 }
 

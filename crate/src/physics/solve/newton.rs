@@ -76,6 +76,10 @@ impl Problem<'_> {
         let mut xi = start;
         let (mut r, mut scale) = self.residual(&xi, gain, &mut slopes);
         let done = |r: &Vector3<f64>, scale: f64| r.norm() <= tol * scale.max(f64::MIN_POSITIVE);
+        // The line search starts at twice the last accepted step (at most the full one): where
+        // the model is valid only within the regularisation layer, the halvings that found
+        // that step would otherwise be repeated at every iteration.
+        let mut first = 1.0;
         for _ in 0..iters {
             let norm = r.norm();
             if done(&r, scale) {
@@ -83,11 +87,12 @@ impl Problem<'_> {
             }
             let jac = self.jacobian(&slopes);
             let Some(step) = jac.lu().solve(&(-r)) else { return (xi, false) };
-            let mut t = 1.0;
+            let mut t = first;
             loop {
                 let trial = xi + step * t;
                 let (rt, st) = self.residual(&trial, gain, &mut trial_slopes);
                 if rt.norm() < norm && trial.iter().all(|v| v.is_finite()) {
+                    first = (2.0 * t).min(1.0);
                     xi = trial;
                     (r, scale) = (rt, st);
                     std::mem::swap(&mut slopes, &mut trial_slopes);

@@ -11,6 +11,7 @@
 // - one pointer move while dragging the centre: a synthetic pointermove dispatched on the
 //   canvas, timed from dispatch to return (the overlay redraw and the numbers from the field
 //   run synchronously in the handler), median and max of 60 moves;
+// - bare sidewinding (21 × 21, 1.5 waves and more): ambiguous nodes, the flood in the pool;
 // - the longest main-thread task (PerformanceObserver 'longtask') over all the updates above;
 // - pool of 2 workers against 1 (`?workers=N`): granular-subsurface 41 × 41 model change.
 import fs from 'node:fs';
@@ -119,6 +120,12 @@ async function main() {
     const granular = [];
     for (let k = 0; k < ROUNDS; k++) granular.push(await granular41(page, 1 + 0.05 * (k + 1)));
     const longGranular = await longest();
+    // Bare sidewinding on the default 21 × 21: tens of ambiguous nodes, whose flood of cold
+    // solves (once ~0.5 s on the main thread) runs in the pool.
+    const sidewinding = [];
+    for (let k = 0; k < ROUNDS; k++) sidewinding.push(await modelChange(page, { substrate: 'sidewinding', grid: 21, waves: 1.5 + 0.05 * k }));
+    const ambiguous = await page.evaluate(() => Number(document.body.dataset.ambiguous));
+    const longSidewinding = await longest();
     await page.close();
     const pool = {};
     const sampling = {};
@@ -135,8 +142,9 @@ async function main() {
       ['viscous model change → geometric panels drawn', '≤ 150 ms', `${median(viscous).toFixed(0)} ms (median of ${ROUNDS}: ${viscous.map((v) => v.toFixed(0)).join(', ')})`],
       ['granular-subsurface 41×41 model change → geometric panels', '≤ 1.5 s', `${(median(granular) / 1000).toFixed(2)} s (median of ${ROUNDS}: ${granular.map((v) => (v / 1000).toFixed(2)).join(', ')})`],
       ['one pointer move while dragging → numbers and redraw', '≤ 16 ms', `${median(moves).toFixed(2)} ms median, ${Math.max(...moves).toFixed(2)} ms max of ${moves.length}`],
-      ['longest main-thread task during these updates (viscous / dragging / granular)', '≤ 50 ms',
-        `${longViscous.toFixed(0)} / ${longMoves.toFixed(0)} / ${longGranular.toFixed(0)} ms`],
+      ['bare sidewinding 21×21 model change (ambiguity flood in the pool) → geometric panels', '–', `${(median(sidewinding) / 1000).toFixed(2)} s (median of ${ROUNDS}; ${ambiguous} ambiguous nodes in the last)`],
+      ['longest main-thread task during these updates (viscous / dragging / granular / sidewinding)', '≤ 50 ms',
+        `${longViscous.toFixed(0)} / ${longMoves.toFixed(0)} / ${longGranular.toFixed(0)} / ${longSidewinding.toFixed(0)} ms`],
       ['pool of 2 workers vs 1 (granular 41×41), whole update', '≥ 1.7×', `${(pool[1] / pool[2]).toFixed(2)}× (${(pool[1] / 1000).toFixed(2)} s → ${(pool[2] / 1000).toFixed(2)} s)`],
       ['pool of 2 workers vs 1 (granular 41×41), sampling only', '≥ 1.7×', `${(sampling[1] / sampling[2]).toFixed(2)}× (${(sampling[1] / 1000).toFixed(2)} s → ${(sampling[2] / 1000).toFixed(2)} s)`],
     ];

@@ -10,6 +10,8 @@
 // --samples T` (half-width RANGE_MARGIN × T, T = max(10, ⌈gait extent⌉)), so that the page's
 // sweep prints the numbers of that CLI command.
 
+import { assemble } from './assemble.js';
+
 const SWEEP_TO = 10;
 const TURNING_POINTS = 9;
 const CACHE_SIZE = 12;
@@ -42,13 +44,14 @@ export class Analyses {
   }
 
   /** Sample (over the pool) and assemble; `onProgress(rows, m)`, `onSampled()` once every
-   *  band is in (the pool's share of the update, for the benchmark); rejects `.cancelled`. */
-  async build({ params, key }, { onProgress, onSampled, signal }) {
+   *  band is in (the pool's share of the update, for the benchmark), `onChecking(nodes)` before
+   *  each round of the ambiguity search's cold solves (also in the pool); rejects `.cancelled`. */
+  async build({ params, key }, { onProgress, onSampled, onChecking, signal }) {
     const bands = await this.pool.sampleGrid(params, params.grid, { onProgress, signal });
     onSampled?.();
     await breathe();
     if (signal?.aborted) throw Object.assign(new Error('cancelled'), { cancelled: true });
-    const analysis = new this.gp.Analysis(params, bands);
+    const analysis = await assemble(this.gp, params, bands, (nodes) => this.pool.coldProbes(params, nodes, signal), onChecking);
     await breathe();
     const entry = { key, params, analysis, maps: analysis.maps(), sweeps: new Map(), rft: new Map() };
     this.cache.set(key, entry);

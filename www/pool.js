@@ -8,6 +8,7 @@
 // bands come back in any order; bindings `Analysis` assembles them bit for bit as the serial
 // field (ConnectionField::from_rows).
 import { Compute } from './rpc.js';
+import { chunks } from './assemble.js';
 
 /** Workers to start: one per core, at most `cap` (four already saturate a laptop). */
 export function poolSize(cap = 4) {
@@ -46,6 +47,12 @@ export class Pool {
     const out = [];
     for (let start = 0; start < m; start += rows) out.push([start, Math.min(m, start + rows)]);
     return out;
+  }
+
+  /** The cold solves at `nodes` (a Uint32Array) for the ambiguity search, spread over the
+   *  pool: resolves to the `cold_probes` results. */
+  coldProbes(params, nodes, signal) {
+    return Promise.all(chunks(nodes, 2 * this.size).map((part) => this.run('cold_probes', { params, nodes: part }, signal)));
   }
 
   /** Sample the connection of `params` ({..model, range, grid}) on all `m` rows:

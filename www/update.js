@@ -60,6 +60,14 @@ function sweepView(entry, sw) {
   return { points, optimum: sw.curve.optimum, solver: entry.maps.solver, measure: sw.kind === 'sidewinding' ? 'bl' : 'dx' };
 }
 
+/** The ambiguity search's count (bindings `ambiguous_nodes`), in <body data-ambiguous> too. */
+function warnAmbiguous(n) {
+  document.body.dataset.ambiguous = String(n);
+  warn('ambiguous', n > 0
+    ? `${n} grid nodes are ambiguous: from the viscous start the force balance converges to another solution there; the field follows the branch continued from the centre line`
+    : '');
+}
+
 /** Show everything geometric of `entry`, in short main-thread tasks. */
 async function showAnalysis(entry, sweep) {
   state.entry = entry;
@@ -68,6 +76,7 @@ async function showAnalysis(entry, sweep) {
   const maps = entry.maps;
   showHeightNumbers(maps, entry.params.range);
   warnFailures('analysis', maps.solver);
+  warnAmbiguous(maps.ambiguous_nodes?.length ?? 0);
   warn('height plot', updateComponentChoices(maps) ? 'β components need frame mpc: showing x' : '');
   redrawHeight();
   await breathe();
@@ -129,6 +138,7 @@ export async function onModel() {
         signal: work.signal,
         onProgress: (done, total) => work === state.work && progress(done, total),
         onSampled: () => timing('sampling', performance.now() - t0),
+        onChecking: () => work === state.work && progress(0, 0),
       });
     }
     if (work.signal.aborted) throw Object.assign(new Error('cancelled'), { cancelled: true });

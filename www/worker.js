@@ -34,6 +34,8 @@ const methods = {
   },
   /** One band of the connection grid (pool.js): `{start, end, values, solver}`. */
   connection_rows: ({ params, start, end }) => gp.connection_rows(params, start, end),
+  /** Cold solves at grid nodes for the ambiguity search (assemble.js): `{probes, solver}`. */
+  cold_probes: ({ params, nodes }) => gp.cold_probes(params, nodes),
   /** Direct RFT over one cycle, in the posture frame: `{net, solver}`. */
   rft_net: (p) => gp.rft_net(p),
 };

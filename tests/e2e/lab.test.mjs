@@ -213,6 +213,24 @@ test('a whole granular update has no main-thread task over 50 ms', async () => {
   assert.ok(longest <= 50, `long tasks (ms): ${tasks.map((t) => t.toFixed(0)).join(', ')}`);
 });
 
+test('bare sidewinding: the ambiguity search runs in the pool and finds the CLI\'s nodes', async () => {
+  // 1.5 waves on the page's 21 × 21 grid: the flood's cold solves go to the workers in rounds
+  // (www/assemble.js); the nodes found must be those of the CLI's serial `height` on the same
+  // analysis parameters, and the page must say so.
+  await change('substrate', 'sidewinding');
+  await settle();
+  const params = JSON.parse(await page.evaluate(() => document.body.dataset.analysis));
+  assert.equal(params.substrate, 'sidewinding');
+  const args = ['height'];
+  for (const [k, v] of Object.entries(params)) args.push(`--${k.replace(/_/g, '-')}`, String(v));
+  const r = spawnSync(process.execPath, [path.join(ROOT, 'www', 'geophase.mjs'), ...args], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const want = JSON.parse(r.stdout).ambiguous_nodes.length;
+  assert.ok(want > 0, 'this model has ambiguous nodes');
+  assert.equal(Number(await page.evaluate(() => document.body.dataset.ambiguous)), want);
+  assert.match(await page.$eval('#warnings', (el) => el.textContent), new RegExp(`${want} grid nodes are ambiguous`));
+});
+
 test('the pooled grid equals the serial grid bit for bit in Chromium', async () => {
   const same = await page.evaluate(async () => {
     const gp = await import('./pkg/geophase.js');

@@ -49,3 +49,35 @@ test('bands assembled by Analysis equal the serial height() grid bit for bit (no
   assert.deepEqual(pooled.solver, serial.solver);
   assert.throws(() => new g.Analysis(params, bands.slice(1)), /grid row 4 is missing/);
 });
+
+// Bare sidewinding at 1.5 waves has 32 ambiguous nodes on 21 × 21 over ±12 (the count the
+// serial search finds; see crate/src/physics/branches.rs): their flood's cold solves run in the
+// pool (Assembly, www/assemble.js), in rounds split over the threads, and must give the same
+// nodes, field and solver tally as the search done in one thread.
+test('height with ambiguous nodes: --threads 2 prints the bytes of --threads 1 (flood in the pool)', () => {
+  const args = ['height', '--substrate', 'sidewinding', '--waves', '1.5', '--grid', '21', '--range', '12'];
+  same(...args);
+  assert.equal(JSON.parse(cli(...args).stdout).ambiguous_nodes.length, 32);
+});
+
+test('Assembly with its cold solves fed in any split equals new Analysis (node wasm)', () => {
+  const g = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
+  const params = { substrate: 'sidewinding', waves: 1.5, range: 12, grid: 21 };
+  const bands = [[11, 21], [0, 11]].map(([s, e]) => g.connection_rows(params, s, e));
+  const serial = new g.Analysis(params, bands).maps();
+  const assembly = new g.Assembly(params, bands);
+  let rounds = 0;
+  for (let nodes = assembly.pending(); nodes.length; nodes = assembly.pending()) {
+    rounds++;
+    const cut = Math.floor(nodes.length / 3);
+    for (const part of [nodes.slice(cut), nodes.slice(0, cut)]) if (part.length) assembly.feed(g.cold_probes(params, part));
+  }
+  assert.ok(rounds >= 2, `the flood took ${rounds} rounds`);
+  const pooled = assembly.finish().maps();
+  assert.deepEqual(pooled.ambiguous_nodes, serial.ambiguous_nodes);
+  assert.equal(serial.ambiguous_nodes.length, 32);
+  assert.deepEqual(pooled.solver, serial.solver);
+  for (const k of ['x', 'y', 'theta', 'residual']) assert.deepEqual(Array.from(pooled[k]), Array.from(serial[k]), k);
+  const unfinished = new g.Assembly(params, bands);
+  assert.throws(() => unfinished.finish(), /nodes of the ambiguity search have no cold solve/);
+});

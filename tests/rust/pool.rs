@@ -109,3 +109,37 @@ mod bindings {
         assert!(msg.contains("grid row 3 is missing"), "{msg}");
     }
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_flood_fed_in_rounds_and_pieces_finds_the_serial_ambiguous_nodes() {
+    // Bare sidewinding at 1.5 waves: 32 ambiguous nodes on 21 × 21 over ±12 (the serial search,
+    // which the page once ran on its main thread). The pool's path (bindings Assembly) asks the
+    // Flood for its pending nodes, solves them anywhere, in any split, and feeds them back; the
+    // nodes found and the solver tally must be the serial ones exactly.
+    use geophase::physics::{cold_probes, Flood};
+    let model = ModelParams { substrate: Some(geophase::physics::Substrate::Sidewinding), waves: Some(1.5), ..Default::default() };
+    let swimmer = model.build().unwrap();
+    let grid = geophase::geometry::Grid::symmetric(12.0, 21).unwrap();
+    let mut serial_stats = SolverStats::default();
+    let (_, serial) = ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {}).unwrap();
+    assert_eq!(serial.ambiguous.len(), 32);
+    let mut stats = SolverStats::default();
+    let rows = ConnectionField::sample_rows(&swimmer, &grid, 0..21, &mut stats, &mut |_, _| {}).unwrap();
+    let field = ConnectionField::from_rows(grid, std::slice::from_ref(&rows)).unwrap();
+    let mut flood = Flood::new(&swimmer, &field, &rows.probes);
+    let (mut rounds, axis) = (0, grid.axis());
+    loop {
+        let need = flood.pending(&field);
+        if need.is_empty() {
+            break;
+        }
+        rounds += 1;
+        let (a, b) = need.split_at(need.len() / 2);
+        for part in [b, a] {
+            flood.feed(&cold_probes(&swimmer, &axis, part, &mut stats).unwrap()).unwrap();
+        }
+    }
+    assert!(rounds >= 2, "{rounds} rounds");
+    assert_eq!(flood.finish(&field).unwrap(), serial.ambiguous);
+    assert_eq!(stats, serial_stats);
+}

@@ -1,6 +1,6 @@
 // `--threads N` for height, predict, sweep and curve: the connection grid of each call is
 // sampled in bands of rows over N worker_threads (each loads its own www/pkg-node wasm) and
-// assembled by the bindings' `Analysis` (crate/src/bindings/analysis.rs), bit for bit the
+// assembled by the bindings' `Assembly` (crate/src/bindings/assembly.rs), bit for bit the
 // serial grid, so the output is byte-identical to --threads 1.
 //
 // The command's own `run` is replayed against a bindings object whose height/predict/curve
@@ -8,10 +8,12 @@
 // pool, and the replay starts again (answers are kept), so any command built from those
 // three calls (a sweep of predicts, say) runs pooled without knowing about the pool.
 //
-// This file is also the worker: it answers {id, params, start, end} with connection_rows.
+// This file is also the worker: it answers {id, params, start, end} with connection_rows and
+// {id, params, nodes} with cold_probes (the ambiguity search's cold solves, ../assemble.js).
 import { Worker, isMainThread, parentPort } from 'node:worker_threads';
 import { createRequire } from 'node:module';
 import { UsageError } from './types.mjs';
+import { assemble, chunks } from '../assemble.js';
 
 export const POOLED = ['height', 'predict', 'sweep', 'curve'];
 const CALLS = ['height', 'predict', 'curve'];
@@ -62,6 +64,12 @@ class ThreadPool {
     });
   }
 
+  /** The cold solves at `nodes` for the ambiguity search, two chunks per thread. */
+  coldProbes(params, nodes) {
+    const parts = chunks(nodes, 2 * this.workers.length);
+    return Promise.all(parts.map((part, k) => this.call(this.workers[k % this.workers.length], { params, nodes: part })));
+  }
+
   /** All m rows of `params`' grid, in bands of about four per thread. */
   async sample(params, m) {
     const rows = Math.max(1, Math.ceil(m / (4 * this.workers.length)));
@@ -86,7 +94,8 @@ class ThreadPool {
 async function pooledCall(g, pool, name, params) {
   if (name === 'curve' && params.drag_ratios?.length) return g.curve(params); // one grid per ratio
   const sample = g.plan(name, params);
-  const analysis = new g.Analysis(sample, await pool.sample(sample, sample.grid));
+  const bands = await pool.sample(sample, sample.grid);
+  const analysis = await assemble(g, sample, bands, (nodes) => pool.coldProbes(sample, nodes));
   try {
     return name === 'height' ? analysis.maps() : analysis[name](params);
   } finally {
@@ -124,9 +133,10 @@ export async function runPooled(cmd, g, opts, positional, threads) {
 
 if (!isMainThread) {
   const g = createRequire(import.meta.url)('../pkg-node/geophase.js');
-  parentPort.on('message', ({ id, params, start, end }) => {
+  parentPort.on('message', ({ id, params, start, end, nodes }) => {
     try {
-      parentPort.postMessage({ id, value: g.connection_rows(params, start, end) });
+      const value = nodes ? g.cold_probes(params, nodes) : g.connection_rows(params, start, end);
+      parentPort.postMessage({ id, value });
     } catch (e) {
       parentPort.postMessage({ id, error: String(e?.message ?? e) });
     }

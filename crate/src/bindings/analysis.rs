@@ -13,7 +13,9 @@
 //!    the node index i·m + j, A's six entries from the viscous start and 1 if that failed
 //!    ([`Probe`]), so the pool, not the main thread, does the probes' cold solves;
 //! 3. `new Analysis({..model, range, grid, mpc}, bands)` assembles the field
-//!    ([`ConnectionField::from_rows`]: bit for bit the serial field) and solves the mpc gauge;
+//!    ([`ConnectionField::from_rows`]: bit for bit the serial field), searches for ambiguous
+//!    nodes in this thread and solves the mpc gauge; the pool's way to the same analysis is
+//!    [`super::assembly::Assembly`], whose search hands its cold solves to the workers;
 //!    `maps()`, `integrate(gait, bracket)`, `geometric(gait, bracket)`, `rft(gait, net)`,
 //!    `predict(params)` and `curve(params)` then read that one field.
 //!
@@ -23,6 +25,7 @@
 
 use super::geometry::gait_of;
 use super::physics::{height_object, keys, with_options};
+use super::assembly::{bands_of, probes_array};
 use super::{from_js, from_json, js_error, to_js, to_json};
 use crate::geometry::budget::{Work, WORK_LIMIT};
 use crate::geometry::curves::{curve_series, Curve, CurveParams};
@@ -32,7 +35,8 @@ use crate::geometry::minimum_perturbation::MpcParams;
 use crate::geometry::predict::{predict_on, Displacement, PredictParams};
 use crate::geometry::sampled::SampledModel;
 use crate::physics::branches::Probe;
-use crate::physics::connection::{ConnectionField, ConnectionRows};
+use crate::physics::connection::{ConnectionField, SampleReport};
+use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::{simulate, DEFAULT_STEPS};
 use crate::physics::solve::SolverStats;
@@ -43,21 +47,21 @@ use wasm_bindgen::prelude::*;
 
 /// `{..model, range, grid, mpc, force}`: one model on one grid.
 #[derive(Deserialize)]
-struct GridParams {
+pub(super) struct GridParams {
     #[serde(flatten)]
-    model: ModelParams,
+    pub(super) model: ModelParams,
     range: f64,
     grid: usize,
     #[serde(default)]
-    mpc: MpcParams,
+    pub(super) mpc: MpcParams,
     #[serde(default)]
-    force: bool,
+    pub(super) force: bool,
 }
 
 /// Keys of [`GridParams`] besides the model's.
 const GRID_KEYS: [&str; 4] = ["range", "grid", "mpc", "force"];
 
-fn grid_params(params: JsValue) -> Result<(GridParams, Grid), JsError> {
+pub(super) fn grid_params(params: JsValue) -> Result<(GridParams, Grid), JsError> {
     grid_params_json(to_json(params)?)
 }
 
@@ -170,8 +174,7 @@ pub fn connection_rows(params: JsValue, start: usize, end: usize) -> Result<JsVa
     set("start", JsValue::from(start as u32))?;
     set("end", JsValue::from(end as u32))?;
     set("values", Float64Array::from(rows.values.as_slice()).into())?;
-    let probes: Vec<f64> = rows.probes.iter().flat_map(|p| std::iter::once(p.node as f64).chain(p.a).chain([f64::from(u8::from(p.failed))])).collect();
-    set("probes", Float64Array::from(probes.as_slice()).into())?;
+    set("probes", probes_array(&rows.probes).into())?;
     set("solver", to_js(&stats)?)?;
     Ok(obj.into())
 }
@@ -214,60 +217,31 @@ pub struct Analysis {
     total: crate::geometry::height::HeightFunction,
 }
 
-fn band(value: JsValue) -> Result<(ConnectionRows, SolverStats), JsError> {
-    let get = |k: &str| Reflect::get(&value, &k.into()).map_err(|_| JsError::new(&format!("invalid band: no `{k}`")));
-    let index = |k: &str| -> Result<usize, JsError> {
-        get(k)?.as_f64().filter(|v| v.fract() == 0.0 && *v >= 0.0).map(|v| v as usize)
-            .ok_or_else(|| JsError::new(&format!("invalid band: `{k}` is not a row index")))
-    };
-    let values: Float64Array = get("values")?.dyn_into().map_err(|_| JsError::new("invalid band: `values` is not a Float64Array"))?;
-    #[derive(Deserialize)]
-    struct Stats {
-        solves: u64,
-        failures: u64,
-        evaluations: u64,
-        rejected: u64,
+impl Analysis {
+    /// The analysis of a checked field (the mpc gauge solved for frame `mpc`).
+    pub(super) fn from_parts(swimmer: Swimmer, sampled: (ConnectionField, SampleReport), stats: SolverStats, mpc: &MpcParams) -> Result<Analysis, JsError> {
+        let frame = swimmer.frame();
+        let model = SampledModel::from_parts(swimmer, frame, sampled, stats, mpc).map_err(js_error)?;
+        Ok(Analysis { curl: model.height(false), total: model.height(true), model })
     }
-    let s: Stats = serde_wasm_bindgen::from_value(get("solver")?).map_err(|e| JsError::new(&format!("invalid band solver: {e}")))?;
-    let flat: Float64Array = get("probes")?.dyn_into().map_err(|_| JsError::new("invalid band: `probes` is not a Float64Array"))?;
-    let flat = flat.to_vec();
-    if flat.len() % Probe::ENTRIES != 0 {
-        return Err(JsError::new("invalid band: `probes` is not a whole number of probes"));
-    }
-    let probes = flat
-        .chunks_exact(Probe::ENTRIES)
-        .map(|c| {
-            let node = Some(c[0]).filter(|v| v.fract() == 0.0 && *v >= 0.0).ok_or_else(|| JsError::new("invalid band: a probe node is not an index"))?;
-            Ok(Probe { node: node as usize, a: [c[1], c[2], c[3], c[4], c[5], c[6]], failed: c[7] != 0.0 })
-        })
-        .collect::<Result<Vec<_>, JsError>>()?;
-    let rows = ConnectionRows { rows: index("start")?..index("end")?, values: values.to_vec(), probes };
-    let Stats { solves, failures, evaluations, rejected } = s;
-    Ok((rows, SolverStats { solves, failures, evaluations, rejected }))
 }
 
 #[wasm_bindgen]
 impl Analysis {
     /// Assembles `bands` (an array of `connection_rows` results covering every row once) on
     /// the grid of `{..model, range, grid, mpc}` and solves the mpc gauge for frame `mpc`.
+    /// The ambiguity search runs here, in this thread; [`super::assembly::Assembly`] gives the
+    /// same analysis with its cold solves spread over the pool.
     #[wasm_bindgen(constructor)]
     pub fn new(params: JsValue, bands: Array) -> Result<Analysis, JsError> {
         let (p, grid) = grid_params(params)?;
-        let mut stats = SolverStats::default();
-        let mut rows = Vec::with_capacity(bands.length() as usize);
-        for value in bands.iter() {
-            let (r, s) = band(value)?;
-            stats.merge(s);
-            rows.push(r);
-        }
+        let (rows, mut stats) = bands_of(&bands)?;
         let probes: Vec<Probe> = rows.iter().flat_map(|r| r.probes.iter().copied()).collect();
         let swimmer = p.model.build().map_err(js_error)?;
         let sampled = ConnectionField::from_rows(grid, &rows)
             .and_then(|field| field.checked(&swimmer, &probes, &mut stats))
             .map_err(js_error)?;
-        let frame = swimmer.frame();
-        let model = SampledModel::from_parts(swimmer, frame, sampled, stats, &p.mpc).map_err(js_error)?;
-        Ok(Analysis { curl: model.height(false), total: model.height(true), model })
+        Analysis::from_parts(swimmer, sampled, stats, &p.mpc)
     }
 
     /// The `height` result (height maps x, y, θ of dA and DA, connection, β, residual, ...).

@@ -12,6 +12,7 @@
 //! the page's canvases on the main thread, or to SVG).
 
 mod analysis;
+mod assembly;
 mod animation;
 mod geometry;
 mod kinematics;
@@ -20,6 +21,7 @@ mod plots;
 mod science;
 
 pub use analysis::{connection_rows, plan, rft_net, work, Analysis};
+pub use assembly::{cold_probes, Assembly};
 pub use kinematics::{example_csv, midline_kind, pca, preset_example};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
 pub use physics::{connection, height, predict, presets, substrates};

@@ -14,7 +14,9 @@
 //! start; where that converges to a different ξ (relative difference above
 //! [`BRANCH_TOLERANCE`]), the node is ambiguous, and its neighbours within two nodes are checked
 //! the same way, flooding the whole ambiguous region. Isolated ambiguous nodes between probes
-//! are not found (a documented limit: the probes cost 1/[`PROBE`]² of a cold sweep).
+//! are not found (a documented limit: the probes cost 1/[`PROBE`]² of a cold sweep). The
+//! flood runs in rounds ([`Flood`]) so that a worker pool can do its cold solves (bare
+//! sidewinding, 21 × 21: 138 cold nodes in 4 rounds, as much work as the rows themselves).
 //!
 //! **Failed nodes** (no convergence from the warm start, the viscous start or the
 //! ε-continuation of [`crate::physics::solve`]) are masked: NaN in every entry of the field,
@@ -98,46 +100,114 @@ pub(crate) fn probes_of_row(swimmer: &Swimmer, axis: &[f64], i: usize, row: &[No
     (0..axis.len()).step_by(PROBE).filter(|&j| row[j].converged).map(|j| cold_solve(swimmer, axis, (i, j), stats)).collect()
 }
 
-/// Checks the probes for a second solution and floods the regions where one exists (cold
-/// solves of the flooded nodes are computed here); returns the ambiguous nodes (row-major) in
-/// increasing order. `probes` are the rows' [`probes_of_row`]; a probe node missing from them
-/// is solved here, so the result does not depend on how the rows were split.
-pub(crate) fn find_ambiguous(swimmer: &Swimmer, field: &ConnectionField, probes: &[Probe], stats: &mut SolverStats) -> Result<Vec<usize>> {
-    if swimmer.law().is_linear() {
-        return Ok(Vec::new());
-    }
-    let axis = field.grid().axis();
+/// The cold solves at `nodes` (row-major indices of converged nodes), for the flood of
+/// [`Flood`]: what a worker computes for [`Flood::pending`].
+pub fn cold_probes(swimmer: &Swimmer, axis: &[f64], nodes: &[usize], stats: &mut SolverStats) -> Result<Vec<Probe>> {
     let m = axis.len();
-    let at = |n: usize| [0, 1, 2, 3, 4, 5].map(|e| field.entries[e / 2][e % 2].values()[n]);
-    let known: std::collections::HashMap<usize, Probe> = probes.iter().map(|p| (p.node, *p)).collect();
-    let mut checked = vec![false; m * m];
-    let mut queue: Vec<usize> = (0..m * m).filter(|n| (n / m) % PROBE == 0 && (n % m) % PROBE == 0).collect();
-    let mut ambiguous = Vec::new();
-    while let Some(n) = queue.pop() {
-        let here = at(n);
-        if std::mem::replace(&mut checked[n], true) || here.iter().any(|v| v.is_nan()) {
-            continue;
-        }
-        let (i, j) = (n / m, n % m);
-        let cold = match known.get(&n) {
-            Some(p) => *p,
-            None => cold_solve(swimmer, &axis, (i, j), stats)?,
+    nodes
+        .iter()
+        .map(|&n| match n < m * m {
+            true => cold_solve(swimmer, axis, (n / m, n % m), stats),
+            false => Err(Error::param("nodes", format!("node {n} is not on a {m} × {m} grid"))),
+        })
+        .collect()
+}
+
+/// The ambiguity search over an assembled field, in rounds so that its cold solves can run
+/// anywhere (a worker pool): every round checks the queued nodes whose cold solve is known,
+/// queues the neighbours (within two nodes) of those found ambiguous, and names the nodes it
+/// still needs ([`Flood::pending`]); their cold solves come back through [`Flood::feed`].
+/// The probe nodes (every 4th along both axes) seed the queue, with the cold solves
+/// computed with the rows (`ConnectionRows::probes`). The result does not depend on the rounds or the
+/// order: a node is checked once, by its own cold solve, and it is checked if and only if it
+/// is a probe node or a neighbour of an ambiguous one.
+pub struct Flood {
+    m: usize,
+    known: std::collections::HashMap<usize, Probe>,
+    checked: Vec<bool>,
+    queue: Vec<usize>,
+    ambiguous: Vec<usize>,
+}
+
+impl Flood {
+    /// The search over `field` seeded with the rows' `probes` (none for linear laws, which have
+    /// one solution).
+    pub fn new(swimmer: &Swimmer, field: &ConnectionField, probes: &[Probe]) -> Flood {
+        let m = field.grid().m();
+        let queue = if swimmer.law().is_linear() {
+            Vec::new()
+        } else {
+            (0..m * m).filter(|n| (n / m).is_multiple_of(PROBE) && (n % m).is_multiple_of(PROBE)).collect()
         };
-        if cold.failed || !differ(&cold.a, &here) {
-            continue;
-        }
-        ambiguous.push(n);
-        for di in -2..=2isize {
-            for dj in -2..=2isize {
-                let (a, b) = (i as isize + di, j as isize + dj);
+        let known = probes.iter().map(|p| (p.node, *p)).collect();
+        Flood { m, known, checked: vec![false; m * m], queue, ambiguous: Vec::new() }
+    }
+
+    /// Checks every queued node whose cold solve is known; returns the queued nodes still
+    /// without one (increasing, no repeats), empty once the search is complete.
+    pub fn pending(&mut self, field: &ConnectionField) -> Vec<usize> {
+        let m = self.m;
+        let at = |n: usize| [0, 1, 2, 3, 4, 5].map(|e| field.entries[e / 2][e % 2].values()[n]);
+        let mut need = std::collections::BTreeSet::new();
+        while let Some(n) = self.queue.pop() {
+            let here = at(n);
+            if self.checked[n] || here.iter().any(|v| v.is_nan()) {
+                continue;
+            }
+            let Some(cold) = self.known.get(&n) else {
+                need.insert(n);
+                continue;
+            };
+            self.checked[n] = true;
+            if cold.failed || !differ(&cold.a, &here) {
+                continue;
+            }
+            self.ambiguous.push(n);
+            let (i, j) = ((n / m) as isize, (n % m) as isize);
+            for (a, b) in (-2..=2).flat_map(|di| (-2..=2).map(move |dj| (i + di, j + dj))) {
                 if (0..m as isize).contains(&a) && (0..m as isize).contains(&b) {
-                    queue.push(a as usize * m + b as usize);
+                    self.queue.push(a as usize * m + b as usize);
                 }
             }
         }
+        let need: Vec<usize> = need.into_iter().collect();
+        self.queue.extend(need.iter().rev());
+        need
     }
-    ambiguous.sort_unstable();
-    Ok(ambiguous)
+
+    /// Hands back cold solves ([`cold_probes`]) of pending nodes.
+    pub fn feed(&mut self, probes: &[Probe]) -> Result<()> {
+        for p in probes {
+            if p.node >= self.m * self.m {
+                return Err(Error::param("probes", format!("node {} is not on a {m} × {m} grid", p.node, m = self.m)));
+            }
+            self.known.insert(p.node, *p);
+        }
+        Ok(())
+    }
+
+    /// The ambiguous nodes (row-major, increasing); refused while nodes are pending.
+    pub fn finish(mut self, field: &ConnectionField) -> Result<Vec<usize>> {
+        let left = self.pending(field);
+        if !left.is_empty() {
+            return Err(Error::param("probes", format!("{} nodes of the ambiguity search have no cold solve", left.len())));
+        }
+        self.ambiguous.sort_unstable();
+        Ok(self.ambiguous)
+    }
+}
+
+/// The whole ambiguity search in this thread: [`Flood`] with its cold solves done here.
+pub(crate) fn find_ambiguous(swimmer: &Swimmer, field: &ConnectionField, probes: &[Probe], stats: &mut SolverStats) -> Result<Vec<usize>> {
+    let axis = field.grid().axis();
+    let mut flood = Flood::new(swimmer, field, probes);
+    loop {
+        let need = flood.pending(field);
+        if need.is_empty() {
+            return flood.finish(field);
+        }
+        flood.feed(&cold_probes(swimmer, &axis, &need, stats)?)?;
+    }
 }
 
 /// True when two connections at one node belong to different branches.

@@ -187,14 +187,20 @@ impl ConnectionField {
     /// give the same result and the same solver counts): the refusal of a mostly failed grid,
     /// and the search for ambiguous nodes (from the bands' `probes`, see [`ConnectionRows`]).
     pub fn checked(self, swimmer: &Swimmer, probes: &[branches::Probe], stats: &mut SolverStats) -> Result<(Self, SampleReport)> {
-        let field = self;
-        let grid = *field.grid();
-        let failed = field.masked();
-        if 2 * failed.len() > grid.m() * grid.m() {
-            return Err(branches::refusal(swimmer, failed.len(), grid.m() * grid.m()));
+        let failed = self.failed_nodes(swimmer)?;
+        let ambiguous = branches::find_ambiguous(swimmer, &self, probes, stats)?;
+        Ok((self, SampleReport { failed, ambiguous }))
+    }
+
+    /// The masked nodes of [`ConnectionField::checked`]'s report, refused when they are most
+    /// of the grid (with the parameter most likely at fault).
+    pub fn failed_nodes(&self, swimmer: &Swimmer) -> Result<Vec<usize>> {
+        let m = self.grid().m();
+        let failed = self.masked();
+        if 2 * failed.len() > m * m {
+            return Err(branches::refusal(swimmer, failed.len(), m * m));
         }
-        let ambiguous = branches::find_ambiguous(swimmer, &field, probes, stats)?;
-        Ok((field, SampleReport { failed, ambiguous }))
+        Ok(failed)
     }
 
     /// Samples A on the grid rows `rows` (w₁ indices), calling `progress(done, rows.len())`

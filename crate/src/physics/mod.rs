@@ -31,7 +31,7 @@ pub(crate) mod solve;
 pub(crate) mod substrate;
 
 pub use body::{posture, Frame, Posture, ShapeBasis};
-pub use branches::Probe;
+pub use branches::{cold_probes, Flood, Probe};
 pub use connection::{local_connection, ConnectionField, LocalConnection, SampleReport};
 pub use contact::SidewindingContact;
 pub use model::Swimmer;

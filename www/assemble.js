@@ -1,0 +1,29 @@
+// Assembling a pooled grid into the bindings' Analysis (crate/src/bindings/assembly.rs), shared
+// by the page (pool.js) and the CLI (cli/pool.mjs): the bands of rows are joined, then the
+// ambiguity search asks, round by round, for the cold solves it needs, and `coldProbes(nodes)`
+// spreads them over the pool. The result is bit for bit `new Analysis(params, bands)`, whose
+// search would run all those solves in the calling thread (the page's main thread).
+
+/** Split `nodes` (a Uint32Array) into about `parts` chunks of consecutive nodes. */
+export function chunks(nodes, parts) {
+  const size = Math.max(1, Math.ceil(nodes.length / parts));
+  const out = [];
+  for (let k = 0; k < nodes.length; k += size) out.push(nodes.slice(k, k + size));
+  return out;
+}
+
+/** The Analysis of `bands` on `params`' grid; `coldProbes(nodes)` resolves to an array of
+ *  `cold_probes` results covering `nodes`; `onRound(nodes)` before each round. */
+export async function assemble(gp, params, bands, coldProbes, onRound) {
+  const assembly = new gp.Assembly(params, bands);
+  try {
+    for (let nodes = assembly.pending(); nodes.length; nodes = assembly.pending()) {
+      onRound?.(nodes);
+      for (const result of await coldProbes(nodes)) assembly.feed(result);
+    }
+  } catch (e) {
+    assembly.free();
+    throw e;
+  }
+  return assembly.finish();
+}

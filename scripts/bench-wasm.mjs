@@ -47,3 +47,19 @@ for (const m of [51, 101]) {
 time('height viscous, grid 101, frame mpc (includes the mpc solve)', () => g.height({ substrate: 'viscous', range: 10, grid: 101, frame: 'mpc' }), 1);
 time('predict viscous, amplitude 6, grid 51, 200 RK steps', () => g.predict({ substrate: 'viscous', drag_ratio: 2, amplitude: 6 }));
 time('gait_integral ellipse, grid 51 (grid sampling included)', () => g.gait_integral({ substrate: 'viscous', gait: 'ellipse:5,3,0.3' }));
+// The mpc solve alone: the same height with and without it (the difference is the gauge).
+const plain = time('height viscous, grid 101, frame mean (no mpc solve)', () => g.height({ substrate: 'viscous', range: 10, grid: 101 }), 1);
+const withMpc = time('height viscous, grid 101, frame mpc', () => g.height({ substrate: 'viscous', range: 10, grid: 101, frame: 'mpc' }), 1);
+console.log(`[bench-wasm]   -> mpc solve on 101 x 101: ${(withMpc - plain).toFixed(1)} ms`);
+// A gait integral on a ready grid: what every pointer move of the page's gait handles costs.
+const field = new g.HeightField({ substrate: 'granular-subsurface', range: 8, grid: 51 });
+time('integrate ellipse on a ready 51 x 51 height field (100 calls)', () => {
+  for (let k = 0; k < 100; k++) field.integrate({ kind: 'ellipse', a: 5, b: 3 + k * 1e-3, phi: 0.3 }, false);
+});
+field.free();
+for (const [name, p] of [['viscous', { substrate: 'viscous', drag_ratio: 2 }], ['granular-subsurface', { substrate: 'granular-subsurface' }], ['sidewinder preset', { preset: 'sidewinder' }]]) {
+  time(`one direct RFT cycle, ${name}, circle 6, default steps`, () => g.rft_net({ ...p, gait: { kind: 'offset', amplitude: 6, offset: 0 } }));
+}
+for (const preset of g.presets().map((q) => q.name)) {
+  time(`predict --preset ${preset} (in process, RFT included)`, () => g.predict({ preset }), 1);
+}

@@ -3,9 +3,10 @@
 // No SharedArrayBuffer: bands travel back as transferred Float64Arrays, so any static host
 // works (no COOP/COEP headers).
 //
-// Bands: rows [start, end) of the m-row grid (w1 index), about four per worker, so that the
+// Bands: rows [start, end) of the m-row grid (w1 index), about eight per worker, so that the
+// last band to finish idles the other workers for an eighth of their share at most, and the
 // progress bar moves in steps of a few rows and a cancel waits for at most one band. The
-// bands come back in any order; bindings `Analysis` assembles them bit for bit as the serial
+// bands come back in any order; bindings `Assembly` (assemble.js) joins them bit for bit as the serial
 // field (ConnectionField::from_rows).
 import { Compute } from './rpc.js';
 import { chunks } from './assemble.js';
@@ -16,6 +17,8 @@ export function poolSize(cap = 4) {
   if (Number.isInteger(requested) && requested >= 1) return requested;
   return Math.max(1, Math.min(cap, navigator.hardwareConcurrency || 2));
 }
+
+const BANDS_PER_WORKER = 8;
 
 const cancelled = () => Object.assign(new Error('cancelled'), { cancelled: true });
 
@@ -43,7 +46,7 @@ export class Pool {
 
   /** The bands of rows of an m-row grid for this pool. */
   bands(m) {
-    const rows = Math.max(1, Math.ceil(m / (4 * this.size)));
+    const rows = Math.max(1, Math.ceil(m / (BANDS_PER_WORKER * this.size)));
     const out = [];
     for (let start = 0; start < m; start += rows) out.push([start, Math.min(m, start + rows)]);
     return out;

@@ -1,7 +1,7 @@
 // Every CLI flag once: name -> { key in the binding's parameter object, type, arg, help },
 // and every substrate with the flags of its force law. Adding a flag or substrate is adding a
 // row; existing rows never change meaning.
-import { T, UsageError } from './types.mjs';
+import { T, UsageError, shown } from './types.mjs';
 import { CATALOGUE, OPTIONS } from './bindings.mjs';
 import { idOf, makeCatalogue } from '../catalogue.js';
 
@@ -23,7 +23,7 @@ function catalogueFlag(p) {
   const type = (raw, flag) => {
     const v = (whole ? T.count : T.real)(raw, flag);
     const low = p.min_exclusive ? v > p.min : v >= p.min;
-    if (!low || v > p.max) throw new UsageError(`invalid value for --${flag}: ${raw} (must be in ${range}: ${p.description})`);
+    if (!low || v > p.max) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (must be in ${range}: ${p.description})`);
     return v;
   };
   return f(p.key, type, p.key.startsWith('mu') ? 'mu' : 'x', catalogueHelp(p));

@@ -5,17 +5,21 @@ import { withPresetAmplitude } from './physics.mjs';
 
 const SHAPES = /^(circle|offset|ellipse):/;
 
+/** The binding's parameters: a shape as given, a FILE read into `gait_file`. */
+function gaitParams(p) {
+  if (SHAPES.test(p.gait)) return p;
+  const { gait, ...rest } = p;
+  return { ...rest, gait_file: readInput(gait) };
+}
+
 export const GEOMETRY = {
   'gait-integral': {
     synopsis: 'gait-integral --substrate S|--preset P [params] --gait FILE|circle:r|offset:r,xc|ellipse:a,b,phi [--grid m] [--range R] [--rft] [--steps K] [--frame mean|head|mpc] [--force]',
     about: 'integrals over any closed gait: area, orientation, curl (dA), total (DA), line (the Stokes cross-check), exp_map, rft (with --rft); a FILE has one "w1 w2" pair per line',
     flags: [...MODEL, 'gait', 'grid', 'range', 'rft', 'steps', 'force'],
     required: ['substrate|preset', 'gait'],
-    run(g, p) {
-      if (SHAPES.test(p.gait)) return g.gait_integral(p);
-      const { gait, ...rest } = p;
-      return g.gait_integral({ ...rest, gait_file: readInput(gait) });
-    },
+    run: (g, p) => g.gait_integral(gaitParams(p)),
+    check: (g, p) => g.work('gait_integral', gaitParams(p)),
   },
   curve: {
     synopsis: 'curve --substrate S|--preset P [params] --kind amplitude|offset|sidewinding [--from a] [--to b] [--samples N] [--amplitude r] [--drag-ratios r1,r2] [--grid m] [--bracket] [--rft] [--steps K] [--frame mean|head|mpc] [--force]',
@@ -23,6 +27,7 @@ export const GEOMETRY = {
     flags: [...MODEL, 'kind', 'from', 'to', 'samples', 'amplitude', 'drag-ratios', 'grid', 'bracket', 'rft', 'steps', 'force'],
     required: ['substrate|preset', 'kind'],
     run: (g, p) => g.curve(p),
+    check: (g, p) => g.work('curve', p),
   },
   optimize: {
     synopsis: 'optimize --substrate S|--preset P [params] --objective x|y|theta [--order K] [--bound B] [--amplitude r] [--offset xc] [--bracket] [--grid m] [--iterations N] [--steps K] [--frame mean|head|mpc] [--force]',
@@ -30,5 +35,6 @@ export const GEOMETRY = {
     flags: [...MODEL, 'objective', 'order', 'bound', 'amplitude', 'offset', 'bracket', 'grid', 'iterations', 'steps', 'force'],
     required: ['substrate|preset', 'objective'],
     run: (g, p) => g.optimize(withPresetAmplitude(g, p)),
+    check: (g, p) => g.work('optimize', withPresetAmplitude(g, p)),
   },
 };

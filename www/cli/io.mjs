@@ -1,13 +1,13 @@
 // Input files and output shaping for the CLI.
 import fs from 'node:fs';
-import { InputError } from './types.mjs';
+import { InputError, shown } from './types.mjs';
 
 function readOrExplain(name, encoding) {
   try {
     return fs.readFileSync(name, encoding);
   } catch (e) {
     const why = { ENOENT: 'no such file', EACCES: 'permission denied', EISDIR: 'is a directory' }[e.code] || e.message;
-    throw new InputError(`${name}: cannot read file (${why})`);
+    throw new InputError(`${shown(name)}: cannot read file (${why})`);
   }
 }
 

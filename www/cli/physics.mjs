@@ -18,6 +18,7 @@ export const PHYSICS = {
     flags: [],
     required: [],
     run: (g) => g.substrates(),
+    check: (g) => g.substrates(),
   },
   presets: {
     synopsis: 'presets   (also: --list-presets)',
@@ -25,6 +26,7 @@ export const PHYSICS = {
     flags: [],
     required: [],
     run: (g) => g.presets(),
+    check: (g) => g.presets(),
   },
   connection: {
     synopsis: 'connection --substrate S|--preset P [params] [--waves n] --w1 a --w2 b [--segments 100] [--directions K] [--frame mean|head]',
@@ -32,6 +34,7 @@ export const PHYSICS = {
     flags: [...MODEL, 'w1', 'w2'],
     required: ['substrate|preset', 'w1', 'w2'],
     run: (g, p) => g.connection(p),
+    check: (g, p) => g.work('connection', p),
   },
   height: {
     synopsis: 'height --substrate S|--preset P [params] [--waves n] --range R --grid m [--segments N] [--frame mean|head|mpc] [--force]',
@@ -42,6 +45,7 @@ export const PHYSICS = {
       const h = g.height(p);
       return nestFields(h, h.m);
     },
+    check: (g, p) => g.work('height', p),
   },
   predict: {
     synopsis: 'predict --substrate S|--preset P [params] [--waves n] --amplitude r [--offset xc] [--grid m] [--range R] [--segments N] [--steps K] [--frame mean|head|mpc] [--bracket] [--force]',
@@ -49,6 +53,7 @@ export const PHYSICS = {
     flags: [...MODEL, 'amplitude', 'offset', 'grid', 'range', 'steps', 'bracket', 'force'],
     required: ['substrate|preset', 'amplitude|preset'],
     run: (g, p) => g.predict(withPresetAmplitude(g, p)),
+    check: (g, p) => g.work('predict', withPresetAmplitude(g, p)),
   },
   sweep: {
     synopsis: 'sweep --substrate S|--preset P [params] [--waves n] --amplitudes a:b:step [--offset xc] [--grid m] [--range R] [--segments N] [--steps K] [--frame mean|head|mpc] [--bracket] [--force]',
@@ -56,5 +61,6 @@ export const PHYSICS = {
     flags: [...MODEL, 'amplitudes', 'offset', 'grid', 'range', 'steps', 'bracket', 'force'],
     required: ['substrate|preset', 'amplitudes'],
     run: (g, p) => g.sweep(p).points,
+    check: (g, p) => g.work('sweep', p),
   },
 };

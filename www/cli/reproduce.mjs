@@ -219,5 +219,7 @@ export const REPRODUCE = {
     flags: ['out'],
     required: [],
     run: (g, p) => reproduce(g, p.out ?? 'docs/reproduction'),
+    // Its only flag is the output directory, which run creates; nothing to check beforehand.
+    check: () => null,
   },
 };

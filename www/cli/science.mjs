@@ -41,6 +41,15 @@ function predictWith(g, run, p) {
   return addScience(g, flags, withPresetAmplitude(g, rest), plain(run(g, rest)));
 }
 
+/** The work of the science keys `flags` ask for on one predict-like `params` (see addScience). */
+function checkScience(g, { decompose, vary }, params) {
+  if (decompose) g.work('decompose', params);
+  if (vary) g.work('predict', params, vary);
+}
+
+/** The model of each point of a sweep: its parameters at every amplitude. */
+const sweepPoints = ({ amplitudes, ...model }) => amplitudes.map((amplitude) => ({ ...model, amplitude }));
+
 /** predict, sweep and curve with the science flags; other commands unchanged. */
 export function withScience(commands) {
   const { predict, sweep, curve } = commands;
@@ -50,6 +59,12 @@ export function withScience(commands) {
     synopsis: `${predict.synopsis} [--decompose] [--vary NAME=lo:hi[:k]]... [--units]`,
     flags: [...predict.flags, ...SCIENCE_FLAGS],
     run: (g, p) => predictWith(g, predict.run, p),
+    check(g, p) {
+      const { rest, ...flags } = splitFlags(p);
+      const w = predict.check(g, rest);
+      checkScience(g, flags, withPresetAmplitude(g, rest));
+      return w;
+    },
   };
   out.sweep = {
     ...sweep,
@@ -58,8 +73,14 @@ export function withScience(commands) {
     run(g, p) {
       // The numbers stay those of the one-grid sweep; the science keys are added per point.
       const { rest, ...flags } = splitFlags(p);
-      const { amplitudes, ...model } = rest;
-      return plain(sweep.run(g, rest)).map((out, i) => addScience(g, flags, { ...model, amplitude: amplitudes[i] }, out));
+      const points = sweepPoints(rest);
+      return plain(sweep.run(g, rest)).map((out, i) => addScience(g, flags, points[i], out));
+    },
+    check(g, p) {
+      const { rest, ...flags } = splitFlags(p);
+      const w = sweep.check(g, rest);
+      for (const point of sweepPoints(rest)) checkScience(g, flags, point);
+      return w;
     },
   };
   out.curve = {
@@ -71,6 +92,12 @@ export function withScience(commands) {
       const result = plain(curve.run(g, rest));
       if (vary) result.band = plain(g.curve_band(rest, vary));
       return result;
+    },
+    check(g, p) {
+      const { vary, ...rest } = p;
+      const w = curve.check(g, rest);
+      if (vary) g.work('curve', rest, vary);
+      return w;
     },
   };
   return out;

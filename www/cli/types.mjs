@@ -5,10 +5,18 @@
 export class UsageError extends Error {}
 export class InputError extends Error {}
 
+/** A value the user typed, for a message: as typed, or JSON-quoted when it holds anything
+ *  other than visible characters and single spaces (a newline or a NUL would break the one
+ *  stderr line). */
+export const shown = (raw) => (/^[^\p{C}\s]+( [^\p{C}\s]+)*$/u.test(raw) ? raw : JSON.stringify(raw));
+
+/** A whole number the bindings read as an exact usize (JS numbers are exact to 2^53). */
+const whole = (v, min) => Number.isSafeInteger(v) && v >= min;
+
 const number = (check, what) => (raw, flag) => {
   const v = raw.trim() === '' ? NaN : Number(raw);
   if (!Number.isFinite(v)) throw new UsageError(`--${flag} needs a number, got ${JSON.stringify(raw)}`);
-  if (check && !check(v)) throw new UsageError(`invalid value for --${flag}: ${raw} (must be ${what})`);
+  if (check && !check(v)) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (must be ${what})`);
   return v;
 };
 
@@ -17,8 +25,8 @@ export const T = {
   real: number(null),
   positive: number((v) => v > 0, '> 0'),
   nonneg: number((v) => v >= 0, '>= 0'),
-  count: number((v) => Number.isInteger(v) && v >= 1, 'an integer >= 1'),
-  whole: number((v) => Number.isInteger(v) && v >= 0, 'an integer >= 0'),
+  count: number((v) => whole(v, 1), `an integer in 1..${Number.MAX_SAFE_INTEGER}`),
+  whole: number((v) => whole(v, 0), `an integer in 0..${Number.MAX_SAFE_INTEGER}`),
   boolean: Object.assign(() => true, { boolean: true }),
   string: (raw, flag) => {
     if (raw === '') throw new UsageError(`--${flag} needs a non-empty value`);
@@ -33,10 +41,10 @@ export const T = {
     const parts = raw.split(':');
     if (parts.length !== 3) throw new UsageError(`--${flag} needs start:stop:step, got ${JSON.stringify(raw)}`);
     const [a, b, step] = parts.map((p) => number(null)(p, flag));
-    if (!(step > 0)) throw new UsageError(`invalid value for --${flag}: ${raw} (step must be > 0)`);
-    if (b < a) throw new UsageError(`invalid value for --${flag}: ${raw} (stop must be >= start)`);
+    if (!(step > 0)) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (step must be > 0)`);
+    if (b < a) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (stop must be >= start)`);
     const n = Math.floor((b - a) / step + 1e-9) + 1;
-    if (n > 10000) throw new UsageError(`invalid value for --${flag}: ${raw} (more than 10000 values)`);
+    if (n > 10000) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (more than 10000 values)`);
     return Array.from({ length: n }, (_, i) => Number((a + i * step).toPrecision(12)));
   },
 };

@@ -22,14 +22,14 @@
 //! requested frame (`rft(gait, net)`: conjugated by β(α₀) for mpc, main text "mpc").
 
 use super::geometry::gait_of;
-use super::physics::{height_object, keys, with_options};
+use super::physics::{height_object, keys, predict_params};
 use super::{from_js, from_json, js_error, to_js, to_json};
-use crate::geometry::budget::{Work, WORK_LIMIT};
+use crate::geometry::budget::Work;
 use crate::geometry::curves::{curve_series, Curve, CurveParams};
 use crate::geometry::grid::Grid;
 use crate::geometry::maps::GaitSpec;
 use crate::geometry::minimum_perturbation::MpcParams;
-use crate::geometry::predict::{predict_on, Displacement, PredictParams};
+use crate::geometry::predict::{predict_on, Displacement};
 use crate::geometry::sampled::SampledModel;
 use crate::physics::branches::Probe;
 use crate::physics::connection::{ConnectionField, ConnectionRows};
@@ -67,13 +67,8 @@ fn grid_params_json(json: serde_json::Value) -> Result<(GridParams, Grid), JsErr
     Ok((p, grid))
 }
 
-fn predict_params(json: serde_json::Value) -> Result<PredictParams, JsError> {
-    from_json(json, &with_options(&["amplitude", "offset"]))
-}
-
 fn curve_params(json: serde_json::Value) -> Result<CurveParams, JsError> {
-    let extra = ["kind", "from", "to", "points", "amplitude", "offset", "drag_ratios", "rft"];
-    let p: CurveParams = from_json(json, &with_options(&extra))?;
+    let p = super::geometry::curve_params(json)?;
     if !p.drag_ratios.is_empty() {
         return Err(JsError::new("invalid parameter `drag_ratios`: one pooled grid serves one model (leave it out)"));
     }
@@ -99,39 +94,6 @@ fn planned(command: &str, json: &serde_json::Value) -> Result<(Grid, Work, bool)
         other => return Err(JsError::new(&format!("invalid command `{other}`: expected height, predict or curve"))),
     };
     Ok((grid.map_err(js_error)?, work.map_err(js_error)?, force))
-}
-
-/// `work(command, params)` → `{grids, grid, directions, segments, estimate, limit, seconds,
-/// within, summary}`: the work of `plan(command, params)` before anything runs (its factors
-/// are those of the largest grid; `seconds` at the costliest measured rate; `summary` the
-/// sentence of the refusal), for the page to ask before a run beyond the limit.
-#[wasm_bindgen]
-pub fn work(command: &str, params: JsValue) -> Result<JsValue, JsError> {
-    let (_, w, _) = planned(command, &to_json(params)?)?;
-    // Counts as f64: JS numbers, exact below 2⁵³ (a refused run may be beyond that).
-    #[derive(Serialize)]
-    struct Out {
-        grids: usize,
-        grid: usize,
-        directions: usize,
-        segments: usize,
-        estimate: f64,
-        limit: f64,
-        seconds: f64,
-        within: bool,
-        summary: String,
-    }
-    to_js(&Out {
-        grids: w.grids,
-        grid: w.grid,
-        directions: w.directions,
-        segments: w.segments,
-        estimate: w.estimate as f64,
-        limit: WORK_LIMIT as f64,
-        seconds: w.seconds(),
-        within: w.within(),
-        summary: w.summary(),
-    })
 }
 
 /// `plan(command, params)` → `{..model, mpc, force, range, grid}`: what the workers sample

@@ -5,6 +5,7 @@ use super::{from_json, js_error, to_js, to_json};
 use crate::geometry::curves::{curve as curve_core, CurveParams};
 use crate::geometry::maps::{gait_integral as gait_integral_core, GaitIntegralParams, GaitSpec};
 use crate::geometry::optimize::{optimize as optimize_core, OptimizeParams};
+use crate::geometry::sweep::SweepParams;
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
@@ -41,10 +42,31 @@ fn resolve_gait(json: &mut serde_json::Value) -> Result<(), JsError> {
 /// cross-check, the exp-map corrected displacement and, with `rft: true`, direct RFT.
 #[wasm_bindgen]
 pub fn gait_integral(params: JsValue) -> Result<JsValue, JsError> {
-    let mut json = to_json(params)?;
+    to_js(&gait_integral_core(&gait_integral_params(to_json(params)?)?).map_err(js_error)?)
+}
+
+/// The `gait_integral` parameters, the gait resolved (a file's points parsed).
+pub(crate) fn gait_integral_params(mut json: serde_json::Value) -> Result<GaitIntegralParams, JsError> {
     resolve_gait(&mut json)?;
-    let p: GaitIntegralParams = from_json(json, &with_options(&["gait", "rft"]))?;
-    to_js(&gait_integral_core(&p).map_err(js_error)?)
+    from_json(json, &with_options(&["gait", "rft"]))
+}
+
+/// Keys of `curve` besides the model's and the shared options.
+pub(crate) const CURVE_KEYS: [&str; 8] = ["kind", "from", "to", "points", "amplitude", "offset", "drag_ratios", "rft"];
+
+/// The `curve` parameters.
+pub(crate) fn curve_params(json: serde_json::Value) -> Result<CurveParams, JsError> {
+    from_json(json, &with_options(&CURVE_KEYS))
+}
+
+/// The `sweep` parameters.
+pub(crate) fn sweep_params(json: serde_json::Value) -> Result<SweepParams, JsError> {
+    from_json(json, &with_options(&["amplitudes", "offset", "sidewinding"]))
+}
+
+/// The `optimize` parameters.
+pub(crate) fn optimize_params(json: serde_json::Value) -> Result<OptimizeParams, JsError> {
+    from_json(json, &with_options(&["objective", "order", "bound", "amplitude", "offset", "iterations"]))
 }
 
 /// `analysis_options()` → the defaults of the options every geometric call shares, `{grid,
@@ -70,9 +92,7 @@ pub fn analysis_options() -> Result<JsValue, JsError> {
 /// the same numbers as the `amplitude` curve.
 #[wasm_bindgen]
 pub fn sweep(params: JsValue) -> Result<JsValue, JsError> {
-    let p: crate::geometry::sweep::SweepParams =
-        from_json(to_json(params)?, &with_options(&["amplitudes", "offset", "sidewinding"]))?;
-    to_js(&crate::geometry::sweep::sweep(&p).map_err(js_error)?)
+    to_js(&crate::geometry::sweep::sweep(&sweep_params(to_json(params)?)?).map_err(js_error)?)
 }
 
 /// `curve({..model, kind: amplitude|offset|sidewinding, from, to, points, amplitude,
@@ -80,9 +100,7 @@ pub fn sweep(params: JsValue) -> Result<JsValue, JsError> {
 /// [{x, geometric, rft}], optimum, solver}]}`.
 #[wasm_bindgen]
 pub fn curve(params: JsValue) -> Result<JsValue, JsError> {
-    let extra = ["kind", "from", "to", "points", "amplitude", "drag_ratios", "rft"];
-    let p: CurveParams = from_json(to_json(params)?, &with_options(&extra))?;
-    to_js(&curve_core(&p).map_err(js_error)?)
+    to_js(&curve_core(&curve_params(to_json(params)?)?).map_err(js_error)?)
 }
 
 /// `optimize({..model, objective: x|y|theta, order, bound, amplitude, offset, bracket, grid,
@@ -90,9 +108,7 @@ pub fn curve(params: JsValue) -> Result<JsValue, JsError> {
 /// best centred circle and the distance of the animal's circle (`amplitude`, `offset`) from it.
 #[wasm_bindgen]
 pub fn optimize(params: JsValue) -> Result<JsValue, JsError> {
-    let extra = ["objective", "order", "bound", "amplitude", "offset", "iterations"];
-    let p: OptimizeParams = from_json(to_json(params)?, &with_options(&extra))?;
-    to_js(&optimize_core(&p).map_err(js_error)?)
+    to_js(&optimize_core(&optimize_params(to_json(params)?)?).map_err(js_error)?)
 }
 
 /// A height function sampled once, for interactive gait editing: build it with

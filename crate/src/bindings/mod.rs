@@ -18,8 +18,10 @@ mod kinematics;
 mod physics;
 mod plots;
 mod science;
+mod work;
 
-pub use analysis::{connection_rows, plan, rft_net, work, Analysis};
+pub use analysis::{connection_rows, plan, rft_net, Analysis};
+pub use work::work;
 pub use kinematics::{example_csv, midline_kind, pca, preset_example};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
 pub use physics::{connection, height, predict, presets, substrates};

@@ -1,11 +1,12 @@
 //! Exports for the physics panel: local connection, height functions, predictions.
 
-use super::{from_js, js_error, to_js};
+use super::{from_json, js_error, to_js, to_json};
 use crate::physics::connection::local_connection;
 use crate::geometry::maps::{sample_height, HeightMap, HeightParams};
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::predict::PredictParams;
 use crate::geometry::sampled::SampledModel;
+use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::solve::SolverStats;
 use js_sys::{Float64Array, Object, Reflect};
@@ -23,25 +24,31 @@ pub(crate) fn with_options(extra: &[&str]) -> Vec<String> {
     keys(&options.iter().map(String::as_str).chain(extra.iter().copied()).collect::<Vec<_>>())
 }
 
+/// `connection`'s parameters: the model and the shape.
 #[derive(Deserialize)]
-struct ConnectionParams {
+pub(crate) struct ConnectionParams {
     #[serde(flatten)]
-    model: ModelParams,
-    w1: f64,
-    w2: f64,
+    pub(crate) model: ModelParams,
+    pub(crate) w1: f64,
+    pub(crate) w2: f64,
+}
+
+impl ConnectionParams {
+    /// Reads the parameters and builds the swimmer: every check before the solve.
+    pub(crate) fn checked(json: serde_json::Value) -> Result<(Swimmer, [f64; 2]), JsError> {
+        let p: ConnectionParams = from_json(json, &keys(&["w1", "w2"]))?;
+        let swimmer = p.model.build().map_err(js_error)?;
+        let finite = |k: &str, v: f64| crate::error::require_finite(k, v).map_err(js_error);
+        Ok((swimmer, [finite("w1", p.w1)?, finite("w2", p.w2)?]))
+    }
 }
 
 /// `connection({substrate, drag_ratio, waves, w1, w2, segments, frame})` →
 /// `{A: [[Ax_w1, Ax_w2], [Ay_w1, Ay_w2], [Aθ_w1, Aθ_w2]], residual, solver}`.
 #[wasm_bindgen]
 pub fn connection(params: JsValue) -> Result<JsValue, JsError> {
-    let p: ConnectionParams = from_js(params, &keys(&["w1", "w2"]))?;
-    let swimmer = p.model.build().map_err(js_error)?;
+    let (swimmer, alpha) = ConnectionParams::checked(to_json(params)?)?;
     let mut stats = SolverStats::default();
-    let alpha = [
-        crate::error::require_finite("w1", p.w1).map_err(js_error)?,
-        crate::error::require_finite("w2", p.w2).map_err(js_error)?,
-    ];
     let lc = local_connection(&swimmer, alpha, &mut stats).map_err(js_error)?;
     #[derive(serde::Serialize)]
     struct Out {
@@ -56,9 +63,21 @@ pub fn connection(params: JsValue) -> Result<JsValue, JsError> {
 /// Reads `{..model, range, grid, mpc}` and samples the connection on that grid (shared by
 /// `height` and `HeightField`).
 pub(crate) fn height_analysis(params: JsValue) -> Result<SampledModel, JsError> {
-    let p: HeightParams = from_js(params, &keys(&super::field_names::<AnalysisOptions>()))?;
-    sample_height(&p).map_err(js_error)
+    sample_height(&height_params(to_json(params)?)?).map_err(js_error)
 }
+
+/// The `height` parameters: the model and the shared options.
+pub(crate) fn height_params(json: serde_json::Value) -> Result<HeightParams, JsError> {
+    from_json(json, &keys(&super::field_names::<AnalysisOptions>()))
+}
+
+/// The `predict` (and `decompose`) parameters: the model, the circle and the shared options.
+pub(crate) fn predict_params(json: serde_json::Value) -> Result<PredictParams, JsError> {
+    from_json(json, &with_options(&PREDICT_KEYS))
+}
+
+/// Keys of `predict` besides the model's and the shared options.
+pub(crate) const PREDICT_KEYS: [&str; 2] = ["amplitude", "offset"];
 
 fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
     Reflect::set(obj, &key.into(), value)
@@ -124,8 +143,7 @@ pub(crate) fn height_object(analysis: &SampledModel) -> Result<JsValue, JsError>
 /// masked_nodes, ambiguous_nodes}` (the node lists as in [`height`]).
 #[wasm_bindgen]
 pub fn predict(params: JsValue) -> Result<JsValue, JsError> {
-    let p: PredictParams = from_js(params, &with_options(&["amplitude", "offset"]))?;
-    to_js(&crate::geometry::predict::predict(&p).map_err(js_error)?)
+    to_js(&crate::geometry::predict::predict(&predict_params(to_json(params)?)?).map_err(js_error)?)
 }
 
 /// `substrates()` → the catalogue, the one source of every default, unit and range:

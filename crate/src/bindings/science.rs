@@ -6,7 +6,8 @@
 
 pub(crate) mod svg;
 
-use super::physics::with_options;
+use super::geometry::CURVE_KEYS;
+use super::physics::{predict_params, with_options, PREDICT_KEYS};
 use super::{from_json, js_error, to_js, to_json};
 use crate::geometry::bands::{runs, Band, Vary};
 use crate::geometry::budget::Work;
@@ -20,10 +21,6 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-/// Keys of `predict` besides the model's and the shared options.
-const PREDICT_KEYS: [&str; 2] = ["amplitude", "offset"];
-/// Keys of `curve` besides the model's and the shared options.
-const CURVE_KEYS: [&str; 8] = ["kind", "from", "to", "points", "amplitude", "offset", "drag_ratios", "rft"];
 /// Phases at which the residual and the contact fraction are averaged along a gait.
 const GAIT_SAMPLES: usize = 180;
 
@@ -44,9 +41,9 @@ struct DecomposeOut {
 /// {mean, min, max}, track_angle: {geometric, rft} (degrees, sidewinding only)}`.
 #[wasm_bindgen]
 pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
-    let p: PredictParams = from_json(to_json(params)?, &with_options(&PREDICT_KEYS))?;
+    let p = predict_params(to_json(params)?)?;
     let gait = Circle::new(p.amplitude, p.offset).map_err(js_error)?;
-    let model = p.options.sample(&p.model, p.amplitude).map_err(js_error)?;
+    let model = p.sample_grid().and_then(|grid| p.options.sample_on(&p.model, grid)).map_err(js_error)?;
     let mut stats = model.stats;
     let d = decompose_core(&model, &gait, p.options.steps, &mut stats).map_err(js_error)?;
     let contact = mean_contact_fraction(&model.swimmer, &gait, GAIT_SAMPLES).map_err(js_error)?;
@@ -62,7 +59,7 @@ pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
     })
 }
 
-fn parse_vary(vary: Vec<String>) -> Result<Vec<Vary>, JsError> {
+pub(crate) fn parse_vary(vary: Vec<String>) -> Result<Vec<Vary>, JsError> {
     if vary.is_empty() {
         return Err(JsError::new("invalid parameter `vary`: give at least one NAME=lo:hi[:k]"));
     }

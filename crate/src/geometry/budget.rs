@@ -60,6 +60,12 @@ impl Work {
         Work { grids: 1, grid: m, directions: d, segments: n, estimate }
     }
 
+    /// The work of `swimmer`'s connection at one shape (`connection`: one node, D × N).
+    pub fn at_shape(swimmer: &Swimmer) -> Work {
+        let (d, n) = (directions(swimmer).len(), swimmer.basis().segments());
+        Work { grids: 1, grid: 1, directions: d, segments: n, estimate: d as u64 * n as u64 }
+    }
+
     /// The work of sampling `model` on `grid` (builds the swimmer; no solve).
     pub fn of_model(model: &ModelParams, grid: &Grid) -> Result<Work> {
         Ok(Work::of(&model.build()?, grid))

@@ -15,6 +15,7 @@
 //! and rad per cycle, in the model's frame (`mpc` included).
 
 use crate::error::{require_finite, require_range, Error, Result};
+use crate::physics::simulate::require_steps;
 use crate::geometry::budget::Work;
 use crate::geometry::gait::Circle;
 use crate::geometry::height::HeightFunction;
@@ -179,10 +180,14 @@ impl CurveParams {
     }
 
     /// The one grid every series samples: `range`, or the margin × the largest gait.
+    /// Direct RFT's steps are checked here too, so that they are refused before any solve.
     pub fn sample_grid(&self) -> Result<Grid> {
+        if self.rft {
+            require_steps(self.options.steps)?;
+        }
         let (_, to, _) = self.abscissae()?;
-        let extent = if self.kind == CurveKind::Offset { self.amplitude } else { to };
-        self.options.grid_for(extent)
+        let (what, extent) = if self.kind == CurveKind::Offset { ("amplitude", self.amplitude) } else { ("to", to) };
+        self.options.grid_for(what, extent)
     }
 }
 

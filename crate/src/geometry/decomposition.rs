@@ -23,7 +23,7 @@
 //! The integral is the periodic trapezoid rule over `steps` phases (spectrally accurate for
 //! smooth gaits; one body-velocity solve per phase).
 
-use crate::error::{require_range, Result};
+use crate::error::Result;
 use crate::geometry::gait::{phases, Gait};
 use crate::geometry::height::exp_corrected;
 use crate::geometry::predict::Displacement;
@@ -108,7 +108,7 @@ pub fn decompose(model: &SampledModel, gait: &dyn Gait, steps: usize, stats: &mu
 
 /// ∮ ξ(α(t), α̇(t)) dt in the model's frame, by the periodic trapezoid rule over `steps` phases.
 pub fn body_velocity_integral(model: &SampledModel, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<[f64; 3]> {
-    require_range("steps", steps, 4, 100_000)?;
+    crate::physics::simulate::require_steps(steps)?;
     let h = gait.period() / steps as f64;
     let grads = model.mpc.as_ref().map(|m| m.beta.each_ref().map(|b| [b.derivative(0), b.derivative(1)]));
     let mut sum = [0.0; 3];

@@ -19,6 +19,8 @@ use std::sync::OnceLock;
 
 /// Smallest and largest accepted nodes per axis.
 pub const GRID_NODES: (usize, usize) = (5, 401);
+/// Largest half-width R: the node spacing 2R / (m − 1) and every node stay finite.
+pub const MAX_RANGE: f64 = f64::MAX / 2.0;
 
 /// `m × m` nodes on [lo, hi]².
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,6 +34,9 @@ impl Grid {
     /// The grid [−range, range]² with `m` nodes per axis.
     pub fn symmetric(range: f64, m: usize) -> Result<Self> {
         let r = require_positive("range", range)?;
+        if r > MAX_RANGE {
+            return Err(Error::param("range", format!("must be at most {MAX_RANGE:.3e} (the node spacing overflows), got {r:e}")));
+        }
         require_range("grid", m, GRID_NODES.0, GRID_NODES.1)?;
         Ok(Grid { lo: -r, hi: r, m })
     }

@@ -227,7 +227,7 @@ fn inside(grid: &Grid, p: [f64; 2]) -> Result<()> {
     }
     let (lo, hi) = grid.bounds();
     Err(Error::OutOfGrid(format!(
-        "point ({:.4}, {:.4}) is outside [{lo}, {hi}]²; enlarge the range",
+        "point ({:.4}, {:.4}) is outside [{lo}, {hi}]²; enlarge `range`",
         p[0], p[1]
     )))
 }

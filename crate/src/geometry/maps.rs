@@ -144,6 +144,18 @@ pub struct GaitIntegralParams {
     pub options: AnalysisOptions,
 }
 
+impl GaitIntegralParams {
+    /// The gait and the grid [`gait_integral`] samples (its range from the gait's extent).
+    pub fn sampled_on(&self) -> Result<(Box<dyn Gait>, Grid)> {
+        let gait = self.gait.build()?;
+        if self.rft {
+            crate::physics::simulate::require_steps(self.options.steps)?;
+        }
+        let grid = self.options.grid_for("gait", extent(gait.as_ref()))?;
+        Ok((gait, grid))
+    }
+}
+
 impl Default for GaitIntegralParams {
     fn default() -> Self {
         GaitIntegralParams {
@@ -182,8 +194,7 @@ pub struct GaitIntegral {
 
 /// Integrates one gait (see the module doc).
 pub fn gait_integral(params: &GaitIntegralParams) -> Result<GaitIntegral> {
-    let gait = params.gait.build()?;
-    let grid = params.options.grid_for(extent(gait.as_ref()))?;
+    let (gait, grid) = params.sampled_on()?;
     let range = grid.half_width();
     let analysis = params.options.sample_on(&params.model, grid)?;
     let curl = analysis.height(false).integrate(gait.as_ref())?;
@@ -249,9 +260,15 @@ pub struct HeightMap {
 
 /// The model of `params` sampled on its grid (`range` is required).
 pub fn sample_height(params: &HeightParams) -> Result<SampledModel> {
-    let range = params.options.range.ok_or_else(|| Error::param("range", "a height map needs the grid half-width `range`"))?;
-    let grid = Grid::symmetric(range, params.options.grid)?;
-    params.options.sample_on(&params.model, grid)
+    params.options.sample_on(&params.model, params.grid()?)
+}
+
+impl HeightParams {
+    /// The grid of the map: `range` is required.
+    pub fn grid(&self) -> Result<Grid> {
+        let range = self.options.range.ok_or_else(|| Error::param("range", "a height map needs the grid half-width `range`"))?;
+        Grid::symmetric(range, self.options.grid)
+    }
 }
 
 /// Samples the connection and height functions on a grid (see the module doc).

@@ -28,7 +28,9 @@
 
 use crate::error::{require_positive, require_range, Error, Result};
 use crate::geometry::gait::{distances, phases, Circle, Fourier, Gait};
+use crate::geometry::grid::Grid;
 use crate::geometry::height::HeightFunction;
+use crate::physics::simulate::require_steps;
 use crate::physics::params::ModelParams;
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::predict::Displacement;
@@ -89,6 +91,19 @@ pub struct OptimizeParams {
     /// bracket and mpc settings.
     #[serde(flatten)]
     pub options: AnalysisOptions,
+}
+
+impl OptimizeParams {
+    /// Every check [`optimize`] makes before its first solve: the bound, the animal's circle
+    /// and the grid it samples (the bound with a 5 % margin, since the optimised gait touches it).
+    pub fn checked(&self) -> Result<(f64, Circle, Grid)> {
+        require_range("order", self.order, 1, MAX_ORDER)?;
+        let bound = require_positive("bound", self.bound)?;
+        require_range("iterations", self.iterations, 0, 100_000)?;
+        require_steps(self.options.steps)?;
+        let animal = Circle::new(self.amplitude, self.offset)?;
+        Ok((bound, animal, self.options.grid_with_margin("bound", bound, 1.05)?))
+    }
 }
 
 impl Default for OptimizeParams {
@@ -306,12 +321,7 @@ pub fn ascend(
 
 /// Runs the optimisation (see the module doc).
 pub fn optimize(params: &OptimizeParams) -> Result<Optimization> {
-    require_range("order", params.order, 1, MAX_ORDER)?;
-    let bound = require_positive("bound", params.bound)?;
-    require_range("iterations", params.iterations, 0, 100_000)?;
-    let animal = Circle::new(params.amplitude, params.offset)?;
-    // The optimised gait touches the bound: a 5 % margin keeps it inside the grid.
-    let grid = params.options.grid_with_margin(bound, 1.05)?;
+    let (bound, animal, grid) = params.checked()?;
     let analysis = params.options.sample_on(&params.model, grid)?;
     let height = analysis.height(params.options.bracket);
     let row = params.objective.row();

@@ -8,9 +8,9 @@
 //! The grid is [−R, R]² with R = `range`, or [`RANGE_MARGIN`] × the gait's extent when no
 //! range is given, so that the gait and the finite-difference stencils of dA stay inside.
 
-use crate::error::{require_finite, Result};
+use crate::error::{require_finite, Error, Result};
 use crate::geometry::budget::Work;
-use crate::geometry::grid::Grid;
+use crate::geometry::grid::{Grid, MAX_RANGE};
 use crate::geometry::minimum_perturbation::MpcParams;
 use crate::geometry::sampled::SampledModel;
 use crate::physics::params::ModelParams;
@@ -47,23 +47,30 @@ impl Default for AnalysisOptions {
 }
 
 impl AnalysisOptions {
-    /// The grid for gaits reaching `extent` from the origin (`range` wins when given).
-    pub fn grid_for(&self, extent: f64) -> Result<Grid> {
-        self.grid_with_margin(extent, RANGE_MARGIN)
+    /// The grid for gaits reaching `extent` from the origin (`range` wins when given);
+    /// `what` names the parameter the extent comes from, for the refusal of a bad one.
+    pub fn grid_for(&self, what: &str, extent: f64) -> Result<Grid> {
+        self.grid_with_margin(what, extent, RANGE_MARGIN)
     }
 
     /// The grid [−margin · extent, margin · extent]² (`range` wins when given).
-    pub fn grid_with_margin(&self, extent: f64, margin: f64) -> Result<Grid> {
+    pub fn grid_with_margin(&self, what: &str, extent: f64, margin: f64) -> Result<Grid> {
         let range = match self.range {
+            // A gait beyond the given range would only be refused after the grid is sampled.
+            Some(r) if extent > r => {
+                return Err(Error::OutOfGrid(format!("`{what}` {extent} reaches beyond the grid [-{r}, {r}]²; enlarge `range`")));
+            }
             Some(r) => require_finite("range", r)?,
-            None => margin * require_finite("amplitude", extent)?.max(1e-3),
+            None => {
+                let extent = require_finite(what, extent)?;
+                if margin * extent > MAX_RANGE {
+                    let most = MAX_RANGE / margin;
+                    return Err(Error::param(what, format!("{extent:e} is beyond a grid of {margin} × it (at most {most:.3e}; give `range`)")));
+                }
+                margin * extent.max(1e-3)
+            }
         };
         Grid::symmetric(range, self.grid)
-    }
-
-    /// `model` sampled on [`Self::grid_for`]`(extent)`.
-    pub fn sample(&self, model: &ModelParams, extent: f64) -> Result<SampledModel> {
-        self.sample_on(model, self.grid_for(extent)?)
     }
 
     /// `model` sampled on `grid`, refused before any solve when its work exceeds the budget

@@ -26,6 +26,7 @@ use crate::geometry::options::AnalysisOptions;
 use crate::geometry::sampled::{FlaggedNodes, SampledModel};
 use crate::physics::body::Frame;
 use crate::physics::params::ModelParams;
+use crate::physics::simulate::require_steps;
 use crate::physics::solve::SolverStats;
 use serde::{Deserialize, Serialize};
 
@@ -114,9 +115,12 @@ pub fn predict(params: &PredictParams) -> Result<Prediction> {
 
 impl PredictParams {
     /// The grid `predict` samples: half-width `range` or the margin × amplitude
-    /// ([`AnalysisOptions::grid_for`]).
+    /// ([`AnalysisOptions::grid_for`]), once the gait and the RK steps are checked, so that a
+    /// bad one is refused before anything is sampled.
     pub fn sample_grid(&self) -> Result<Grid> {
-        self.options.grid_for(self.amplitude)
+        Circle::new(self.amplitude, self.offset)?;
+        require_steps(self.options.steps)?;
+        self.options.grid_for("amplitude", self.amplitude)
     }
 
     /// The work of sampling that grid ([`Work`]; no solve).

@@ -34,6 +34,34 @@ pub struct SweepParams {
     pub options: AnalysisOptions,
 }
 
+impl SweepParams {
+    /// The `amplitude` (or `sidewinding`) curve with direct RFT that the sweep is, once its
+    /// amplitudes are checked.
+    pub fn curve_params(&self) -> Result<CurveParams> {
+        let a = &self.amplitudes;
+        let n = a.len();
+        let (Some(&from), Some(&to)) = (a.first(), a.last()) else {
+            return Err(Error::param("amplitudes", "needs at least two amplitudes"));
+        };
+        let step = (to - from) / (n.max(2) - 1) as f64;
+        if n < 2 || a.iter().enumerate().any(|(i, &x)| (x - (from + i as f64 * step)).abs() > 1e-9 * (1.0 + to.abs())) {
+            return Err(Error::param("amplitudes", format!("needs at least two ascending, evenly spaced values, got {a:?}")));
+        }
+        let kind = if self.sidewinding { CurveKind::Sidewinding } else { CurveKind::Amplitude };
+        Ok(CurveParams {
+            model: self.model.clone(),
+            kind,
+            from: Some(from),
+            to: Some(to),
+            points: n,
+            offset: self.offset,
+            rft: true,
+            options: self.options.clone(),
+            ..Default::default()
+        })
+    }
+}
+
 /// Output of [`sweep`].
 #[derive(Debug, Clone, Serialize)]
 pub struct Sweep {
@@ -47,27 +75,7 @@ pub struct Sweep {
 
 /// Predictions at every amplitude of `params` (see the module doc).
 pub fn sweep(params: &SweepParams) -> Result<Sweep> {
-    let a = &params.amplitudes;
-    let n = a.len();
-    let (Some(&from), Some(&to)) = (a.first(), a.last()) else {
-        return Err(Error::param("amplitudes", "needs at least two amplitudes"));
-    };
-    let step = (to - from) / (n.max(2) - 1) as f64;
-    if n < 2 || a.iter().enumerate().any(|(i, &x)| (x - (from + i as f64 * step)).abs() > 1e-9 * (1.0 + to.abs())) {
-        return Err(Error::param("amplitudes", format!("needs at least two ascending, evenly spaced values, got {a:?}")));
-    }
-    let kind = if params.sidewinding { CurveKind::Sidewinding } else { CurveKind::Amplitude };
-    let c = curve(&CurveParams {
-        model: params.model.clone(),
-        kind,
-        from: Some(from),
-        to: Some(to),
-        points: n,
-        offset: params.offset,
-        rft: true,
-        options: params.options.clone(),
-        ..Default::default()
-    })?;
+    let c = curve(&params.curve_params()?)?;
     let Some(series) = c.series.into_iter().next() else {
         return Err(Error::Internal("sweep: the curve has no series".into()));
     };

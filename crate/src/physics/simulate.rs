@@ -18,6 +18,13 @@ use crate::physics::solve::SolverStats;
 
 /// Steps per cycle by default.
 pub const DEFAULT_STEPS: usize = 200;
+/// Accepted RK steps per cycle.
+pub const STEPS: (usize, usize) = (4, 100_000);
+
+/// `steps` if it is in [`STEPS`] (checked by every integration over a cycle).
+pub fn require_steps(steps: usize) -> Result<usize> {
+    require_range("steps", steps, STEPS.0, STEPS.1)
+}
 
 fn axpy(a: f64, x: [f64; 3], y: [f64; 3]) -> [f64; 3] {
     [y[0] + a * x[0], y[1] + a * x[1], y[2] + a * x[2]]
@@ -47,7 +54,7 @@ pub fn simulate(
     steps: usize,
     stats: &mut SolverStats,
 ) -> Result<Trajectory> {
-    require_range("steps", steps, 4, 100_000)?;
+    require_steps(steps)?;
     let h = gait.period() / steps as f64;
     let mut xi_at = |t: f64| swimmer.body_velocity(gait.shape(t), gait.shape_velocity(t), stats);
     let mut g = [0.0; 3];

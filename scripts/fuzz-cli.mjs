@@ -29,7 +29,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { COMMANDS, prepare, run, failure } from '../www/cli/main.mjs';
 import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS } from '../www/cli/flags.mjs';
 import { load } from '../www/cli/bindings.mjs';
-import { UsageError, InputError } from '../www/cli/types.mjs';
+import { UsageError, InputError, shown } from '../www/cli/types.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const g = load();
@@ -268,7 +268,8 @@ function judgeMessage(argv, msg, line, own) {
   const named = [...msg.matchAll(/--([A-Za-z0-9_-]*)|`([a-z0-9_]+)`/g)].map((m) => m[1] ?? m[2]);
   const fileish = argv.slice(1).some((a) => a.length >= 3 && !a.startsWith('--') && msg.includes(a))
     || /\b(FILE|COMMAND|command|argument|preset)\b|cannot read file/.test(msg);
-  if (!fileish && !named.some((n) => KNOWN.has(n) || typed.has(n))) return 'message names no flag, parameter or file';
+  const quoted = [...typed].some((t) => msg.includes(`--${shown(t)}`));
+  if (!fileish && !quoted && !named.some((n) => KNOWN.has(n) || typed.has(n))) return 'message names no flag, parameter or file';
   return null;
 }
 

@@ -17,6 +17,7 @@ import { observedPath } from './observed.js';
 import { onCanvasResize } from './canvas.js';
 import { makeCatalogue } from './catalogue.js';
 import { begin, reportError, onCancel } from './status.js';
+import { budgeted } from './budget.js';
 import { initControls, readModel, readGait, readGrid, readComponent, readOptions, setPresets } from './controls.js';
 import { initDataPanel, format, setSource, showWarnings } from './panels/data.js';
 import { showPcaNumbers, drawModes } from './panels/modes.js';
@@ -128,9 +129,11 @@ async function main() {
     onError: (e) => reportError('files', e),
   });
   initTemplate({ onUse: onTemplate });
-  initDecomposition({ run: (type, payload) => app.compute.call(type, payload), params: () => ({ ...readModel(), ...readGait(), ...readOptions(), grid: readGrid() }), onError: (e) => reportError('decomposition', e) });
-  band.initBand({ run: (type, payload) => app.compute.call(type, payload), presets: () => state.presets, preset: () => state.preset, onBand: redrawPerformance });
-  initSpecies({ gp: app.gp, run: (type, payload) => app.compute.call(type, payload), presets: () => state.presets, onError: (e) => reportError('species', e) });
+  // Worker calls of the panels, asked first beyond the work budget (budget.js).
+  const runFor = (who) => (type, payload) => app.compute.call(type, budgeted(app.gp, type, payload, who));
+  initDecomposition({ run: runFor('decomposition'), params: () => ({ ...readModel(), ...readGait(), ...readOptions(), grid: readGrid() }), onError: (e) => reportError('decomposition', e) });
+  band.initBand({ run: runFor('band'), presets: () => state.presets, preset: () => state.preset, onBand: redrawPerformance });
+  initSpecies({ gp: app.gp, run: runFor('species panel'), presets: () => state.presets, onError: (e) => reportError('species', e) });
   onCanvasResize(document.querySelectorAll('canvas'), redrawAll);
   app.handles.setGait(circleOfControls());
   runPca();

@@ -9,6 +9,7 @@
 // start from; onPca(files) after each PCA; onHeight(height) after each height function;
 // onModel() after each model or gait change; onSource(files, name) when the data changes.
 import { Compute } from './rpc.js';
+import { budgeted } from './budget.js';
 import { begin, reportError, clearError } from './status.js';
 import { setGait, applyPreset } from './controls.js';
 import { addExports } from './export.js';
@@ -28,12 +29,13 @@ const data = { pca: null, height: null, curves: {}, optimum: null, animation: nu
 const gen = {};
 let source = 'built-in example';
 
-/** Newest-wins job in the view worker; `kind` shows in the status area. */
+/** Newest-wins job in the view worker; `kind` shows in the status area (and in the question
+ *  before a run beyond the work budget, budget.js). */
 async function job(kind, type, payload, done) {
   const g = (gen[kind] = (gen[kind] ?? 0) + 1);
   const end = begin(kind);
   try {
-    const value = await worker.call(type, payload);
+    const value = await worker.call(type, budgeted(ctx.gp, type, payload, kind));
     if (g !== gen[kind]) return end();
     data.params[kind] = payload;
     done(value);

@@ -15,7 +15,7 @@ import { PHYSICS } from './physics.mjs';
 import { REPRODUCE } from './reproduce.mjs';
 import { withScience } from './science.mjs';
 import { POOLED, runPooled, takeThreads } from './pool.mjs';
-import { InputError, UsageError } from './types.mjs';
+import { InputError, UsageError, shown } from './types.mjs';
 
 // ---------- commands: one table per binding module ----------
 // Each command has `run(g, opts, positional)` and `check(g, opts, positional)`: the checks of
@@ -76,7 +76,7 @@ export function parse(cmd, name, argv) {
     const eq = arg.indexOf('=');
     const flag = eq < 0 ? arg.slice(2) : arg.slice(2, eq);
     if (!allowed.has(flag)) {
-      throw new UsageError(FLAGS[flag] ? `${name} does not take --${flag}` : `unknown flag --${flag} for ${name} (see --help)`);
+      throw new UsageError(Object.hasOwn(FLAGS, flag) ? `${name} does not take --${flag}` : `unknown flag --${shown(flag)} for ${name} (see --help)`);
     }
     let raw;
     if (FLAGS[flag].type.boolean) {

@@ -11,7 +11,7 @@
 // This file is also the worker: it answers {id, params, start, end} with connection_rows.
 import { Worker, isMainThread, parentPort } from 'node:worker_threads';
 import { createRequire } from 'node:module';
-import { UsageError } from './types.mjs';
+import { UsageError, shown } from './types.mjs';
 
 export const POOLED = ['height', 'predict', 'sweep', 'curve'];
 const CALLS = ['height', 'predict', 'curve'];
@@ -28,7 +28,7 @@ export function takeThreads(argv) {
   if (!Number.isInteger(threads) || threads < 1 || threads > MAX_THREADS) {
     throw new UsageError(`--threads: expected a whole number 1..${MAX_THREADS}, got ${JSON.stringify(raw ?? '')}`);
   }
-  if (!POOLED.includes(argv[0])) throw new UsageError(`${argv[0]} does not take --threads (only ${POOLED.join(', ')})`);
+  if (!POOLED.includes(argv[0])) throw new UsageError(`${shown(argv[0] ?? '')} does not take --threads (only ${POOLED.join(', ')})`);
   const rest = [...argv.slice(0, i), ...argv.slice(i + (inline ? 1 : 2))];
   if (rest.some((a) => a === '--threads' || a.startsWith('--threads='))) throw new UsageError('--threads given twice');
   return { threads, argv: rest };

@@ -5,7 +5,8 @@
 // n ± sd, μ ± sd; Fig. 6E: the worm's drag ratio 1.5–2.5): the chosen preset's, or without a
 // preset those of every preset on the same substrate; lo, hi and the sample count can be edited.
 // The band runs in the compute worker (worker.js), newest wins. `#band-status` carries
-// data-state (none | computing | done | error), data-vary (the spec) and data-band: JSON
+// data-state (none | computing | done | declined | error; declined: beyond the work budget,
+// budget.js), data-vary (the spec) and data-band: JSON
 // [[x, geometric min, max, rft min, max]] of the plotted measure (dx, or bl for sidewinding);
 // null where a run's gait reads masked nodes (the geometric band is withheld and broken there).
 import { begin } from '../status.js';
@@ -127,7 +128,8 @@ async function run() {
     end();
   } catch (e) {
     if (g !== gen) return end();
-    status('error', `band over ${vary}: failed`, { vary });
+    if (e.declined) status('declined', `band over ${vary}: ${e.message}`, { vary });
+    else status('error', `band over ${vary}: failed`, { vary });
     end(e);
   }
 }

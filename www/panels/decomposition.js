@@ -47,8 +47,9 @@ export function initDecomposition({ run, params, onError }) {
       draw(await run('decompose', params()));
       button.dataset.state = 'done';
     } catch (e) {
-      $('decomposition-summary').textContent = '';
-      button.dataset.state = 'error';
+      // Declined beyond the work budget: say so here too (budget.js).
+      $('decomposition-summary').textContent = e.declined ? e.message : '';
+      button.dataset.state = e.declined ? 'declined' : 'error';
       onError(e);
     } finally {
       button.disabled = false;

@@ -71,7 +71,30 @@ pub(crate) fn from_json<T: DeserializeOwned>(json: serde_json::Value, allowed: &
     } else {
         return Err(JsError::new("invalid parameters: expected an object"));
     }
-    serde_json::from_value(json).map_err(|e| JsError::new(&format!("invalid parameters: {e}")))
+    serde_json::from_value(json.clone()).map_err(|e| JsError::new(&match culprit::<T>(&json, &e.to_string()) {
+        Some(key) => format!("invalid parameter `{key}`: {e}"),
+        None => format!("invalid parameters: {e}"),
+    }))
+}
+
+/// The key whose value `T` refuses with `error` (serde's messages name the type, not the key
+/// of a flattened struct): the first key without which the object reads, or fails otherwise
+/// than for a missing field. Only run on the error path.
+fn culprit<T: DeserializeOwned>(json: &serde_json::Value, error: &str) -> Option<String> {
+    let obj = json.as_object()?;
+    obj.keys()
+        .find(|k| {
+            let mut rest = obj.clone();
+            rest.remove(k.as_str());
+            match serde_json::from_value::<T>(serde_json::Value::Object(rest)) {
+                Ok(_) => true,
+                Err(e) => {
+                    let e = e.to_string();
+                    e != error && !e.starts_with("missing field")
+                }
+            }
+        })
+        .cloned()
 }
 
 /// The field names a struct's `Deserialize` impl expects (serde passes them to

@@ -60,7 +60,10 @@ impl GaitSpec {
         let nums: Vec<f64> = args
             .split(',')
             .filter(|s| !s.trim().is_empty())
-            .map(|s| s.trim().parse::<f64>().map_err(|_| Error::param("gait", format!("`{s}` is not a number"))))
+            .map(|s| match s.trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(Error::param("gait", format!("`{s}` is not a finite number"))),
+            })
             .collect::<Result<_>>()?;
         let want = |n: usize| -> Result<()> {
             if nums.len() == n {

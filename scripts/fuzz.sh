@@ -6,6 +6,8 @@
 # Needs: rustup toolchain install nightly --profile minimal; cargo install cargo-fuzz.
 # Crashes land in fuzz/artifacts/<target>/; copy each (small) one to fuzz/regressions/ with a
 # descriptive name once fixed, so that `cargo test --test kinematics` replays it forever.
+# The CLI's flags are fuzzed in JS, not here: `node scripts/fuzz-cli.mjs [RUNS]` (README,
+# "Input files, fuzzing and benchmarks"; its corpus is fuzz/cli-regressions.json).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT/fuzz"

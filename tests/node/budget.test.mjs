@@ -90,3 +90,31 @@ test('the sidewinder preset with the printed b = 0.5 lists its ambiguous nodes, 
   assert.ok(h.ambiguous_nodes.length > 0);
   assert.ok(h.ambiguous_nodes.every(([w1, w2]) => h.w1.includes(w1) && w2 < -4), JSON.stringify(h.ambiguous_nodes));
 });
+
+test('work knows every command that samples a grid, and refuses as the command would before any solve', () => {
+  // W = m² × D × N (crate/src/geometry/budget.rs): a nonlinear law fits D = 8 directions by
+  // default, N = 100 segments; connection is one node.
+  const law = { substrate: 'granular-surface', grid: 21 };
+  const grid = 21 * 21 * 8 * 100;
+  const estimate = (command, params, vary) => g.work(command, params, vary).estimate;
+  assert.equal(estimate('connection', { substrate: 'granular-surface', w1: 1, w2: 2 }), 8 * 100);
+  assert.equal(estimate('height', { ...law, range: 8 }), grid);
+  for (const [command, params] of [
+    ['predict', { amplitude: 5 }], ['decompose', { amplitude: 5 }], ['sweep', { amplitudes: [2, 4, 6] }],
+    ['curve', { kind: 'amplitude' }], ['gait_integral', { gait: 'circle:4' }], ['optimize', { objective: 'x' }],
+  ]) assert.equal(estimate(command, { ...law, ...params }), grid, command);
+  // Series and bands add their grids: two drag ratios of a viscous curve, three runs of a band.
+  const curve = g.work('curve', { grid: 21, kind: 'amplitude', drag_ratios: [1.5, 2] });
+  assert.deepEqual([curve.grids, curve.estimate], [2, 2 * 21 * 21 * 2 * 100]);
+  const band = g.work('predict', { ...law, amplitude: 5 }, ['waves=1:2:3']);
+  assert.deepEqual([band.grids, band.estimate], [3, 3 * grid]);
+  // The checks each command makes before sampling, also those it made only after it.
+  assert.throws(() => g.work('optimize', { ...law, objective: 'x', order: 9 }), /invalid parameter `order`/);
+  assert.throws(() => g.work('decompose', { ...law, amplitude: 5, steps: 2 }), /invalid parameter `steps`: must be in 4\.\.=100000/);
+  assert.throws(() => g.work('predict', { ...law, amplitude: 5, offset: 6 }), /invalid parameter `offset`/);
+  assert.throws(() => g.work('predict', { ...law, amplitude: 5, range: 4 }), /`amplitude` 5 reaches beyond the grid \[-4, 4\]²; enlarge `range`/);
+  assert.throws(() => g.work('gait_integral', { ...law, gait: 'circle:NaN' }), /invalid parameter `gait`: `NaN` is not a finite number/);
+  assert.throws(() => g.work('sweep', { ...law, amplitudes: [2, 3, 5] }), /invalid parameter `amplitudes`/);
+  assert.throws(() => g.work('pca', {}), /invalid command `pca`/);
+  assert.throws(() => g.work('height', { ...law, range: 8 }, ['waves=1:2:3']), /a band is over predict or curve/);
+});

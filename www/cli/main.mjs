@@ -19,7 +19,8 @@ import { InputError, UsageError, shown } from './types.mjs';
 
 // ---------- commands: one table per binding module ----------
 // Each command has `run(g, opts, positional)` and `check(g, opts, positional)`: the checks of
-// run without its solves (the bindings' `work` for each call run makes), for the fuzzer.
+// run without its solves (the bindings' `work` for each call run makes), for the fuzzer;
+// `pca` has no check (it solves nothing: the fuzzer runs it on a tiny file).
 export const COMMANDS = withScience({
   ...KINEMATICS,
   ...PHYSICS,

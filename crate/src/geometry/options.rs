@@ -81,3 +81,27 @@ impl AnalysisOptions {
         SampledModel::from_swimmer(swimmer, grid, &self.mpc)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::grid::MAX_RANGE;
+
+    #[test]
+    fn a_grid_whose_node_spacing_would_overflow_is_refused_naming_its_source() {
+        // 1.2 × 1e308 exceeds f64::MAX / 2, so 2R / (m − 1) would be inf and the nodes NaN.
+        let o = AnalysisOptions::default();
+        let e = o.grid_for("amplitude", 1e308).unwrap_err().to_string();
+        assert!(e.starts_with("invalid parameter `amplitude`: 1e308 is beyond a grid"), "{e}");
+        assert!(o.grid_for("amplitude", MAX_RANGE / RANGE_MARGIN).is_ok());
+        let given = AnalysisOptions { range: Some(f64::MAX), ..Default::default() };
+        assert!(given.grid_for("amplitude", 1.0).unwrap_err().to_string().starts_with("invalid parameter `range`: must be at most"));
+    }
+
+    #[test]
+    fn a_gait_beyond_the_given_range_is_refused_before_sampling() {
+        let o = AnalysisOptions { range: Some(4.0), ..Default::default() };
+        assert!(matches!(o.grid_for("amplitude", 8.0), Err(crate::Error::OutOfGrid(_))));
+        assert!(o.grid_for("amplitude", 4.0).is_ok());
+    }
+}

@@ -273,13 +273,14 @@ function judgeMessage(argv, msg, line, own) {
   return null;
 }
 
-/** One command line through parse + check: null (accepted), or {reason, message}. */
+/** One command line through parse + check: `{accepted: true, work}` (the check's result), or
+ *  `{accepted: false, error, message, reason}` (`reason` null when the refusal keeps the contract). */
 export function execute(argv) {
   try {
     const p = prepare(argv);
     if (p.help) return { accepted: true };
     const work = p.cmd.check ? p.cmd.check(g, p.opts, p.positional) : p.cmd.run(g, p.opts, p.positional);
-    return { accepted: true, work, threads: p.threads };
+    return { accepted: true, work };
   } catch (e) {
     return { accepted: false, error: e, reason: judge(argv, e), message: String(e?.message ?? e) };
   }

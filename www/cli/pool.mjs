@@ -12,7 +12,7 @@
 // {id, params, nodes} with cold_probes (the ambiguity search's cold solves, ../assemble.js).
 import { Worker, isMainThread, parentPort } from 'node:worker_threads';
 import { createRequire } from 'node:module';
-import { UsageError } from './types.mjs';
+import { UsageError, shown } from './types.mjs';
 import { assemble, chunks } from '../assemble.js';
 
 export const POOLED = ['height', 'predict', 'sweep', 'curve'];
@@ -30,7 +30,7 @@ export function takeThreads(argv) {
   if (!Number.isInteger(threads) || threads < 1 || threads > MAX_THREADS) {
     throw new UsageError(`--threads: expected a whole number 1..${MAX_THREADS}, got ${JSON.stringify(raw ?? '')}`);
   }
-  if (!POOLED.includes(argv[0])) throw new UsageError(`${argv[0]} does not take --threads (only ${POOLED.join(', ')})`);
+  if (!POOLED.includes(argv[0])) throw new UsageError(`${shown(argv[0] ?? '')} does not take --threads (only ${POOLED.join(', ')})`);
   const rest = [...argv.slice(0, i), ...argv.slice(i + (inline ? 1 : 2))];
   if (rest.some((a) => a === '--threads' || a.startsWith('--threads='))) throw new UsageError('--threads given twice');
   return { threads, argv: rest };

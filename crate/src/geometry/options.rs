@@ -8,9 +8,9 @@
 //! The grid is [−R, R]² with R = `range`, or [`RANGE_MARGIN`] × the gait's extent when no
 //! range is given, so that the gait and the finite-difference stencils of dA stay inside.
 
-use crate::error::{require_finite, Result};
+use crate::error::{require_finite, Error, Result};
 use crate::geometry::budget::Work;
-use crate::geometry::grid::Grid;
+use crate::geometry::grid::{Grid, MAX_RANGE};
 use crate::geometry::minimum_perturbation::MpcParams;
 use crate::geometry::sampled::SampledModel;
 use crate::physics::params::ModelParams;
@@ -47,23 +47,30 @@ impl Default for AnalysisOptions {
 }
 
 impl AnalysisOptions {
-    /// The grid for gaits reaching `extent` from the origin (`range` wins when given).
-    pub fn grid_for(&self, extent: f64) -> Result<Grid> {
-        self.grid_with_margin(extent, RANGE_MARGIN)
+    /// The grid for gaits reaching `extent` from the origin (`range` wins when given);
+    /// `what` names the parameter the extent comes from, for the refusal of a bad one.
+    pub fn grid_for(&self, what: &str, extent: f64) -> Result<Grid> {
+        self.grid_with_margin(what, extent, RANGE_MARGIN)
     }
 
     /// The grid [−margin · extent, margin · extent]² (`range` wins when given).
-    pub fn grid_with_margin(&self, extent: f64, margin: f64) -> Result<Grid> {
+    pub fn grid_with_margin(&self, what: &str, extent: f64, margin: f64) -> Result<Grid> {
         let range = match self.range {
+            // A gait beyond the given range would only be refused after the grid is sampled.
+            Some(r) if extent > r => {
+                return Err(Error::OutOfGrid(format!("`{what}` {extent} reaches beyond the grid [-{r}, {r}]²; enlarge `range`")));
+            }
             Some(r) => require_finite("range", r)?,
-            None => margin * require_finite("amplitude", extent)?.max(1e-3),
+            None => {
+                let extent = require_finite(what, extent)?;
+                if margin * extent > MAX_RANGE {
+                    let most = MAX_RANGE / margin;
+                    return Err(Error::param(what, format!("{extent:e} is beyond a grid of {margin} × it (at most {most:.3e}; give `range`)")));
+                }
+                margin * extent.max(1e-3)
+            }
         };
         Grid::symmetric(range, self.grid)
-    }
-
-    /// `model` sampled on [`Self::grid_for`]`(extent)`.
-    pub fn sample(&self, model: &ModelParams, extent: f64) -> Result<SampledModel> {
-        self.sample_on(model, self.grid_for(extent)?)
     }
 
     /// `model` sampled on `grid`, refused before any solve when its work exceeds the budget
@@ -72,5 +79,29 @@ impl AnalysisOptions {
         let swimmer = model.build()?;
         Work::of(&swimmer, &grid).check(self.force)?;
         SampledModel::from_swimmer(swimmer, grid, &self.mpc)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::grid::MAX_RANGE;
+
+    #[test]
+    fn a_grid_whose_node_spacing_would_overflow_is_refused_naming_its_source() {
+        // 1.2 × 1e308 exceeds f64::MAX / 2, so 2R / (m − 1) would be inf and the nodes NaN.
+        let o = AnalysisOptions::default();
+        let e = o.grid_for("amplitude", 1e308).unwrap_err().to_string();
+        assert!(e.starts_with("invalid parameter `amplitude`: 1e308 is beyond a grid"), "{e}");
+        assert!(o.grid_for("amplitude", MAX_RANGE / RANGE_MARGIN).is_ok());
+        let given = AnalysisOptions { range: Some(f64::MAX), ..Default::default() };
+        assert!(given.grid_for("amplitude", 1.0).unwrap_err().to_string().starts_with("invalid parameter `range`: must be at most"));
+    }
+
+    #[test]
+    fn a_gait_beyond_the_given_range_is_refused_before_sampling() {
+        let o = AnalysisOptions { range: Some(4.0), ..Default::default() };
+        assert!(matches!(o.grid_for("amplitude", 8.0), Err(crate::Error::OutOfGrid(_))));
+        assert!(o.grid_for("amplitude", 4.0).is_ok());
     }
 }

@@ -21,12 +21,14 @@ pub const SUBSTEPS: usize = 4;
 const GL3_NODE: f64 = 0.774_596_669_241_483_4; // √(3/5)
 const GL3_WEIGHTS: [f64; 2] = [5.0 / 9.0, 8.0 / 9.0];
 
-/// A not-a-knot cubic spline y(u) through (u_i, y_i), u strictly increasing.
+/// A not-a-knot cubic spline y(u) through (u_i, y_i), u strictly increasing. Segment i is
+/// y_i + b_i t + c_i t² + d_i t³ with t = u − u_i; the coefficients are computed once, from
+/// the second derivatives m, so that an evaluation is three multiply-adds.
 #[derive(Debug, Clone)]
 pub struct Spline {
     u: Vec<f64>,
     y: Vec<f64>,
-    m: Vec<f64>,
+    coef: Vec<[f64; 3]>,
 }
 
 impl Spline {
@@ -61,7 +63,13 @@ impl Spline {
         m[1..n].copy_from_slice(&inner);
         m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
         m[n] = ((hp + hl) * m[n - 1] - hl * m[n - 2]) / hp;
-        Ok(Spline { u: u.to_vec(), y: y.to_vec(), m })
+        let coef = (0..n)
+            .map(|i| {
+                let (h, m0, m1) = (h[i], m[i], m[i + 1]);
+                [(y[i + 1] - y[i]) / h - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
+            })
+            .collect();
+        Ok(Spline { u: u.to_vec(), y: y.to_vec(), coef })
     }
 
     fn segment(&self, u: f64) -> usize {
@@ -76,13 +84,16 @@ impl Spline {
 
     /// [`Spline::eval`] with the cubic of segment `i` (no search; the caller knows it).
     pub fn eval_in(&self, i: usize, u: f64) -> (f64, f64) {
-        let h = self.u[i + 1] - self.u[i];
         let t = u - self.u[i];
-        let (m0, m1) = (self.m[i], self.m[i + 1]);
-        let b = (self.y[i + 1] - self.y[i]) / h - h * (2.0 * m0 + m1) / 6.0;
-        let c = m0 / 2.0;
-        let d = (m1 - m0) / (6.0 * h);
+        let [b, c, d] = self.coef[i];
         (self.y[i] + t * (b + t * (c + t * d)), b + t * (2.0 * c + 3.0 * t * d))
+    }
+
+    /// The first derivative at `u` in segment `i` (the arc-length integrand needs no value).
+    pub fn slope_in(&self, i: usize, u: f64) -> f64 {
+        let t = u - self.u[i];
+        let [b, c, d] = self.coef[i];
+        b + t * (2.0 * c + 3.0 * t * d)
     }
 }
 
@@ -157,7 +168,7 @@ pub fn resample(points: &[[f64; 2]], n: usize) -> std::result::Result<Resampled,
     let sy = Spline::new(&u, &ys).map_err(|_| Degenerate::ZeroLength)?;
     // Plain sqrt, not hypot (5x slower): overflowing input is caught as NonFinite below.
     let speed = |i: usize, t: f64| {
-        let (dx, dy) = (sx.eval_in(i, t).1, sy.eval_in(i, t).1);
+        let (dx, dy) = (sx.slope_in(i, t), sy.slope_in(i, t));
         (dx * dx + dy * dy).sqrt()
     };
     // ∫ speed over [a, b] inside segment i, 3-point Gauss–Legendre (exact to degree 5).

@@ -8,11 +8,13 @@
 //! are missing values; `Inf` is an error. Points are ordered by their numeric `point` value,
 //! which must run head to tail; frames by their numeric frame value.
 
+use super::records::{Record, Records, Rows};
 use super::sniff::snippet;
 use super::{coordinate, is_missing, RawFrame, ReadOptions, Trial};
 use crate::error::{Error, Result};
 use std::collections::HashMap;
 
+#[derive(Clone, Copy)]
 struct Columns {
     frame: usize,
     time: Option<usize>,
@@ -22,40 +24,8 @@ struct Columns {
     trial: Option<usize>,
 }
 
-/// 1-based line numbers from byte offsets, counting `\n` only, so that CRLF files number
-/// their lines as editors do (the csv crate's own counter is one short on CRLF). Offsets
-/// are asked for in increasing order, so the whole file is scanned once.
-pub(super) struct Lines<'a> {
-    text: &'a [u8],
-    at: usize,
-    line: usize,
-}
-
-impl<'a> Lines<'a> {
-    pub(super) fn new(text: &'a str) -> Self {
-        Lines { text: text.as_bytes(), at: 0, line: 1 }
-    }
-
-    /// The line holding byte `offset`.
-    pub(super) fn at(&mut self, offset: u64) -> usize {
-        let mut to = (offset as usize).min(self.text.len());
-        // After a CR the csv crate starts the next record on the LF that follows it (and
-        // skips blank lines): the record's own line begins after those line ends.
-        while self.text.get(to).is_some_and(|b| matches!(b, b'\r' | b'\n')) {
-            to += 1;
-        }
-        if to < self.at {
-            (self.at, self.line) = (0, 1);
-        }
-        self.line += self.text[self.at..to].iter().filter(|&&b| b == b'\n').count();
-        self.at = to;
-        self.line
-    }
-
-    /// The line of a csv position (0 when there is none).
-    pub(super) fn of(&mut self, pos: Option<&csv::Position>) -> usize {
-        pos.map_or(0, |p| self.at(p.byte()))
-    }
+fn no_rows(file: &str) -> Error {
+    Error::Data { file: file.to_string(), message: "no data rows".to_string() }
 }
 
 fn parse_err(file: &str, line: usize, message: String) -> Error {
@@ -108,26 +78,44 @@ fn required(file: &str, line: usize, field: &str, cell: &[u8]) -> Result<f64> {
         .ok_or_else(|| parse_err(file, line, format!("field `{field}` is empty")))
 }
 
-/// One frame being collected. Points arrive in any order; `keys` holds their `point`
-/// values until [`Acc::finish`] orders them.
+/// One frame being collected. Points arrive in any order; their `point` values are kept
+/// until [`Acc::finish`] orders them, but only once one differs from its position (most
+/// files number points 0, 1, 2, … in order, and then the keys are implicit).
 struct Acc {
     frame: f64,
     t: Option<f64>,
     line: usize,
-    keys: Vec<f64>,
+    keys: Option<Vec<f64>>,
     points: Vec<Option<[f64; 2]>>,
     in_order: bool,
 }
 
 impl Acc {
+    fn key(&self, i: usize) -> f64 {
+        self.keys.as_ref().map_or(i as f64, |k| k[i])
+    }
+
+    fn push(&mut self, point: f64, xy: Option<[f64; 2]>) {
+        let j = self.points.len();
+        if self.keys.is_none() && point.to_bits() != (j as f64).to_bits() {
+            self.keys = Some((0..j).map(|i| i as f64).collect());
+        }
+        if let Some(k) = &mut self.keys {
+            k.push(point);
+        }
+        self.points.push(xy);
+    }
+
     fn finish(mut self, file: &str, field: &str, frame_is_time: bool) -> Result<RawFrame> {
         if !self.in_order {
-            let mut order: Vec<usize> = (0..self.keys.len()).collect();
-            order.sort_by(|&a, &b| self.keys[a].total_cmp(&self.keys[b]));
-            if let Some(w) = order.windows(2).find(|w| self.keys[w[0]] == self.keys[w[1]]) {
+            let mut order: Vec<usize> = (0..self.points.len()).collect();
+            order.sort_by(|&a, &b| self.key(a).total_cmp(&self.key(b)));
+            if let Some(w) = order.windows(2).find(|w| self.key(w[0]) == self.key(w[1])) {
                 let message = format!(
                     "field `{field}`: point {} appears twice in frame {} (the frame starts at line {})",
-                    self.keys[w[1]], self.frame, self.line
+                    self.key(w[1]),
+                    self.frame,
+                    self.line
                 );
                 return Err(parse_err(file, self.line, message));
             }
@@ -152,121 +140,148 @@ pub fn read(file: &str, text: &str, opts: &ReadOptions) -> Result<Vec<Trial>> {
     read_with_units(file, text, opts).map(|r| r.0)
 }
 
-/// [`read`], plus the length unit named by the x column (see [`unit_suffix`]).
-///
-/// One `ByteRecord` is reused for every row and column names are resolved once, so a row
-/// costs no allocation beyond its point's slot in its frame.
+/// [`read`], plus the length unit named by the x column (see [`unit_suffix`]): the
+/// chunked reader ([`LongCsv`]) fed the whole text as one chunk.
 pub fn read_with_units(file: &str, text: &str, opts: &ReadOptions) -> Result<(Vec<Trial>, Option<String>)> {
-    let mut rdr = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .flexible(false)
-        .from_reader(text.as_bytes());
-    let header: Vec<String> = rdr
-        .headers()
-        .map_err(|e| parse_err(file, 1, format!("cannot read the header: {e}")))?
-        .iter()
-        .map(|h| snippet(h.trim()))
-        .collect();
-    let cols = find_columns(file, &header, opts)?;
-    let name = |i: usize| header[i].as_str();
-    let (frame_name, point_name, x_name, y_name) = (name(cols.frame), name(cols.point), name(cols.x), name(cols.y));
-    let time_name = cols.time.map(name).unwrap_or("");
-    let mut trial_names: Vec<String> = Vec::new();
-    let mut trial_index: HashMap<Vec<u8>, usize> = HashMap::new();
-    let mut frames: Vec<Vec<Acc>> = Vec::new();
-    let mut frame_index: HashMap<(usize, u64), usize> = HashMap::new();
-    // Rows of one frame are usually adjacent: remember the last trial and frame.
-    let mut last: Option<(usize, u64, usize)> = None;
-    let mut rec = csv::ByteRecord::new();
-    let mut lines = Lines::new(text);
-    loop {
-        match rdr.read_byte_record(&mut rec) {
-            Ok(true) => {}
-            Ok(false) => break,
-            Err(e) => {
-                let line = lines.of(e.position());
-                return Err(parse_err(file, line, format!("malformed CSV: {}", snippet(&e.to_string()))));
-            }
+    let mut records = Records::new(file, LongCsv::new(file, opts));
+    records.push(text.as_bytes())?;
+    records.finish()?.finish()
+}
+
+/// The header's columns and their names (for messages).
+struct Header {
+    cols: Columns,
+    names: Vec<String>,
+}
+
+/// The long CSV reader as a sink of [`Records`]: the first record is the header, every
+/// other one a row of one point. Column indices are resolved once, from the header; a row
+/// costs no allocation beyond its point's slot in its frame.
+pub(super) struct LongCsv {
+    file: String,
+    opts: ReadOptions,
+    header: Option<Header>,
+    trial_names: Vec<String>,
+    trial_index: HashMap<Vec<u8>, usize>,
+    frames: Vec<Vec<Acc>>,
+    frame_index: HashMap<(usize, u64), usize>,
+    /// Rows of one frame are usually adjacent: the last (trial, frame bits, frame index).
+    last: Option<(usize, u64, usize)>,
+}
+
+impl LongCsv {
+    pub(super) fn new(file: &str, opts: &ReadOptions) -> Self {
+        LongCsv {
+            file: file.to_string(),
+            opts: opts.clone(),
+            header: None,
+            trial_names: Vec::new(),
+            trial_index: HashMap::new(),
+            frames: Vec::new(),
+            frame_index: HashMap::new(),
+            last: None,
         }
-        let line = lines.of(rec.position());
-        if rec.iter().all(|c| c.is_empty()) {
-            continue;
+    }
+
+    /// The trials (frames ordered by frame value, points by point value) and the x unit.
+    pub(super) fn finish(self) -> Result<(Vec<Trial>, Option<String>)> {
+        let file = self.file.as_str();
+        let Some(header) = self.header else {
+            // No header at all: the header's own error (no frame column).
+            return Err(find_columns(file, &[], &self.opts).err().unwrap_or_else(|| no_rows(file)));
+        };
+        if self.frames.is_empty() {
+            return Err(no_rows(file));
         }
+        let name = |i: usize| header.names[i].as_str();
+        let (frame_name, point_name) = (name(header.cols.frame), name(header.cols.point));
+        let frame_is_time = {
+            let h = frame_name.to_ascii_lowercase();
+            h == "t" || h == "time"
+        };
+        let mut trials = Vec::with_capacity(self.frames.len());
+        for (accs, tname) in self.frames.into_iter().zip(&self.trial_names) {
+            let mut raw = accs
+                .into_iter()
+                .map(|acc| acc.finish(file, point_name, frame_is_time))
+                .collect::<Result<Vec<_>>>()?;
+            raw.sort_by(|a, b| a.frame.total_cmp(&b.frame));
+            trials.push(Trial {
+                file: file.to_string(),
+                name: if tname.is_empty() { file.to_string() } else { format!("{file}:{tname}") },
+                frames: raw,
+            });
+        }
+        Ok((trials, unit_suffix(name(header.cols.x))))
+    }
+
+    fn trial(&mut self, key: &[u8]) -> usize {
+        match self.last {
+            Some((ti, _, _)) if self.trial_names[ti].as_bytes() == key => ti,
+            _ => match self.trial_index.get(key) {
+                Some(&ti) => ti,
+                None => {
+                    self.trial_index.insert(key.to_vec(), self.trial_names.len());
+                    self.trial_names.push(String::from_utf8_lossy(key).into_owned());
+                    self.frames.push(Vec::new());
+                    self.trial_names.len() - 1
+                }
+            },
+        }
+    }
+}
+
+impl Rows for LongCsv {
+    fn row(&mut self, line: usize, rec: &Record) -> Result<()> {
+        let file = self.file.as_str();
+        let Some(header) = &self.header else {
+            let names: Vec<String> = (0..rec.len()).map(|i| snippet(rec.text(i))).collect();
+            let cols = find_columns(file, &names, &self.opts)?;
+            self.header = Some(Header { cols, names });
+            return Ok(());
+        };
+        if rec.is_blank() {
+            return Ok(());
+        }
+        let (cols, names) = (header.cols, &header.names);
         let cell = |i: usize| rec.get(i).unwrap_or(b"");
-        let frame = required(file, line, frame_name, cell(cols.frame))?;
-        let point = required(file, line, point_name, cell(cols.point))?;
-        let x = number(file, line, x_name, cell(cols.x))?;
-        let y = number(file, line, y_name, cell(cols.y))?;
+        let frame = required(file, line, &names[cols.frame], cell(cols.frame))?;
+        let point = required(file, line, &names[cols.point], cell(cols.point))?;
+        let x = number(file, line, &names[cols.x], cell(cols.x))?;
+        let y = number(file, line, &names[cols.y], cell(cols.y))?;
         let t = match cols.time {
-            Some(c) => number(file, line, time_name, cell(c))?,
+            Some(c) => number(file, line, &names[c], cell(c))?,
             None => None,
         };
         let trial_key = cols.trial.map(cell).unwrap_or(b"");
-        let ti = match last {
-            Some((ti, _, _)) if trial_names_match(&trial_names[ti], trial_key) => ti,
-            _ => match trial_index.get(trial_key) {
-                Some(&ti) => ti,
-                None => {
-                    trial_index.insert(trial_key.to_vec(), trial_names.len());
-                    trial_names.push(String::from_utf8_lossy(trial_key).into_owned());
-                    frames.push(Vec::new());
-                    trial_names.len() - 1
-                }
-            },
-        };
+        let ti = self.trial(trial_key);
         // Frames are keyed by the bits of the parsed value so that `1` and `1.0` agree.
         let bits = (frame + 0.0).to_bits();
-        let fi = match last {
+        let fi = match self.last {
             Some((lt, lb, fi)) if lt == ti && lb == bits => fi,
-            _ => *frame_index.entry((ti, bits)).or_insert_with(|| {
-                // Frames of one file mostly have the same point count: size for it once.
-                let m = frames[ti].last().map_or(0, |a: &Acc| a.points.len());
-                let (keys, points) = (Vec::with_capacity(m), Vec::with_capacity(m));
-                frames[ti].push(Acc { frame, t, line, keys, points, in_order: true });
-                frames[ti].len() - 1
-            }),
+            _ => {
+                let frames = &mut self.frames[ti];
+                *self.frame_index.entry((ti, bits)).or_insert_with(|| {
+                    // Frames of one file mostly have the same point count: size for it once.
+                    let m = frames.last().map_or(0, |a: &Acc| a.points.len());
+                    frames.push(Acc { frame, t, line, keys: None, points: Vec::with_capacity(m), in_order: true });
+                    frames.len() - 1
+                })
+            }
         };
-        last = Some((ti, bits, fi));
-        let acc = &mut frames[ti][fi];
+        self.last = Some((ti, bits, fi));
+        let acc = &mut self.frames[ti][fi];
         if acc.t.is_none() {
             acc.t = t;
         }
-        if let Some(&prev) = acc.keys.last() {
+        if let Some(prev) = acc.points.len().checked_sub(1).map(|j| acc.key(j)) {
             if prev == point {
-                return Err(parse_err(file, line, format!("field `{point_name}`: point {point} appears twice in frame {}", acc.frame)));
+                let point_name = self.header.as_ref().map_or("", |h| h.names[h.cols.point].as_str());
+                return Err(parse_err(&self.file, line, format!("field `{point_name}`: point {point} appears twice in frame {}", acc.frame)));
             }
             acc.in_order &= prev < point;
         }
-        acc.keys.push(point);
-        acc.points.push(match (x, y) {
-            (Some(x), Some(y)) => Some([x, y]),
-            _ => None,
-        });
+        acc.push(point, x.zip(y).map(|(x, y)| [x, y]));
+        Ok(())
     }
-    if frames.is_empty() {
-        return Err(Error::Data { file: file.to_string(), message: "no data rows".to_string() });
-    }
-    let frame_is_time = {
-        let h = frame_name.to_ascii_lowercase();
-        h == "t" || h == "time"
-    };
-    let mut trials = Vec::with_capacity(frames.len());
-    for (ti, accs) in frames.into_iter().enumerate() {
-        let mut raw = accs
-            .into_iter()
-            .map(|acc| acc.finish(file, point_name, frame_is_time))
-            .collect::<Result<Vec<_>>>()?;
-        raw.sort_by(|a, b| a.frame.total_cmp(&b.frame));
-        let tname = &trial_names[ti];
-        trials.push(Trial {
-            file: file.to_string(),
-            name: if tname.is_empty() { file.to_string() } else { format!("{file}:{tname}") },
-            frames: raw,
-        });
-    }
-    Ok((trials, unit_suffix(x_name)))
-}
-
-fn trial_names_match(name: &str, key: &[u8]) -> bool {
-    name.as_bytes() == key
 }

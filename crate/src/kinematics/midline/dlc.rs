@@ -10,7 +10,7 @@
 //! it is skipped when real individuals exist. The frame number is the numeric index when
 //! there is one, else the data row's 0-based position. Lengths are in the file's unit (px).
 
-use super::csv::Lines;
+use super::records::{Record, Records, Rows};
 use super::sniff::snippet;
 use super::{coordinate, is_missing, RawFrame, Trial};
 use crate::error::{Error, Result};
@@ -40,34 +40,118 @@ pub fn read(file: &str, text: &str, min_likelihood: f64) -> Result<Vec<Trial>> {
     read_counted(file, text, min_likelihood).map(|r| r.0)
 }
 
-fn label(row: Option<&csv::StringRecord>) -> String {
-    row.and_then(|r| r.get(0)).unwrap_or("").to_ascii_lowercase()
+/// [`read`], plus the number of points set missing because their likelihood was below
+/// `min_likelihood`: the chunked reader ([`Dlc`]) fed the whole text as one chunk.
+pub fn read_counted(file: &str, text: &str, min_likelihood: f64) -> Result<(Vec<Trial>, usize)> {
+    let mut records = Records::new(file, Dlc::new(file, min_likelihood));
+    records.push(text.as_bytes())?;
+    records.finish()?.finish()
 }
 
-/// [`read`], plus the number of points set missing because their likelihood was below
-/// `min_likelihood`. In multi-animal files the [`UNIQUE_INDIVIDUAL`] is skipped when other
-/// individuals exist: its body parts are not on an animal's midline.
-pub fn read_counted(file: &str, text: &str, min_likelihood: f64) -> Result<(Vec<Trial>, usize)> {
-    let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(false)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let malformed = |e: csv::Error| {
-        let line = Lines::new(text).of(e.position());
-        perr(file, line, format!("malformed CSV: {}", snippet(&e.to_string())))
-    };
-    let mut rows: Vec<csv::StringRecord> = Vec::with_capacity(4);
-    for _ in 0..4 {
-        let mut rec = csv::StringRecord::new();
-        if !rdr.read_record(&mut rec).map_err(malformed)? {
-            break;
-        }
-        rows.push(rec);
-        if label(rows.last()) == "coords" {
-            break;
-        }
+/// Where each individual's body parts are: the first coordinate column, and per
+/// individual its parts in column order.
+struct Layout {
+    first: usize,
+    inds: Vec<(String, Vec<(String, Part)>)>,
+}
+
+/// The DeepLabCut reader as a sink of [`Records`]: up to four header rows (through
+/// `coords`), then one frame per row for every individual. In multi-animal files the
+/// [`UNIQUE_INDIVIDUAL`] is skipped when other individuals exist: its body parts are not on
+/// an animal's midline.
+pub(super) struct Dlc {
+    file: String,
+    min_likelihood: f64,
+    head: Vec<Vec<String>>,
+    layout: Option<Layout>,
+    trials: Vec<Trial>,
+    dropped: usize,
+    row: usize,
+}
+
+fn label(row: Option<&Vec<String>>) -> String {
+    row.and_then(|r| r.first()).map_or(String::new(), |c| c.to_ascii_lowercase())
+}
+
+impl Dlc {
+    pub(super) fn new(file: &str, min_likelihood: f64) -> Self {
+        Dlc { file: file.to_string(), min_likelihood, head: Vec::with_capacity(4), layout: None, trials: Vec::new(), dropped: 0, row: 0 }
     }
+
+    /// The trials and the points dropped for low likelihood.
+    pub(super) fn finish(mut self) -> Result<(Vec<Trial>, usize)> {
+        if self.layout.is_none() {
+            self.layout = Some(layout(&self.file, &self.head)?);
+        }
+        if self.trials.iter().all(|t| t.frames.is_empty()) {
+            return Err(Error::Data { file: self.file, message: "no data rows after the header".into() });
+        }
+        Ok((self.trials, self.dropped))
+    }
+}
+
+impl Rows for Dlc {
+    fn row(&mut self, line: usize, rec: &Record) -> Result<()> {
+        let file = self.file.as_str();
+        let Some(lay) = &self.layout else {
+            self.head.push((0..rec.len()).map(|i| rec.text(i).to_string()).collect());
+            if self.head.len() == 4 || label(self.head.last()) == "coords" {
+                let lay = layout(file, &self.head)?;
+                self.trials = lay
+                    .inds
+                    .iter()
+                    .map(|(ind, _)| Trial {
+                        file: file.to_string(),
+                        name: if ind.is_empty() { file.to_string() } else { format!("{file}:{ind}") },
+                        frames: Vec::new(),
+                    })
+                    .collect();
+                self.layout = Some(lay);
+            }
+            return Ok(());
+        };
+        // The frame is the index column's number; image paths and files without an index
+        // column count data rows from 0.
+        let first = lay.first;
+        let index = if first > 0 { rec.text(first - 1).parse::<f64>().ok() } else { None };
+        let frame = index.filter(|f| f.is_finite()).unwrap_or(self.row as f64);
+        self.row += 1;
+        let cell = |c: usize, what: &str, bp: &str| -> Result<Option<f64>> {
+            let s = rec.text(c);
+            if is_missing(s) {
+                return Ok(None);
+            }
+            let v: f64 = s
+                .parse()
+                .map_err(|_| perr(file, line, format!("field `{bp}.{what}`: `{}` is not a number", snippet(s))))?;
+            // The field name is formatted only for a message.
+            coordinate("", v).or_else(|_| coordinate(&format!("{bp}.{what}"), v)).map(Some).map_err(|m| perr(file, line, m))
+        };
+        for ((_, parts), trial) in lay.inds.iter().zip(self.trials.iter_mut()) {
+            let mut points = Vec::with_capacity(parts.len());
+            for (bp, p) in parts {
+                let (x, y) = (cell(p.x, "x", bp)?, cell(p.y, "y", bp)?);
+                let l = match p.likelihood {
+                    Some(c) => cell(c, "likelihood", bp)?,
+                    None => Some(1.0),
+                };
+                points.push(match (x, y, l) {
+                    (Some(x), Some(y), Some(l)) if l >= self.min_likelihood => Some([x, y]),
+                    (Some(_), Some(_), Some(_)) => {
+                        self.dropped += 1;
+                        None
+                    }
+                    _ => None,
+                });
+            }
+            trial.frames.push(RawFrame { frame, t: None, line, points });
+        }
+        Ok(())
+    }
+}
+
+/// The column layout from the header rows (`scorer`, `individuals`?, `bodyparts`, `coords`).
+fn layout(file: &str, rows: &[Vec<String>]) -> Result<Layout> {
     if label(rows.first()) != "scorer" {
         return Err(perr(file, 1, "a DeepLabCut CSV starts with a `scorer` row".into()));
     }
@@ -76,17 +160,18 @@ pub fn read_counted(file: &str, text: &str, min_likelihood: f64) -> Result<(Vec<
     if label(rows.get(bp_row)) != "bodyparts" || label(rows.get(coord_row)) != "coords" {
         return Err(perr(file, bp_row + 1, "expected the header rows `bodyparts` then `coords`".into()));
     }
+    let cell = |r: usize, c: usize| rows[r].get(c).map(String::as_str);
     let coords = &rows[coord_row];
     let first = coords
         .iter()
-        .position(|c| matches!(c, "x" | "y" | "likelihood"))
+        .position(|c| matches!(c.as_str(), "x" | "y" | "likelihood"))
         .ok_or_else(|| perr(file, coord_row + 1, "field `coords`: no x/y columns".into()))?;
     // (individual, body part) groups in column order.
     let mut groups: Vec<(String, String, [Option<usize>; 3])> = Vec::new();
     for c in first..coords.len() {
-        let ind = if multi { snippet(rows[1].get(c).unwrap_or("")) } else { String::new() };
-        let bp = snippet(rows[bp_row].get(c).unwrap_or(""));
-        let slot = match coords.get(c) {
+        let ind = if multi { snippet(cell(1, c).unwrap_or("")) } else { String::new() };
+        let bp = snippet(cell(bp_row, c).unwrap_or(""));
+        let slot = match cell(coord_row, c) {
             Some("x") => 0,
             Some("y") => 1,
             Some("likelihood") => 2,
@@ -120,58 +205,5 @@ pub fn read_counted(file: &str, text: &str, min_likelihood: f64) -> Result<(Vec<
     if inds.len() > 1 {
         inds.retain(|(ind, _)| ind != UNIQUE_INDIVIDUAL);
     }
-    let mut trials: Vec<Trial> = inds
-        .iter()
-        .map(|(ind, _)| Trial {
-            file: file.to_string(),
-            name: if ind.is_empty() { file.to_string() } else { format!("{file}:{ind}") },
-            frames: Vec::new(),
-        })
-        .collect();
-    let mut dropped = 0;
-    let mut rec = csv::ByteRecord::new();
-    let mut row = 0usize;
-    let mut lines = Lines::new(text);
-    while rdr.read_byte_record(&mut rec).map_err(malformed)? {
-        let line = lines.of(rec.position());
-        let text_of = |c: usize| std::str::from_utf8(rec.get(c).unwrap_or(b"")).unwrap_or("");
-        // The frame is the index column's number; image paths and files without an index
-        // column count data rows from 0.
-        let index = if first > 0 { text_of(first - 1).parse::<f64>().ok() } else { None };
-        let frame = index.filter(|f| f.is_finite()).unwrap_or(row as f64);
-        row += 1;
-        let cell = |c: usize, what: &str, bp: &str| -> Result<Option<f64>> {
-            let s = text_of(c);
-            if is_missing(s) {
-                return Ok(None);
-            }
-            let v: f64 = s
-                .parse()
-                .map_err(|_| perr(file, line, format!("field `{bp}.{what}`: `{}` is not a number", snippet(s))))?;
-            coordinate(&format!("{bp}.{what}"), v).map(Some).map_err(|m| perr(file, line, m))
-        };
-        for ((_, parts), trial) in inds.iter().zip(trials.iter_mut()) {
-            let mut points = Vec::with_capacity(parts.len());
-            for (bp, p) in parts {
-                let (x, y) = (cell(p.x, "x", bp)?, cell(p.y, "y", bp)?);
-                let l = match p.likelihood {
-                    Some(c) => cell(c, "likelihood", bp)?,
-                    None => Some(1.0),
-                };
-                points.push(match (x, y, l) {
-                    (Some(x), Some(y), Some(l)) if l >= min_likelihood => Some([x, y]),
-                    (Some(_), Some(_), Some(_)) => {
-                        dropped += 1;
-                        None
-                    }
-                    _ => None,
-                });
-            }
-            trial.frames.push(RawFrame { frame, t: None, line, points });
-        }
-    }
-    if trials.iter().all(|t| t.frames.is_empty()) {
-        return Err(Error::Data { file: file.to_string(), message: "no data rows after the header".into() });
-    }
-    Ok((trials, dropped))
+    Ok(Layout { first, inds })
 }

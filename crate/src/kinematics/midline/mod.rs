@@ -11,13 +11,17 @@
 //! gaps, orders points head to tail and sets times. [`read_bytes`] takes the raw bytes
 //! instead: [`sniff`] tells what they are (refusing empty, image and binary files by name),
 //! [`archive`] opens zip archives, and a UTF-8 byte order mark is dropped for every format.
+//! [`stream::Reader`] takes the bytes in chunks (long CSV and DeepLabCut CSV are parsed as
+//! they arrive, by [`records`]); `read_bytes` is that reader fed one chunk.
 
 pub mod archive;
 pub mod csv;
 pub mod dlc;
 pub mod json;
 pub mod prep;
+mod records;
 pub mod sniff;
+pub mod stream;
 pub mod units;
 pub mod wcon;
 
@@ -161,11 +165,16 @@ fn read_text(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions)
 /// Reads one file from its raw bytes: refuses what is not midline text with a message that
 /// says what it is, opens zip archives (one [`Loaded`] per entry), drops a UTF-8 byte order
 /// mark, then reads the text as [`read`] does.
+/// This is [`stream::Reader`] fed one chunk.
 pub fn read_bytes(file: &str, bytes: &[u8], format: Option<Format>, opts: &ReadOptions) -> Result<Vec<Loaded>> {
-    read_bytes_at(file, bytes, format, opts, true)
+    let mut reader = stream::Reader::new(file, format, opts);
+    reader.push(bytes);
+    reader.finish()
 }
 
-fn read_bytes_at(file: &str, bytes: &[u8], format: Option<Format>, opts: &ReadOptions, open_zip: bool) -> Result<Vec<Loaded>> {
+/// [`read_bytes`] on bytes that are all there: the path of [`stream::Reader`] for what it
+/// does not parse as it arrives, and for zip entries (`open_zip` false: no nested archive).
+pub(super) fn read_whole(file: &str, bytes: &[u8], format: Option<Format>, opts: &ReadOptions, open_zip: bool) -> Result<Vec<Loaded>> {
     let not = |what: &str| Error::NotMidline { file: file.to_string(), what: what.to_string() };
     match sniff::kind(bytes) {
         sniff::Kind::Empty => Err(not("empty")),
@@ -174,7 +183,7 @@ fn read_bytes_at(file: &str, bytes: &[u8], format: Option<Format>, opts: &ReadOp
         sniff::Kind::Zip => {
             let mut out = Vec::new();
             for (name, data) in archive::entries(file, bytes)? {
-                out.extend(read_bytes_at(&name, &data, format, opts, false)?);
+                out.extend(read_whole(&name, &data, format, opts, false)?);
             }
             Ok(out)
         }

@@ -1,0 +1,230 @@
+//! Reading one midline file from byte chunks, so that its text is never whole in memory.
+//!
+//! [`Reader::push`] takes the file's bytes in chunks of any size (a chunk may cut a UTF-8
+//! character, a CSV record, a CRLF or the byte order mark), [`Reader::finish`] gives what
+//! [`super::read_bytes`] gives for the whole file, bit for bit: `read_bytes` *is* this reader
+//! fed one chunk. The first [`sniff::PROBE`] bytes (after any white space) are held until
+//! they tell the file's kind and format; long CSV and DeepLabCut CSV are then parsed as the
+//! chunks arrive ([`super::records`]), everything else (zip archives, WCON, geophase JSON) is
+//! gathered and read whole at the end.
+//!
+//! Errors keep the whole-file precedence: what the file is (empty, an image, binary) first,
+//! then text that is not UTF-8 anywhere in the file, then the first parse error. So a parse
+//! error is held until the end while the remaining chunks are still checked for UTF-8.
+
+use super::csv::LongCsv;
+use super::dlc::Dlc;
+use super::records::Records;
+use super::sniff::{self, Kind};
+use super::{read_whole, Format, Loaded, ReadOptions};
+use crate::error::{Error, Result};
+
+/// What is done with the bytes.
+enum Mode {
+    /// Holding the head until it tells the format.
+    Head,
+    /// Gathering the whole file (zip, WCON, JSON, or a file refused by its head).
+    Whole,
+    /// Parsing long CSV as it arrives.
+    Csv(Records<LongCsv>),
+    /// Parsing DeepLabCut CSV as it arrives.
+    Dlc(Records<Dlc>),
+}
+
+/// The chunked reader of one file.
+pub struct Reader {
+    file: String,
+    format: Option<Format>,
+    opts: ReadOptions,
+    mode: Mode,
+    /// The head (modes Head and Whole: every byte so far).
+    bytes: Vec<u8>,
+    /// Head length at which the format is looked for next.
+    next_look: usize,
+    utf8: Utf8,
+    /// The first parse error, reported at the end unless the text is not UTF-8.
+    error: Option<Error>,
+}
+
+impl Reader {
+    /// A reader of file `file` (the name is for messages and trial names).
+    pub fn new(file: &str, format: Option<Format>, opts: &ReadOptions) -> Self {
+        Reader {
+            file: file.to_string(),
+            format,
+            opts: opts.clone(),
+            mode: Mode::Head,
+            bytes: Vec::new(),
+            next_look: LOOK,
+            utf8: Utf8::default(),
+            error: None,
+        }
+    }
+
+    /// Takes the next chunk of the file's bytes.
+    pub fn push(&mut self, chunk: &[u8]) {
+        match self.mode {
+            Mode::Head => {
+                self.bytes.extend_from_slice(chunk);
+                if self.bytes.len() >= self.next_look {
+                    self.look();
+                }
+            }
+            Mode::Whole => self.bytes.extend_from_slice(chunk),
+            Mode::Csv(_) | Mode::Dlc(_) => self.parse(chunk),
+        }
+    }
+
+    /// The file's trials, as [`super::read_bytes`] reads them.
+    pub fn finish(self) -> Result<Vec<Loaded>> {
+        let (trials, units, dropped, format) = match self.mode {
+            Mode::Head | Mode::Whole => return read_whole(&self.file, &self.bytes, self.format, &self.opts, true),
+            _ if self.utf8.error.is_some() || self.utf8.pending.is_some() => return Err(self.utf8.fail(&self.file)),
+            _ if self.error.is_some() => return Err(self.error.unwrap_or(Error::Internal("lost parse error".into()))),
+            Mode::Csv(r) => {
+                let (trials, units) = r.finish()?.finish()?;
+                (trials, units, 0, Format::Csv)
+            }
+            Mode::Dlc(r) => {
+                let (trials, dropped) = r.finish()?.finish()?;
+                (trials, Some("px".to_string()), dropped, Format::Dlc)
+            }
+        };
+        Ok(vec![Loaded { trials, format, units, dropped_low_likelihood: dropped }])
+    }
+
+    /// Decides from the head how to read the file, once the head is long enough to tell.
+    fn look(&mut self) {
+        self.next_look = self.bytes.len() + LOOK;
+        let body = sniff::strip_bom(&self.bytes);
+        if body.len() < sniff::PROBE {
+            return;
+        }
+        let decided = match sniff::kind(&self.bytes) {
+            Kind::Empty => return,
+            Kind::Foreign(_) | Kind::Zip => None,
+            Kind::Text => match std::str::from_utf8(body) {
+                Ok(t) => Some(t),
+                Err(e) if e.error_len().is_none() => std::str::from_utf8(&body[..e.valid_up_to()]).ok(),
+                // Not UTF-8: read whole, which says so.
+                Err(_) => None,
+            },
+        };
+        let format = match decided {
+            None => None,
+            Some(text) => {
+                let rest = text.trim_start_matches('\u{feff}').trim_start();
+                if rest.len() < sniff::PROBE {
+                    return; // more white space than the probe: not yet known
+                }
+                Some(self.format.unwrap_or_else(|| Format::detect(&self.file, text)))
+            }
+        };
+        let head = std::mem::take(&mut self.bytes);
+        self.mode = match format {
+            Some(Format::Csv) => Mode::Csv(Records::new(&self.file, LongCsv::new(&self.file, &self.opts))),
+            Some(Format::Dlc) => Mode::Dlc(Records::new(&self.file, Dlc::new(&self.file, self.opts.min_likelihood))),
+            _ => {
+                self.bytes = head;
+                self.mode = Mode::Whole;
+                return;
+            }
+        };
+        // One byte order mark belongs to the file, not to the text (as in `read_bytes`).
+        self.utf8.check(&head[..head.len() - sniff::strip_bom(&head).len()]);
+        self.parse(sniff::strip_bom(&head));
+    }
+
+    /// Checks and parses one chunk of CSV text.
+    fn parse(&mut self, chunk: &[u8]) {
+        self.utf8.check(chunk);
+        if self.utf8.error.is_some() || self.error.is_some() {
+            return;
+        }
+        let result = match &mut self.mode {
+            Mode::Csv(r) => r.push(chunk),
+            Mode::Dlc(r) => r.push(chunk),
+            Mode::Head | Mode::Whole => Ok(()),
+        };
+        self.error = result.err();
+    }
+}
+
+/// Head bytes gathered before the format is looked for (the probe, plus room for a byte
+/// order mark and a character cut at the probe's end).
+const LOOK: usize = sniff::PROBE + 8;
+
+/// Incremental UTF-8 validation over chunks, with the whole-file error's line and byte.
+#[derive(Default)]
+struct Utf8 {
+    /// `\n` bytes among them, before any error.
+    newlines: usize,
+    /// A character cut by the end of the last chunk: its bytes so far.
+    pending: Option<Vec<u8>>,
+    /// The first invalid byte: (1-based line, byte).
+    error: Option<(usize, u8)>,
+}
+
+impl Utf8 {
+    fn check(&mut self, mut chunk: &[u8]) {
+        if self.error.is_some() {
+            return;
+        }
+        if let Some(mut bytes) = self.pending.take() {
+            // Complete the cut character from the chunk's first bytes, then check it whole.
+            let need = utf8_width(bytes[0]).saturating_sub(bytes.len()).min(chunk.len());
+            bytes.extend_from_slice(&chunk[..need]);
+            chunk = &chunk[need..];
+            match std::str::from_utf8(&bytes) {
+                Ok(_) => {}
+                Err(e) if e.error_len().is_none() => {
+                    self.pending = Some(bytes);
+                    return;
+                }
+                Err(_) => {
+                    self.error = Some((1 + self.newlines, bytes[0]));
+                    return;
+                }
+            }
+        }
+        match std::str::from_utf8(chunk) {
+            Ok(_) => self.newlines += count_newlines(chunk),
+            Err(e) => {
+                let ok = e.valid_up_to();
+                self.newlines += count_newlines(&chunk[..ok]);
+                if e.error_len().is_none() {
+                    self.pending = Some(chunk[ok..].to_vec());
+                } else {
+                    self.error = Some((1 + self.newlines, chunk[ok]));
+                }
+            }
+        }
+    }
+
+    /// The error of text that is not UTF-8 (a character cut by the end of the file counts).
+    fn fail(self, file: &str) -> Error {
+        let (line, byte) = self
+            .error
+            .or_else(|| self.pending.map(|b| (1 + self.newlines, b[0])))
+            .unwrap_or((1 + self.newlines, 0));
+        Error::Parse {
+            file: file.to_string(),
+            line: Some(line),
+            message: format!("not UTF-8 text (byte 0x{byte:02X}); save the file as UTF-8"),
+        }
+    }
+}
+
+/// Bytes of the UTF-8 character that starts with `lead` (1 for a byte that cannot start one).
+fn utf8_width(lead: u8) -> usize {
+    match lead {
+        0xC0..=0xDF => 2,
+        0xE0..=0xEF => 3,
+        0xF0..=0xF7 => 4,
+        _ => 1,
+    }
+}
+
+fn count_newlines(bytes: &[u8]) -> usize {
+    bytes.iter().filter(|&&b| b == b'\n').count()
+}

@@ -30,6 +30,11 @@ export function saveFiles(files) {
     localStorage.removeItem(FILES_KEY);
     return 'a zip archive is not kept in this browser: after a reload, load the file again';
   }
+  // Large files are read in chunks (panels/data.js WHOLE_BYTES), never whole: not kept.
+  if (files.some((f) => f.file)) {
+    localStorage.removeItem(FILES_KEY);
+    return 'too large to keep in this browser: after a reload, load the file again';
+  }
   const texts = files.map((f) => ({ name: f.name, text: f.text ?? new TextDecoder().decode(f.bytes) }));
   const bytes = texts.reduce((n, f) => n + f.text.length * 2, 0);
   const mb = (bytes / 2 ** 20).toFixed(1);

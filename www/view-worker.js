@@ -3,11 +3,12 @@
 // the per-preset examples, off the main thread. Same protocol as worker.js (see rpc.js):
 //   in : {id, type, payload}   out: {id, type: 'result', value} | {id, type: 'error', message, internal}
 import init, * as gp from './pkg/geophase.js';
+import { pcaOf } from './midlines.js';
 
 const ready = init();
 
 const methods = {
-  pca: ({ files, opts }) => gp.pca(files, opts ?? {}),
+  pca: ({ files, opts }) => pcaOf(gp, files, opts),
   curve: (p) => gp.curve(p),
   optimize: (p) => gp.optimize(p),
   animation: (p) => gp.animation(p),
@@ -19,7 +20,7 @@ self.onmessage = async ({ data: { id, type, payload } }) => {
     await ready;
     const method = methods[type];
     if (!method) throw new Error(`internal error: unknown method ${type}`);
-    postMessage({ id, type: 'result', value: method(payload) });
+    postMessage({ id, type: 'result', value: await method(payload) });
   } catch (e) {
     const message = String(e?.message ?? e);
     postMessage({ id, type: 'error', message, internal: message.startsWith('internal error') });

@@ -5,13 +5,14 @@
 //   out: {id, type: 'result', value}
 //        {id, type: 'error', message, internal}
 import init, * as gp from './pkg/geophase.js';
+import { pcaOf } from './midlines.js';
 
 const ready = init();
 
 const methods = {
   version: () => gp.version(),
   example_csv: (opts) => gp.example_csv(opts ?? {}),
-  pca: ({ files, opts }) => gp.pca(files, opts ?? {}),
+  pca: ({ files, opts }) => pcaOf(gp, files, opts),
   connection: (p) => gp.connection(p),
   height: (p) => gp.height(p),
   predict: (p) => gp.predict(p),
@@ -52,7 +53,7 @@ self.onmessage = async (event) => {
     await ready;
     const method = Object.hasOwn(methods, type) ? methods[type] : null;
     if (!method) throw new Error(`internal error: unknown worker method ${type}`);
-    const value = method(payload);
+    const value = await method(payload);
     self.postMessage({ id, type: 'result', value }, transferables(value));
   } catch (err) {
     const message = String(err?.message ?? err).replace(/\s*\n\s*/g, ' ');

@@ -11,6 +11,9 @@ use std::f64::consts::PI;
 
 #[path = "kinematics/bad_input.rs"]
 mod bad_input;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "kinematics/chunks.rs"]
+mod chunks;
 #[cfg(all(shared_data, not(target_arch = "wasm32")))]
 #[path = "kinematics/foreign.rs"]
 mod foreign;

@@ -2,25 +2,52 @@
 import fs from 'node:fs';
 import { InputError } from './types.mjs';
 
+function cannotRead(name, e) {
+  const why = { ENOENT: 'no such file', EACCES: 'permission denied', EISDIR: 'is a directory' }[e.code] || e.message;
+  return new InputError(`${name}: cannot read file (${why})`);
+}
+
 function readOrExplain(name, encoding) {
   try {
     return fs.readFileSync(name, encoding);
   } catch (e) {
-    const why = { ENOENT: 'no such file', EACCES: 'permission denied', EISDIR: 'is a directory' }[e.code] || e.message;
-    throw new InputError(`${name}: cannot read file (${why})`);
+    throw cannotRead(name, e);
+  }
+}
+
+/** Bytes read from disk per chunk by readChunks. */
+export const CHUNK_BYTES = 1 << 20;
+
+/** Calls take(chunk) with the file's bytes, CHUNK_BYTES at a time (one buffer, reused: take
+ *  must not keep the chunk), so that the file is never whole in memory; an InputError names
+ *  the file when it cannot be read. */
+export function readChunks(name, take) {
+  let fd;
+  try {
+    fd = fs.openSync(name, 'r');
+  } catch (e) {
+    throw cannotRead(name, e);
+  }
+  try {
+    const buf = new Uint8Array(CHUNK_BYTES);
+    for (;;) {
+      let n;
+      try {
+        n = fs.readSync(fd, buf, 0, buf.length, null);
+      } catch (e) {
+        throw cannotRead(name, e);
+      }
+      if (n === 0) break;
+      take(buf.subarray(0, n));
+    }
+  } finally {
+    fs.closeSync(fd);
   }
 }
 
 /** Reads a text file for the bindings: { name, text }, or an InputError naming the file. */
 export function readInput(name) {
   return { name, text: readOrExplain(name, 'utf8') };
-}
-
-/** Reads a file's raw bytes for the bindings: { name, bytes } (a Uint8Array, so that the core
- *  sees zip archives and binary files as they are), or an InputError naming the file. */
-export function readBytes(name) {
-  const buf = readOrExplain(name);
-  return { name, bytes: new Uint8Array(buf.buffer, buf.byteOffset, buf.byteLength) };
 }
 
 /** Typed arrays -> arrays, Maps -> objects, recursively (so JSON.stringify sees plain data). */

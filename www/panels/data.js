@@ -1,23 +1,42 @@
 // Data panel: choose midline files (file input, several at once, or drag and drop), the
 // input format, or go back to the built-in example; shows the plausibility warnings of a PCA.
-// Files travel as raw bytes (Uint8Array), so the core tells zip archives, images and binary
-// files apart by their content; a file that is not midline data is refused here, before it
+// Files travel as raw bytes (Uint8Array) or, when large, as the File to be read in chunks, so
+// the core tells zip archives, images and binary files apart by their content; a file that is not midline data is refused here, before it
 // replaces the current data or its source label.
 import * as gp from '../pkg/geophase.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** FileList -> [{name, bytes}] (read in parallel); throws for a file that is not midline data. */
+/** Files up to this size travel as bytes (and are kept in the browser for reloads); larger
+ *  ones travel as the File itself and the worker reads them in chunks (www/midlines.js), so
+ *  that their text is never whole in memory. */
+export const WHOLE_BYTES = 4 << 20;
+
+/** Bytes that midline_kind looks at (sniff::PROBE in the crate), plus a byte order mark. */
+const HEAD_BYTES = 8192 + 3;
+
+async function bytesOf(f, end) {
+  try {
+    return new Uint8Array(await (end === undefined ? f : f.slice(0, end)).arrayBuffer());
+  } catch (e) {
+    throw new Error(`${f.name}: cannot read file (${e.message})`);
+  }
+}
+
+const blank = (bytes) => bytes.every((b) => b === 32 || (b >= 9 && b <= 13));
+
+/** FileList -> [{name, bytes} or {name, file}] (read in parallel); throws for a file that is
+ *  not midline data, told from its head (the whole file when the head is only white space). */
 async function readFiles(list) {
   return Promise.all([...list].map(async (f) => {
-    let bytes;
-    try {
-      bytes = new Uint8Array(await f.arrayBuffer());
-    } catch (e) {
-      throw new Error(`${f.name}: cannot read file (${e.message})`);
+    if (f.size <= WHOLE_BYTES) {
+      const bytes = await bytesOf(f);
+      gp.midline_kind(f.name, bytes); // throws "picture.png is a PNG image, not a midline file"
+      return { name: f.name, bytes };
     }
-    gp.midline_kind(f.name, bytes); // throws "picture.png is a PNG image, not a midline file"
-    return { name: f.name, bytes };
+    const head = await bytesOf(f, HEAD_BYTES);
+    gp.midline_kind(f.name, blank(head) ? await bytesOf(f) : head);
+    return { name: f.name, file: f };
   }));
 }
 
@@ -48,7 +67,7 @@ export function setSource(text) {
   $('data-source').textContent = text;
 }
 
-/** onFiles(files) with files = [{name, bytes}]; onExample(); onFormat(); onError(err). */
+/** onFiles(files) with files = [{name, bytes} or {name, file}]; onExample(); onFormat(); onError(err). */
 export function initDataPanel({ onFiles, onExample, onFormat, onError }) {
   const input = $('file-input');
   const zone = $('drop-zone');

@@ -4,7 +4,7 @@
 use super::{field_names, from_js, js_error, to_js};
 use crate::kinematics::midline::sniff::{self, Kind};
 use crate::kinematics::midline::Format;
-use crate::kinematics::report::{analyze, PcaOptions};
+use crate::kinematics::report::{analyze, analyze_inputs, Inputs, PcaOptions};
 use crate::kinematics::synthetic::{example_csv as synthetic_csv, ExampleOptions};
 use crate::Error;
 use js_sys::{Array, Reflect, Uint8Array};
@@ -59,6 +59,47 @@ pub fn pca(files: JsValue, options: JsValue) -> Result<JsValue, JsError> {
     let files = file_inputs(&files)?;
     let opts: PcaOptions = from_js(options, &field_names::<PcaOptions>())?;
     to_js(&analyze(&files, &opts).map_err(js_error)?)
+}
+
+/// `new PcaReader(options)`: the `pca` binding for files read in chunks, so that no file's
+/// text is ever whole in memory (the CLI reads files from disk this way, the page's workers
+/// read large `File`s with `file.stream()`). For each file: `begin(name)`, `push(chunk)` for
+/// each `Uint8Array` chunk (any size; cuts anywhere), `end()`; then `report()` gives what
+/// `pca` gives for the same files. Errors naming a file and line come from `end()`.
+#[wasm_bindgen]
+pub struct PcaReader {
+    inputs: Inputs,
+    opts: PcaOptions,
+}
+
+#[wasm_bindgen]
+impl PcaReader {
+    /// Options as for `pca`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(options: JsValue) -> Result<PcaReader, JsError> {
+        let opts: PcaOptions = from_js(options, &field_names::<PcaOptions>())?;
+        Ok(PcaReader { inputs: Inputs::new(&opts).map_err(js_error)?, opts })
+    }
+
+    /// Starts file `name`.
+    pub fn begin(&mut self, name: &str) -> Result<(), JsError> {
+        self.inputs.begin(name).map_err(js_error)
+    }
+
+    /// The next chunk of the current file.
+    pub fn push(&mut self, chunk: &[u8]) -> Result<(), JsError> {
+        self.inputs.push(chunk).map_err(js_error)
+    }
+
+    /// Ends the current file (reads what is left of it).
+    pub fn end(&mut self) -> Result<(), JsError> {
+        self.inputs.end().map_err(js_error)
+    }
+
+    /// The PCA report of all files (the reader is used up).
+    pub fn report(self) -> Result<JsValue, JsError> {
+        to_js(&analyze_inputs(self.inputs, &self.opts).map_err(js_error)?)
+    }
 }
 
 /// `midline_kind(name, bytes)` → what the first bytes say the file is (`long CSV`, `WCON`,

@@ -20,7 +20,7 @@ mod plots;
 mod science;
 
 pub use analysis::{connection_rows, plan, rft_net, work, Analysis};
-pub use kinematics::{example_csv, midline_kind, pca, preset_example};
+pub use kinematics::{example_csv, midline_kind, pca, preset_example, PcaReader};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
 pub use physics::{connection, height, predict, presets, substrates};
 pub use animation::animation;

@@ -1,10 +1,12 @@
-//! Reading the `pca` command's input files: raw bytes (or text) of each file →
+//! Reading the `pca` command's input files, whole or in chunks ([`Inputs`]): raw bytes (or
+//! text) of each file →
 //! [`crate::kinematics::midline::read_bytes`] (kind from the bytes, zip entries, BOM) → trials,
 //! checked for point counts per file, plus the [`FileFacts`] that the plausibility checks
 //! need (each file's length unit, the DeepLabCut points dropped for low likelihood).
 
 use super::report::PcaOptions;
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::kinematics::midline::stream::Reader;
 use crate::kinematics::midline::{self, Format, ReadOptions, Trial};
 
 fn read_options(o: &PcaOptions) -> ReadOptions {
@@ -31,21 +33,85 @@ pub fn read_files<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> R
     load_files(files, opts).map(|r| r.0)
 }
 
-/// [`read_files`], plus the [`FileFacts`].
+/// [`read_files`], plus the [`FileFacts`]: [`Inputs`] fed each file as one chunk.
 pub fn load_files<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> Result<(Vec<Trial>, FileFacts)> {
-    let format = Format::parse(&opts.format)?;
-    let ro = read_options(opts);
-    let mut trials = Vec::new();
-    let mut facts = FileFacts::default();
-    for (name, bytes) in files {
-        for loaded in midline::read_bytes(name, bytes.as_ref(), format, &ro)? {
+    Inputs::whole(files, opts).map(|i| (i.trials, i.facts))
+}
+
+/// The `pca` command's input files, read one after another from byte chunks: `begin` a
+/// file, `push` its bytes in chunks of any size, `end` it (which reads what is left and
+/// checks its point counts), and so on for the next file.
+pub struct Inputs {
+    format: Option<Format>,
+    ro: ReadOptions,
+    current: Option<Reader>,
+    names: Vec<String>,
+    trials: Vec<Trial>,
+    facts: FileFacts,
+}
+
+impl Inputs {
+    /// No file yet; `opts` gives the format and the readers' options.
+    pub fn new(opts: &PcaOptions) -> Result<Inputs> {
+        Ok(Inputs {
+            format: Format::parse(&opts.format)?,
+            ro: read_options(opts),
+            current: None,
+            names: Vec::new(),
+            trials: Vec::new(),
+            facts: FileFacts::default(),
+        })
+    }
+
+    /// Every file read whole, as one chunk.
+    pub fn whole<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> Result<Inputs> {
+        let mut inputs = Inputs::new(opts)?;
+        for (name, bytes) in files {
+            inputs.begin(name)?;
+            inputs.push(bytes.as_ref())?;
+            inputs.end()?;
+        }
+        Ok(inputs)
+    }
+
+    /// Starts file `name`.
+    pub fn begin(&mut self, name: &str) -> Result<()> {
+        if let Some(open) = self.names.last().filter(|_| self.current.is_some()) {
+            return Err(Error::param("files", format!("{name} begun before {open} ended")));
+        }
+        self.current = Some(Reader::new(name, self.format, &self.ro));
+        self.names.push(name.to_string());
+        Ok(())
+    }
+
+    /// The next chunk of the current file.
+    pub fn push(&mut self, chunk: &[u8]) -> Result<()> {
+        self.current.as_mut().ok_or_else(|| Error::param("files", "bytes pushed before a file was begun"))?.push(chunk);
+        Ok(())
+    }
+
+    /// Ends the current file: its trials join those of the files before.
+    pub fn end(&mut self) -> Result<()> {
+        let reader = self.current.take().ok_or_else(|| Error::param("files", "a file ended that was not begun"))?;
+        for loaded in reader.finish()? {
             midline::check_point_counts(&loaded.trials)?;
             if let (Some(u), Some(t)) = (loaded.units, loaded.trials.first()) {
-                facts.units.push((t.file.clone(), u));
+                self.facts.units.push((t.file.clone(), u));
             }
-            facts.dropped_low_likelihood += loaded.dropped_low_likelihood;
-            trials.extend(loaded.trials);
+            self.facts.dropped_low_likelihood += loaded.dropped_low_likelihood;
+            self.trials.extend(loaded.trials);
         }
+        Ok(())
     }
-    Ok((trials, facts))
+
+    /// The files read, their trials and facts; refuses a file still open and no file at all.
+    pub fn finish(self) -> Result<(Vec<String>, Vec<Trial>, FileFacts)> {
+        if self.current.is_some() {
+            return Err(Error::param("files", format!("{} did not end", self.names.join(", "))));
+        }
+        if self.names.is_empty() {
+            return Err(Error::param("files", "no input file"));
+        }
+        Ok((self.names, self.trials, self.facts))
+    }
 }

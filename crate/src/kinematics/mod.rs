@@ -29,7 +29,8 @@ pub use curvature::{curvature, ZeroCrossings};
 pub use examples::{example_names, preset_example, preset_example_csv};
 pub use pca::{wrap, ModeFit, Pca};
 pub use report::{
-    analyze, analyze_trials, curvatures, load_files, pool, read_files, Counts, FileFacts, PcaOptions, PcaReport,
+    analyze, analyze_inputs, analyze_trials, curvatures, load_files, pool, read_files, Counts, FileFacts, Inputs, PcaOptions,
+    PcaReport,
     Pooled, TrialCurvature,
 };
 pub use resample::{resample, Spline};

@@ -13,7 +13,7 @@
 pub use super::pooling::{curvatures, pool, Counts, Pooled, TrialCurvature};
 use crate::error::{require_non_negative, require_positive, require_range, Error, Result};
 use crate::kinematics::midline::prep::{self, Head};
-pub use super::loading::{load_files, read_files, FileFacts};
+pub use super::loading::{load_files, read_files, FileFacts, Inputs};
 use crate::kinematics::midline::{dlc, Trial};
 use crate::kinematics::plausibility::{self, Facts};
 pub use crate::kinematics::pca::ModeFit;
@@ -226,9 +226,14 @@ pub fn analyze<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> Resu
     if files.is_empty() {
         return Err(Error::param("files", "no input file"));
     }
-    let what = files.iter().map(|f| f.0.as_str()).collect::<Vec<_>>().join(", ");
-    let (trials, facts) = load_files(files, opts)?;
-    analyze_loaded(trials, &facts, opts, &what)
+    analyze_inputs(Inputs::whole(files, opts)?, opts)
+}
+
+/// Runs the `pca` command on files read by [`Inputs`] (every file ended).
+pub fn analyze_inputs(inputs: Inputs, opts: &PcaOptions) -> Result<PcaReport> {
+    check_options(opts)?;
+    let (names, trials, facts) = inputs.finish()?;
+    analyze_loaded(trials, &facts, opts, &names.join(", "))
 }
 
 /// The pipeline after reading; `what` names the input in error messages.

@@ -63,11 +63,14 @@ fn find_columns(file: &str, header: &[String], opts: &ReadOptions) -> Result<Col
 
 fn number(file: &str, line: usize, field: &str, cell: &[u8]) -> Result<Option<f64>> {
     // The text is UTF-8 and fields split at ASCII bytes, so a cell is UTF-8 too.
+    // A cell that starts with a digit, sign or point and ends with a digit or point is not
+    // a missing-value word and has no white space to trim: parse it straight away.
+    let plain = matches!(cell.first(), Some(b'0'..=b'9' | b'-' | b'+' | b'.')) && matches!(cell.last(), Some(b'0'..=b'9' | b'.'));
     let cell = std::str::from_utf8(cell).unwrap_or("");
-    if is_missing(cell) {
+    if !plain && is_missing(cell) {
         return Ok(None);
     }
-    let v: f64 = cell.trim().parse().map_err(|_| {
+    let v: f64 = if plain { cell.parse() } else { cell.trim().parse() }.map_err(|_| {
         parse_err(file, line, format!("field `{field}`: `{}` is not a number", snippet(cell)))
     })?;
     coordinate(field, v).map(Some).map_err(|m| parse_err(file, line, m))

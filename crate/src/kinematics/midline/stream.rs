@@ -44,6 +44,9 @@ pub struct Reader {
     utf8: Utf8,
     /// The first parse error, reported at the end unless the text is not UTF-8.
     error: Option<Error>,
+    /// Bytes pushed so far, and the count at which memory is next reserved.
+    pushed: usize,
+    next_reserve: usize,
 }
 
 impl Reader {
@@ -58,11 +61,23 @@ impl Reader {
             next_look: LOOK,
             utf8: Utf8::default(),
             error: None,
+            pushed: 0,
+            next_reserve: RESERVE_FROM,
         }
     }
 
     /// Takes the next chunk of the file's bytes.
     pub fn push(&mut self, chunk: &[u8]) {
+        self.pushed += chunk.len();
+        if self.pushed >= self.next_reserve {
+            // The frames read from these bytes take about as many bytes again: ask the
+            // allocator for them at once. In wasm each growth of the memory is a step of the
+            // JS engine's memory accounting (a garbage collection in V8), so growing in a few
+            // large steps instead of thousands of 64 KiB pages saves most of the reading time.
+            // Untouched pages are not resident, so this costs no memory.
+            drop(std::hint::black_box(Vec::<u8>::with_capacity(self.pushed)));
+            self.next_reserve = 2 * self.pushed;
+        }
         match self.mode {
             Mode::Head => {
                 self.bytes.extend_from_slice(chunk);
@@ -153,6 +168,9 @@ impl Reader {
 /// Head bytes gathered before the format is looked for (the probe, plus room for a byte
 /// order mark and a character cut at the probe's end).
 const LOOK: usize = sniff::PROBE + 8;
+
+/// Bytes pushed before memory is first reserved ahead (see [`Reader::push`]).
+const RESERVE_FROM: usize = 8 << 20;
 
 /// Incremental UTF-8 validation over chunks, with the whole-file error's line and byte.
 #[derive(Default)]

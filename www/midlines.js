@@ -1,0 +1,38 @@
+// Midline files into the `pca` binding's chunked reader (PcaReader), for both workers. An
+// entry is {name, file} (a File, read with file.stream() chunk by chunk, so that its text is
+// never whole in memory), {name, bytes} (a Uint8Array) or {name, text} (the built-in examples).
+
+/** The PCA report of `files` with the `pca` options `opts`. */
+export async function pcaOf(gp, files, opts) {
+  const reader = new gp.PcaReader(opts ?? {});
+  try {
+    for (const f of files) {
+      reader.begin(f.name);
+      if (f.file) {
+        let stream;
+        try {
+          stream = f.file.stream().getReader();
+        } catch (e) {
+          throw new Error(`${f.name}: cannot read file (${e.message})`);
+        }
+        for (;;) {
+          let chunk;
+          try {
+            chunk = await stream.read();
+          } catch (e) {
+            throw new Error(`${f.name}: cannot read file (${e.message})`);
+          }
+          if (chunk.done) break;
+          reader.push(chunk.value);
+        }
+      } else {
+        reader.push(f.bytes ?? new TextEncoder().encode(f.text));
+      }
+      reader.end();
+    }
+  } catch (e) {
+    reader.free();
+    throw e;
+  }
+  return reader.report();
+}

@@ -7,7 +7,7 @@
 //! two- and three-byte UTF-8 characters, a quoted field, and rows of one frame that are not
 //! adjacent.
 
-use geophase::kinematics::midline::{read_bytes, stream::Reader, Format, ReadOptions};
+use geophase::kinematics::midline::{dlc, read_bytes, stream::Reader, Format, ReadOptions};
 use geophase::kinematics::SplitMix;
 
 /// A long CSV (BOM, CRLF) of two trials named with multi-byte characters, one quoted; frame 3
@@ -58,9 +58,14 @@ fn dlc_csv() -> Vec<u8> {
     text.into_bytes()
 }
 
+/// The reader options of the `pca` command's defaults (DeepLabCut's likelihood cutoff).
+fn opts() -> ReadOptions {
+    ReadOptions { min_likelihood: dlc::DEFAULT_MIN_LIKELIHOOD, ..Default::default() }
+}
+
 /// `bytes` pushed in pieces ending at `cuts` (increasing positions), as text for comparison.
 fn chunked(bytes: &[u8], cuts: &[usize]) -> String {
-    let mut reader = Reader::new("f.csv", None, &ReadOptions::default());
+    let mut reader = Reader::new("f.csv", None, &opts());
     let mut from = 0;
     for &c in cuts.iter().chain(std::iter::once(&bytes.len())) {
         reader.push(&bytes[from..c]);
@@ -70,7 +75,7 @@ fn chunked(bytes: &[u8], cuts: &[usize]) -> String {
 }
 
 fn whole(bytes: &[u8]) -> String {
-    format!("{:?}", read_bytes("f.csv", bytes, None, &ReadOptions::default()))
+    format!("{:?}", read_bytes("f.csv", bytes, None, &opts()))
 }
 
 /// Cuts every `size` bytes.
@@ -116,7 +121,7 @@ fn same_at_every_split(bytes: &[u8]) {
 fn long_csv_in_chunks_of_any_size_reads_as_one_chunk() {
     let bytes = long_csv();
     assert!(bytes.len() > 20_000, "most of the file is past the probe");
-    let one = read_bytes("f.csv", &bytes, None, &ReadOptions::default()).unwrap();
+    let one = read_bytes("f.csv", &bytes, None, &opts()).unwrap();
     // The file's facts, so that the comparison compares something: two trials of 30 frames
     // of 12 points, the unit from `x_mm`, frame 3 of `é` complete and frame 5 head first.
     assert_eq!(one.len(), 1);
@@ -133,7 +138,7 @@ fn long_csv_in_chunks_of_any_size_reads_as_one_chunk() {
 #[test]
 fn dlc_in_chunks_of_any_size_reads_as_one_chunk() {
     let bytes = dlc_csv();
-    let one = read_bytes("f.csv", &bytes, None, &ReadOptions::default()).unwrap();
+    let one = read_bytes("f.csv", &bytes, None, &opts()).unwrap();
     assert_eq!((one[0].format, one[0].trials[0].frames.len()), (Format::Dlc, 200));
     // The generator's likelihood 0.3 where (f + j) % 17 == 0 is below the 0.6 cutoff.
     let low = (0..200).flat_map(|f| (0..5).map(move |j| (f + j) % 17)).filter(|&r| r == 0).count();

@@ -80,9 +80,29 @@ impl Reader {
         }
         match self.mode {
             Mode::Head => {
-                self.bytes.extend_from_slice(chunk);
-                if self.bytes.len() >= self.next_look {
-                    self.look();
+                // A first chunk that is long enough is looked at where it is, not copied.
+                let direct = self.bytes.is_empty() && chunk.len() >= LOOK;
+                if !direct {
+                    self.bytes.extend_from_slice(chunk);
+                    if self.bytes.len() < self.next_look {
+                        return;
+                    }
+                }
+                let head = if direct { chunk } else { &self.bytes };
+                self.next_look = head.len() + LOOK;
+                match self.decide(head) {
+                    None | Some(Mode::Whole) if direct => self.bytes.extend_from_slice(chunk),
+                    None | Some(Mode::Head) => {}
+                    Some(Mode::Whole) => self.mode = Mode::Whole,
+                    Some(mode) => {
+                        self.mode = mode;
+                        if direct {
+                            self.start(chunk);
+                        } else {
+                            let head = std::mem::take(&mut self.bytes);
+                            self.start(&head);
+                        }
+                    }
                 }
             }
             Mode::Whole => self.bytes.extend_from_slice(chunk),
@@ -108,46 +128,40 @@ impl Reader {
         Ok(vec![Loaded { trials, format, units, dropped_low_likelihood: dropped }])
     }
 
-    /// Decides from the head how to read the file, once the head is long enough to tell.
-    fn look(&mut self) {
-        self.next_look = self.bytes.len() + LOOK;
-        let body = sniff::strip_bom(&self.bytes);
+    /// How to read the file, from its head: `None` while the head cannot tell yet.
+    fn decide(&self, head: &[u8]) -> Option<Mode> {
+        let body = sniff::strip_bom(head);
         if body.len() < sniff::PROBE {
-            return;
+            return None;
         }
-        let decided = match sniff::kind(&self.bytes) {
-            Kind::Empty => return,
-            Kind::Foreign(_) | Kind::Zip => None,
-            Kind::Text => match std::str::from_utf8(body) {
-                Ok(t) => Some(t),
-                Err(e) if e.error_len().is_none() => std::str::from_utf8(&body[..e.valid_up_to()]).ok(),
-                // Not UTF-8: read whole, which says so.
-                Err(_) => None,
-            },
-        };
-        let format = match decided {
-            None => None,
-            Some(text) => {
-                let rest = text.trim_start_matches('\u{feff}').trim_start();
-                if rest.len() < sniff::PROBE {
-                    return; // more white space than the probe: not yet known
+        let text = match sniff::kind(head) {
+            Kind::Empty => return None,
+            Kind::Foreign(_) | Kind::Zip => return Some(Mode::Whole),
+            Kind::Text => {
+                let probe = &body[..body.len().min(LOOK_LIMIT)];
+                match std::str::from_utf8(probe) {
+                    Ok(t) => t,
+                    Err(e) if e.error_len().is_none() => std::str::from_utf8(&probe[..e.valid_up_to()]).ok()?,
+                    // Not UTF-8: read whole, which says so.
+                    Err(_) => return Some(Mode::Whole),
                 }
-                Some(self.format.unwrap_or_else(|| Format::detect(&self.file, text)))
             }
         };
-        let head = std::mem::take(&mut self.bytes);
-        self.mode = match format {
-            Some(Format::Csv) => Mode::Csv(Records::new(&self.file, LongCsv::new(&self.file, &self.opts))),
-            Some(Format::Dlc) => Mode::Dlc(Records::new(&self.file, Dlc::new(&self.file, self.opts.min_likelihood))),
-            _ => {
-                self.bytes = head;
-                self.mode = Mode::Whole;
-                return;
-            }
-        };
+        if text.trim_start_matches('\u{feff}').trim_start().len() < sniff::PROBE {
+            return None; // more white space than the probe: not yet known
+        }
+        Some(match self.format.unwrap_or_else(|| Format::detect(&self.file, text)) {
+            Format::Csv => Mode::Csv(Records::new(&self.file, LongCsv::new(&self.file, &self.opts))),
+            Format::Dlc => Mode::Dlc(Records::new(&self.file, Dlc::new(&self.file, self.opts.min_likelihood))),
+            Format::Wcon | Format::Json => Mode::Whole,
+        })
+    }
+
+    /// Starts parsing with the head.
+    fn start(&mut self, head: &[u8]) {
         // One byte order mark belongs to the file, not to the text (as in `read_bytes`).
-        self.utf8.check(&head[..head.len() - sniff::strip_bom(&head).len()]);
-        self.parse(sniff::strip_bom(&head));
+        self.utf8.check(&head[..head.len() - sniff::strip_bom(head).len()]);
+        self.parse(sniff::strip_bom(head));
     }
 
     /// Checks and parses one chunk of CSV text.
@@ -168,6 +182,10 @@ impl Reader {
 /// Head bytes gathered before the format is looked for (the probe, plus room for a byte
 /// order mark and a character cut at the probe's end).
 const LOOK: usize = sniff::PROBE + 8;
+
+/// Head bytes looked at for the format (a longer run of white space at the start of a file
+/// than this leaves the file to be read whole).
+const LOOK_LIMIT: usize = 1 << 20;
 
 /// Bytes pushed before memory is first reserved ahead (see [`Reader::push`]).
 const RESERVE_FROM: usize = 8 << 20;

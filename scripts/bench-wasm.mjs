@@ -22,6 +22,8 @@ function time(label, fn, repeat = 3) {
 }
 
 if (!only) {
+// Extrapolated from 2·10⁴ frames held as one string; the real 10⁵-frame file read in chunks
+// through the CLI, with peak memory: scripts/bench-pca.mjs.
 const frames = 20000;
 const csv = g.example_csv({ trials: 4, frames: frames / 4, points: 100 });
 const pca = time(`pca, synthetic ${frames} frames x 100 points (CSV parse included)`, () => g.pca([{ name: 'bench.csv', text: csv }], {}), 1);

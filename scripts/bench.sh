@@ -25,3 +25,6 @@ node scripts/bench-wasm.mjs
 if [ -f ../shared/data/wormpose_sample_skeletons/skeletons_long.csv ]; then
   t "pca wormpose (1000 frames x 52 points)" "${G[@]}" pca ../shared/data/wormpose_sample_skeletons/skeletons_long.csv
 fi
+# PCA of 10^5 frames x 100 points from a 272 MiB CSV, through the CLI's chunked reading:
+# CPU time and peak RSS of the whole process (bench/RESULTS.md, "PCA from CSV text").
+node scripts/bench-pca.mjs

@@ -19,9 +19,8 @@ fn main() {
     let read_ms = t.elapsed().as_secs_f64() * 1e3;
     println!("read (parse+frames){read_ms:8.0} ms");
     let t = Instant::now();
-    let (mut tcs, _) = curvatures(&trials, opts.points, 0.0);
+    let (mut tcs, _) = curvatures(trials, opts.points, 0.0);
     println!("resample+curvature {:8.0} ms", t.elapsed().as_secs_f64() * 1e3);
-    drop(trials);
     let t = Instant::now();
     pool(&mut tcs, opts.points, &opts, "bench").expect("pool");
     println!("lambda_s + PCA     {:8.0} ms", t.elapsed().as_secs_f64() * 1e3);

@@ -40,22 +40,23 @@ pub struct Counts {
     pub first_bad: Option<String>,
 }
 
-/// Resamples and takes the curvature of every complete frame of every trial.
-pub fn curvatures(trials: &[Trial], n: usize, sigma: f64) -> (Vec<TrialCurvature>, Counts) {
+/// Resamples and takes the curvature of every complete frame of every trial. The trials are
+/// used up frame by frame, so that the raw points are freed as the curvatures are made.
+pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvature>, Counts) {
     let mut counts = Counts::default();
     let mut out = Vec::with_capacity(trials.len());
     let mut pts = Vec::new();
-    for trial in trials {
+    for Trial { file, name, frames } in trials {
         let mut tc = TrialCurvature {
-            file: trial.file.clone(),
-            name: trial.name.clone(),
+            file,
+            name,
             frames: Vec::new(),
             t: Vec::new(),
             lengths: Vec::new(),
             kappa: Vec::new(),
             crossings: ZeroCrossings::default(),
         };
-        for f in &trial.frames {
+        for f in frames {
             counts.total += 1;
             pts.clear();
             pts.extend(f.points.iter().flatten().copied());
@@ -74,7 +75,7 @@ pub fn curvatures(trials: &[Trial], n: usize, sigma: f64) -> (Vec<TrialCurvature
                             Degenerate::TooFewPoints => "fewer than 4 points".to_string(),
                             Degenerate::NonFinite => "coordinates too large (overflow)".to_string(),
                         };
-                        format!("{}: frame {} (line/record {}): {why}", trial.file, f.frame, f.line)
+                        format!("{}: frame {} (line/record {}): {why}", tc.file, f.frame, f.line)
                     });
                     continue;
                 }

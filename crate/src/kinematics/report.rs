@@ -253,9 +253,7 @@ fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, 
             prep::set_times(t, fps);
         }
     }
-    let (mut tcs, counts) = curvatures(&trials, n, opts.smooth);
-    // The raw midlines are no longer needed; free them before the pooled data is built.
-    drop(trials);
+    let (mut tcs, counts) = curvatures(trials, n, opts.smooth);
     let used: usize = tcs.iter().map(|t| t.lengths.len()).sum();
     if used < 2 {
         let mut bad = counts.first_bad.as_deref().map(|b| format!("; first degenerate frame: {b}")).unwrap_or_default();

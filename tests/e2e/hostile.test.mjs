@@ -79,6 +79,26 @@ test('a truncated JSON file names the line', async () => {
   assert.match(await text('errors'), /cut\.json:2: invalid JSON/);
 });
 
+test('a file over 4 MiB is read in chunks by the worker: it loads, and a bad cell deep in it names its line', async () => {
+  // 15 000 frames of 12 points with CRLF line ends, about 5 MB: over panels/data.js
+  // WHOLE_BYTES, so the page hands the worker the File and the worker streams it.
+  const rows = ['frame,point,x,y'];
+  for (let f = 0; f < 15000; f++) {
+    for (let j = 0; j < 12; j++) rows.push(`${f},${j},${(j / 11).toFixed(6)},${(0.1 * Math.sin(2 * Math.PI * j / 11 - 0.4 * f)).toFixed(9)}`);
+  }
+  const good = `${rows.join('\r\n')}\r\n`;
+  assert.ok(good.length > 4 << 20, `${good.length} bytes`);
+  fs.writeFileSync(path.join(TMP, 'big.csv'), good);
+  const n = await started();
+  await page.setInputFiles('#file-input', path.join(TMP, 'big.csv'));
+  await settle(n + 1);
+  assert.equal(await text('data-source'), 'big.csv');
+  assert.equal(Number(await text('frames-total')), 15000);
+  // rows[i] is on line i + 1 (the header is line 1).
+  rows[100001] = rows[100001].replace(/,[^,]*$/, ',zebra');
+  await refused('bigbad.csv', `${rows.join('\r\n')}\r\n`, /bigbad\.csv:100002: field `y`: `zebra` is not a number/);
+});
+
 test('no page errors (no wasm trap)', () => {
   assert.deepEqual(pageErrors, []);
 });

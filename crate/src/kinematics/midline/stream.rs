@@ -74,8 +74,12 @@ impl Reader {
             // allocator for them at once. In wasm each growth of the memory is a step of the
             // JS engine's memory accounting (a garbage collection in V8), so growing in a few
             // large steps instead of thousands of 64 KiB pages saves most of the reading time.
-            // Untouched pages are not resident, so this costs no memory.
-            drop(std::hint::black_box(Vec::<u8>::with_capacity(self.pushed)));
+            // Untouched pages are not resident, so this costs no memory; when the memory cannot
+            // grow that far, nothing is reserved and the frames ask for it as they come.
+            let mut reserve = Vec::<u8>::new();
+            if reserve.try_reserve_exact(self.pushed).is_ok() {
+                drop(std::hint::black_box(reserve));
+            }
             self.next_reserve = 2 * self.pushed;
         }
         match self.mode {

@@ -116,10 +116,15 @@ impl Reader {
 
     /// The file's trials, as [`super::read_bytes`] reads them.
     pub fn finish(self) -> Result<Vec<Loaded>> {
+        // Modes Head and Whole check nothing as bytes arrive: these two are for Csv and Dlc.
+        if self.utf8.error.is_some() || self.utf8.pending.is_some() {
+            return Err(self.utf8.fail(&self.file));
+        }
+        if let Some(e) = self.error {
+            return Err(e);
+        }
         let (trials, units, dropped, format) = match self.mode {
             Mode::Head | Mode::Whole => return read_whole(&self.file, &self.bytes, self.format, &self.opts, true),
-            _ if self.utf8.error.is_some() || self.utf8.pending.is_some() => return Err(self.utf8.fail(&self.file)),
-            _ if self.error.is_some() => return Err(self.error.unwrap_or(Error::Internal("lost parse error".into()))),
             Mode::Csv(r) => {
                 let (trials, units) = r.finish()?.finish()?;
                 (trials, units, 0, Format::Csv)

@@ -24,7 +24,7 @@ mod work;
 pub use analysis::{connection_rows, plan, rft_net, Analysis};
 pub use assembly::{cold_probes, Assembly};
 pub use work::work;
-pub use kinematics::{example_csv, midline_kind, pca, preset_example};
+pub use kinematics::{example_csv, midline_kind, pca, preset_example, PcaReader};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
 pub use physics::{connection, height, predict, presets, substrates};
 pub use animation::animation;

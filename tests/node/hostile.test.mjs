@@ -78,3 +78,10 @@ test('files in mm and px together are warned about inside the JSON', () => {
   const r = json('pca', file('a.csv', wave(20, 12, 'frame,point,x_mm,y_mm')), file('b.csv', wave(20, 12, 'frame,point,x_px,y_px')));
   assert.ok(r.warnings.some((w) => /files disagree in length units/.test(w)), JSON.stringify(r.warnings));
 });
+
+test('an amplitude whose direct RFT overflows is refused naming the gait, exit 2', () => {
+  // Amplitude 1e300 gives finite body velocities whose cycle overflows f64: the RFT
+  // displacement was NaN (printed null) with exit 0; now the refusal says why.
+  const line = fails(2, 'predict', '--substrate', 'viscous', '--amplitude', '1e300');
+  assert.match(line, /gait.*direct RFT overflowed at step \d+ of 200/);
+});

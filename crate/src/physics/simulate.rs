@@ -10,7 +10,7 @@
 //! converge to ~1e-9 relative for the viscous serpenoid gaits (tested).
 //! Poses are (x, y, θ) in BL and rad, starting from the identity.
 
-use crate::error::{require_range, Result};
+use crate::error::{require_range, Error, Result};
 use crate::se2::{bracket, compose, exp};
 use crate::geometry::gait::Gait;
 use crate::physics::model::Swimmer;
@@ -71,6 +71,11 @@ pub fn simulate(
         let k4 = dexpinv([k3[0] * h, k3[1] * h, k3[2] * h], end);
         let v = [0, 1, 2].map(|i| h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0);
         g = compose(g, exp(v));
+        if !g.iter().all(|c| c.is_finite()) {
+            // Huge shapes (amplitude 10³⁰⁰) give finite ξ whose cycle overflows: a NaN pose
+            // must not pass as a displacement.
+            return Err(Error::param("gait", format!("direct RFT overflowed at step {} of {steps}: the gait's shapes are too large (reduce the amplitude)", n + 1)));
+        }
         poses.push(g);
         start = end;
     }

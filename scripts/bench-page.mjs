@@ -122,8 +122,11 @@ async function main() {
     const longGranular = await longest();
     // Bare sidewinding on the default 21 × 21: tens of ambiguous nodes, whose flood of cold
     // solves (once ~0.5 s on the main thread) runs in the pool.
+    // The substrate change (which rebuilds the law's controls) first and untimed; then fresh
+    // waves each round, so that no round is a cache hit.
+    await modelChange(page, { substrate: 'sidewinding', grid: 21 });
     const sidewinding = [];
-    for (let k = 0; k < ROUNDS; k++) sidewinding.push(await modelChange(page, { substrate: 'sidewinding', grid: 21, waves: 1.5 + 0.05 * k }));
+    for (let k = 0; k < ROUNDS; k++) sidewinding.push(await modelChange(page, { waves: 1.5 + 0.05 * k }));
     const ambiguous = await page.evaluate(() => Number(document.body.dataset.ambiguous));
     const longSidewinding = await longest();
     await page.close();

@@ -3,8 +3,8 @@
 // (A_c,w1, A_c,w2) as arrows when `#height-quiver` is checked.
 // Components: `x|y|theta` (curl height function dA), `total.x|y|theta` (DA = dA + [A₁, A₂],
 // the bracket-corrected height function) and `beta.x|y|theta` (the mpc frame offset β,
-// frame `mpc` only). plot_height reads `obj.w1` and `obj[c]` for c in x|y|theta, so grouped
-// components are drawn from a small {w1, x, y, theta} view object.
+// frame `mpc` only). plot_height reads `obj.w1` and `obj[c]` for c in x|y|theta (and crosses
+// `obj.ambiguous_nodes`), so grouped components are drawn from a small {w1, x, y, theta} view object.
 import { fitCanvas } from '../canvas.js';
 import { fmt, setText, solverText } from '../format.js';
 
@@ -46,7 +46,7 @@ export function heightView(height, component) {
       ? 'the β components exist only in frame mpc (choose frame mpc, or another component)'
       : `the height result has no \`${group}\` field`);
   }
-  return [{ w1: height.w1, x: src.x, y: src.y, theta: src.theta, connection: height.connection }, c];
+  return [{ w1: height.w1, x: src.x, y: src.y, theta: src.theta, connection: height.connection, ambiguous_nodes: height.ambiguous_nodes }, c];
 }
 
 /** Enable the β options only when the height result has them; returns whether the current

@@ -32,7 +32,7 @@ impl Field {
         Ok(Field { axis, values })
     }
 
-    fn step(&self) -> f64 {
+    pub fn step(&self) -> f64 {
         (self.axis[self.axis.len() - 1] - self.axis[0]) / (self.axis.len() - 1) as f64
     }
 

@@ -1,6 +1,7 @@
 //! A height function (SI "Geometric formulation": dA_c = ∂A_c,w2/∂w1 − ∂A_c,w1/∂w2, or a
 //! related field over (w1, w2)) as filled contours with isolines and a colour bar, the
-//! serpenoid gait w1 = ρ sin t + x_c, w2 = ρ cos t on top, and optionally the connection row
+//! serpenoid gait w1 = ρ sin t + x_c, w2 = ρ cos t on top, crosses on the ambiguous nodes (the
+//! force balance has another solution there), and optionally the connection row
 //! (A_c,w1, A_c,w2) as a quiver. Units: x, y in BL per unit (w1, w2) area, θ in rad per unit area.
 
 use super::field::Field;
@@ -23,6 +24,9 @@ pub(crate) struct GaitSpec {
 pub(crate) struct HeightPlot {
     pub field: Field,
     pub quiver: Option<(Vec<f64>, Vec<f64>)>,
+    /// Nodes [w1, w2] where the force balance has another solution than the one the field
+    /// follows (`height.ambiguous_nodes`), marked with a cross.
+    pub ambiguous: Vec<[f64; 2]>,
     /// `None`: no gait (the page draws its own gait overlay).
     pub gait: Option<GaitSpec>,
     pub title: String,
@@ -58,6 +62,10 @@ impl Plot for HeightPlot {
         if let Some((u, v)) = &self.quiver {
             self.field.draw_quiver(&mut c, s, u, v)?;
         }
+        // A cross over a third of the cell: visible on any grid, never hiding its neighbours.
+        let (d, cross) = (self.field.step() / 3.0, BLACK.mix(0.8).stroke_width(s.px(1.0)));
+        let strokes = self.ambiguous.iter().flat_map(|&[a, b]| [[(a - d, b - d), (a + d, b + d)], [(a - d, b + d), (a + d, b - d)]]);
+        c.draw_series(strokes.map(|ends| PathElement::new(ends.to_vec(), cross))).map_err(drawn)?;
         if let Some(g) = &self.gait {
             c.draw_series(LineSeries::new(gait_circle(g.amplitude, g.offset), BLACK.stroke_width(s.px(2.0)))).map_err(drawn)?;
             let start = (g.offset, g.amplitude - g.offset.abs());
@@ -75,6 +83,15 @@ struct HeightOptions {
     quiver: bool,
 }
 
+/// `height.ambiguous_nodes` (absent: none).
+fn ambiguous_of(height: &JsValue) -> std::result::Result<Vec<[f64; 2]>, JsError> {
+    let nodes = Reflect::get(height, &"ambiguous_nodes".into()).unwrap_or(JsValue::UNDEFINED);
+    if nodes.is_undefined() || nodes.is_null() {
+        return Ok(Vec::new());
+    }
+    read(nodes, "ambiguous_nodes")
+}
+
 /// The connection row `height.connection.{c}_w1, {c}_w2` when `options.quiver` is set.
 pub(crate) fn quiver_of(height: &JsValue, component: &str, options: JsValue) -> std::result::Result<Option<(Vec<f64>, Vec<f64>)>, JsError> {
     let opts: HeightOptions = if options.is_undefined() || options.is_null() { HeightOptions::default() } else { read(options, "options")? };
@@ -89,7 +106,8 @@ pub(crate) fn quiver_of(height: &JsValue, component: &str, options: JsValue) -> 
 /// or `theta`) of `height = {w1, x, y, theta, connection?}` as filled contours over (w1, w2)
 /// with the gait `{amplitude, offset}` (`null`: no gait); `title` (optional) replaces "Height
 /// function dA_c"; `options = {quiver: true}` overlays `height.connection.{c}_w1, {c}_w2` as
-/// arrows. On a canvas it returns the [`PlotArea`] (SVG target: the SVG text).
+/// arrows. Nodes of `height.ambiguous_nodes` (if any) are marked with crosses. On a canvas it
+/// returns the [`PlotArea`] (SVG target: the SVG text).
 #[wasm_bindgen]
 pub fn plot_height(
     target: JsValue,
@@ -106,7 +124,8 @@ pub fn plot_height(
     let quiver = quiver_of(&height, component, options)?;
     let gait: Option<GaitSpec> = read(gait, "gait")?;
     let title = title.unwrap_or_else(|| format!("Height function dA_{component}"));
-    let plot = HeightPlot { field, quiver, gait, title, unit: unit(component), area: Cell::new(None) };
+    let ambiguous = ambiguous_of(&height)?;
+    let plot = HeightPlot { field, quiver, ambiguous, gait, title, unit: unit(component), area: Cell::new(None) };
     render_measured(target, &plot, &plot.area)
 }
 
@@ -120,7 +139,7 @@ mod tests {
         let axis: Vec<f64> = (0..m).map(|i| -8.0 + 16.0 * i as f64 / (m - 1) as f64).collect();
         let vals = (0..m * m).map(|k| values(axis[k / m], axis[k % m])).collect();
         let q = quiver.then(|| (vec![1.0; m * m], vec![0.5; m * m]));
-        HeightPlot { field: Field::new(axis, vals).unwrap(), quiver: q, gait: Some(GaitSpec { amplitude: 6.0, offset: 0.0 }), title: "t".into(), unit: "BL / w²", area: Cell::new(None) }
+        HeightPlot { field: Field::new(axis, vals).unwrap(), quiver: q, ambiguous: Vec::new(), gait: Some(GaitSpec { amplitude: 6.0, offset: 0.0 }), title: "t".into(), unit: "BL / w²", area: Cell::new(None) }
     }
 
     #[wasm_bindgen_test]
@@ -174,6 +193,21 @@ mod tests {
         };
         // 15 nodes per axis at stride 1, less the three masked: two paths per arrow.
         assert_eq!(masked(true) - masked(false), 2 * (225 - 3));
+    }
+
+    #[wasm_bindgen_test]
+    fn ambiguous_nodes_are_crossed() {
+        if !has_dom() {
+            return;
+        }
+        let f = |a: f64, b: f64| a - b;
+        let lines = |ambiguous: Vec<[f64; 2]>| {
+            let mut p = plot(f, 15, false);
+            p.ambiguous = ambiguous;
+            count(&svg(&p, 500, 400).unwrap(), "polyline")
+        };
+        // A cross is two strokes.
+        assert_eq!(lines(vec![[0.0, 0.0], [2.0, -4.0], [-8.0, 8.0]]) - lines(Vec::new()), 2 * 3);
     }
 
     #[wasm_bindgen_test]

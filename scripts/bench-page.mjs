@@ -62,7 +62,7 @@ async function settle(page) {
 }
 
 /** Change inputs (one 'change' event at the end) and return data-ms-geometric of the update
- *  (with `.sampling`, data-ms-sampling: the part until the pool's last band arrived). */
+ *  (its data-ms-sampling, the part until the pool's last band arrived, stays on <body>). */
 async function modelChange(page, values) {
   await page.evaluate(() => { delete document.body.dataset.msGeometric; delete document.body.dataset.msSampling; });
   await page.evaluate((vals) => {
@@ -75,9 +75,9 @@ async function modelChange(page, values) {
     last.dispatchEvent(new Event('change', { bubbles: true }));
   }, values);
   await page.waitForFunction(() => document.body.dataset.msGeometric !== undefined, null, { timeout: TIMEOUT, polling: 10 });
-  const [ms, sampling] = await page.evaluate(() => [document.body.dataset.msGeometric, document.body.dataset.msSampling].map(Number));
+  const ms = await page.evaluate(() => Number(document.body.dataset.msGeometric));
   await settle(page);
-  return Object.assign(new Number(ms), { sampling });
+  return ms;
 }
 
 async function pointerMoves(page, n = 60) {
@@ -134,10 +134,13 @@ async function main() {
     const sampling = {};
     for (const n of [1, 2]) {
       const p = await open(browser, `${url}?workers=${n}`);
-      const ts = [];
-      for (let k = 0; k < ROUNDS; k++) ts.push(await granular41(p, 1.3 + 0.05 * k));
-      pool[n] = median(ts.map(Number));
-      sampling[n] = median(ts.map((t) => t.sampling));
+      const [ts, ss] = [[], []];
+      for (let k = 0; k < ROUNDS; k++) {
+        ts.push(await granular41(p, 1.3 + 0.05 * k));
+        ss.push(await p.evaluate(() => Number(document.body.dataset.msSampling)));
+      }
+      pool[n] = median(ts);
+      sampling[n] = median(ss);
       await p.close();
     }
     const load = os.loadavg().map((v) => v.toFixed(1)).join(', ');

@@ -46,12 +46,11 @@ for (const m of [51, 101]) {
   const ms = time(`height granular-subsurface, grid ${m}`, () => g.height({ substrate: 'granular-subsurface', range: 8, grid: m }), 1);
   console.log(`[bench-wasm]   -> ${(ms / (m * m)).toFixed(3)} ms per connection`);
 }
-time('height viscous, grid 101, frame mpc (includes the mpc solve)', () => g.height({ substrate: 'viscous', range: 10, grid: 101, frame: 'mpc' }), 1);
+const withMpc = time('height viscous, grid 101, frame mpc (includes the mpc solve)', () => g.height({ substrate: 'viscous', range: 10, grid: 101, frame: 'mpc' }), 1);
 time('predict viscous, amplitude 6, grid 51, 200 RK steps', () => g.predict({ substrate: 'viscous', drag_ratio: 2, amplitude: 6 }));
 time('gait_integral ellipse, grid 51 (grid sampling included)', () => g.gait_integral({ substrate: 'viscous', gait: 'ellipse:5,3,0.3' }));
-// The mpc solve alone: the same height with and without it (the difference is the gauge).
+// The mpc solve alone: the same height without it (the difference is the gauge).
 const plain = time('height viscous, grid 101, frame mean (no mpc solve)', () => g.height({ substrate: 'viscous', range: 10, grid: 101 }), 1);
-const withMpc = time('height viscous, grid 101, frame mpc', () => g.height({ substrate: 'viscous', range: 10, grid: 101, frame: 'mpc' }), 1);
 console.log(`[bench-wasm]   -> mpc solve on 101 x 101: ${(withMpc - plain).toFixed(1)} ms`);
 // A gait integral on a ready grid: what every pointer move of the page's gait handles costs.
 const field = new g.HeightField({ substrate: 'granular-subsurface', range: 8, grid: 51 });

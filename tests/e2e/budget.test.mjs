@@ -10,7 +10,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, startServer } from './browser.mjs';
+import { launchChromium, settled, startServer } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const SETTLE_MS = 240_000;
@@ -21,10 +21,7 @@ const dialogs = [];
 let answer = false;
 
 /** Wait until every started job has ended (status.js counters on <body>). */
-const settle = () => page.waitForFunction(() => {
-  const b = document.body.dataset;
-  return Number(b.started) > 0 && b.done === b.started && b.state !== 'busy';
-}, null, { timeout: SETTLE_MS, polling: 100 });
+const settle = () => settled(page, SETTLE_MS);
 
 /** The questions asked so far by `who` (budget.js: "The <who> needs ..."). */
 const asked = (who) => dialogs.filter((d) => d.startsWith(`The ${who} needs`));

@@ -25,7 +25,7 @@
 
 use super::geometry::gait_of;
 use super::physics::{height_object, keys, predict_params};
-use super::assembly::{bands_of, probes_array};
+use super::assembly::{bands_of, worker_model, worker_result};
 use super::{from_js, from_json, js_error, to_js, to_json};
 use crate::geometry::budget::Work;
 use crate::geometry::curves::{curve_series, Curve, CurveParams};
@@ -124,21 +124,15 @@ pub fn plan(command: &str, params: JsValue) -> Result<JsValue, JsError> {
 /// refused, like `plan`, when the whole grid's work exceeds the budget without `force`.
 #[wasm_bindgen]
 pub fn connection_rows(params: JsValue, start: usize, end: usize) -> Result<JsValue, JsError> {
-    let (p, grid) = grid_params(params)?;
-    let swimmer = p.model.build().map_err(js_error)?;
-    Work::of(&swimmer, &grid).check(p.force).map_err(js_error)?;
+    let (swimmer, grid) = worker_model(params)?;
     let mut stats = SolverStats::default();
     let rows = ConnectionField::sample_rows(&swimmer, &grid, start..end, &mut stats, &mut |_, _| {}).map_err(js_error)?;
-    let obj = js_sys::Object::new();
-    let set = |k: &str, v: JsValue| {
-        Reflect::set(&obj, &k.into(), &v).map_err(|_| JsError::new("internal error: cannot build the rows object"))
-    };
-    set("start", JsValue::from(start as u32))?;
-    set("end", JsValue::from(end as u32))?;
-    set("values", Float64Array::from(rows.values.as_slice()).into())?;
-    set("probes", probes_array(&rows.probes).into())?;
-    set("solver", to_js(&stats)?)?;
-    Ok(obj.into())
+    let fields = vec![
+        ("start", JsValue::from(start as u32)),
+        ("end", JsValue::from(end as u32)),
+        ("values", Float64Array::from(rows.values.as_slice()).into()),
+    ];
+    worker_result(fields, &rows.probes, &stats)
 }
 
 #[derive(Deserialize)]

@@ -17,6 +17,7 @@
 use super::analysis::{grid_params, Analysis, GridParams};
 use super::{js_error, to_js};
 use crate::geometry::budget::Work;
+use crate::geometry::grid::Grid;
 use crate::physics::branches::{cold_probes as solve_cold, Flood, Probe};
 use crate::physics::connection::{ConnectionField, ConnectionRows, SampleReport};
 use crate::physics::model::Swimmer;
@@ -26,7 +27,7 @@ use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
 /// Probes as a flat `Float64Array`: per probe the node, A's six entries, failed (0 or 1).
-pub(super) fn probes_array(probes: &[Probe]) -> Float64Array {
+fn probes_array(probes: &[Probe]) -> Float64Array {
     let flat: Vec<f64> = probes
         .iter()
         .flat_map(|p| std::iter::once(p.node as f64).chain(p.a).chain([f64::from(u8::from(p.failed))]))
@@ -99,24 +100,35 @@ pub(super) fn bands_of(bands: &Array) -> Result<(Vec<ConnectionRows>, SolverStat
     Ok((rows, stats))
 }
 
-/// `cold_probes({..model, range, grid, force}, nodes)` → `{probes, solver}`: the cold solves
-/// (from the viscous start) at `nodes` for [`Assembly::pending`]; refused, like
-/// `connection_rows`, when the grid's work exceeds the budget without `force`.
-#[wasm_bindgen]
-pub fn cold_probes(params: JsValue, nodes: Vec<u32>) -> Result<JsValue, JsError> {
+/// The model and grid of a worker call (`connection_rows`, `cold_probes`): refused, like
+/// `plan`, when the whole grid's work exceeds the budget without `force`.
+pub(super) fn worker_model(params: JsValue) -> Result<(Swimmer, Grid), JsError> {
     let (p, grid) = grid_params(params)?;
     let swimmer = p.model.build().map_err(js_error)?;
     Work::of(&swimmer, &grid).check(p.force).map_err(js_error)?;
+    Ok((swimmer, grid))
+}
+
+/// A worker call's result: `fields`, then the `probes` (flat, [`probes_array`]) and the
+/// `solver` tally that [`bands_of`] and [`Assembly::feed`] read back.
+pub(super) fn worker_result(fields: Vec<(&str, JsValue)>, probes: &[Probe], stats: &SolverStats) -> Result<JsValue, JsError> {
+    let obj = js_sys::Object::new();
+    let tail = [("probes", probes_array(probes).into()), ("solver", to_js(stats)?)];
+    for (k, v) in fields.into_iter().chain(tail) {
+        Reflect::set(&obj, &k.into(), &v).map_err(|_| JsError::new("internal error: cannot build the worker's result"))?;
+    }
+    Ok(obj.into())
+}
+
+/// `cold_probes({..model, range, grid, force}, nodes)` → `{probes, solver}`: the cold solves
+/// (from the viscous start) at `nodes` for [`Assembly::pending`].
+#[wasm_bindgen]
+pub fn cold_probes(params: JsValue, nodes: Vec<u32>) -> Result<JsValue, JsError> {
+    let (swimmer, grid) = worker_model(params)?;
     let nodes: Vec<usize> = nodes.into_iter().map(|n| n as usize).collect();
     let mut stats = SolverStats::default();
     let probes = solve_cold(&swimmer, &grid.axis(), &nodes, &mut stats).map_err(js_error)?;
-    let obj = js_sys::Object::new();
-    let set = |k: &str, v: JsValue| {
-        Reflect::set(&obj, &k.into(), &v).map(|_| ()).map_err(|_| JsError::new("internal error: cannot build the probes object"))
-    };
-    set("probes", probes_array(&probes).into())?;
-    set("solver", to_js(&stats)?)?;
-    Ok(obj.into())
+    worker_result(Vec::new(), &probes, &stats)
 }
 
 /// A pooled grid being assembled: the field, its failed nodes and the ambiguity search.

@@ -23,8 +23,12 @@ const STAGE_TOLERANCE: f64 = 1e-6;
 pub(super) const DIRECT_ITERATIONS: usize = 15;
 /// Smallest line-search step tried before a step counts as stalled.
 const MIN_STEP: f64 = 1.0 / 256.0;
-/// Iterations of an intermediate continuation stage.
-const STAGE_ITERATIONS: usize = 40;
+/// Iterations of an intermediate continuation stage. A stage that converges does so in 2–6
+/// iterations; one that has not after 8 is cheaper to retry with a shorter step than to grind
+/// on (measured on sidewinding, 21 × 21 over ±8: failed 40-iteration stages were a third of all
+/// evaluations, 176 each; with 8 the continued ξ are bit-identical and the grid needs 27 % fewer
+/// evaluations).
+const STAGE_ITERATIONS: usize = 8;
 
 impl Problem<'_> {
     /// Newton on a sequence of smoother problems, each started from the previous solution.

@@ -43,11 +43,11 @@ export class Analyses {
     return this.cache.get(key);
   }
 
-  /** Sample (over the pool) and assemble; `onProgress(rows, m)`, `onSampled()` once every
+  /** Sample (over the pool) and assemble; `onProgress(rowsDone, rowsTotal)`, `onSampled()` once every
    *  band is in (the pool's share of the update, for the benchmark), `onChecking(nodes)` before
    *  each round of the ambiguity search's cold solves (also in the pool); rejects `.cancelled`. */
   async build({ params, key }, { onProgress, onSampled, onChecking, signal }) {
-    const bands = await this.pool.sampleGrid(params, params.grid, { onProgress, signal });
+    const bands = await this.pool.sampleGrid(params, this.gp.sampled_rows(params), { onProgress, signal });
     onSampled?.();
     await breathe();
     if (signal?.aborted) throw Object.assign(new Error('cancelled'), { cancelled: true });

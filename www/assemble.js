@@ -4,6 +4,15 @@
 // spreads them over the pool. The result is bit for bit `new Analysis(params, bands)`, whose
 // search would run all those solves in the calling thread (the page's main thread).
 
+/** The rows `[start, end)` a pool samples (bindings `sampled_rows`: every row, or the upper
+ *  half for a mirror-symmetric model, whose other rows are images) in about `parts` bands. */
+export function rowBands([start, end], parts) {
+  const rows = Math.max(1, Math.ceil((end - start) / parts));
+  const out = [];
+  for (let s = start; s < end; s += rows) out.push([s, Math.min(end, s + rows)]);
+  return out;
+}
+
 /** Split `nodes` (a Uint32Array) into about `parts` chunks of consecutive nodes. */
 export function chunks(nodes, parts) {
   const size = Math.max(1, Math.ceil(nodes.length / parts));

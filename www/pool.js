@@ -3,13 +3,14 @@
 // No SharedArrayBuffer: bands travel back as transferred Float64Arrays, so any static host
 // works (no COOP/COEP headers).
 //
-// Bands: rows [start, end) of the m-row grid (w1 index), about eight per worker, so that the
+// Bands: rows [start, end) of the grid's sampled rows (w1 index; bindings `sampled_rows`),
+// about eight per worker, so that the
 // last band to finish idles the other workers for an eighth of their share at most, and the
 // progress bar moves in steps of a few rows and a cancel waits for at most one band. The
 // bands come back in any order; bindings `Assembly` (assemble.js) joins them bit for bit as the serial
 // field (ConnectionField::from_rows).
 import { Compute } from './rpc.js';
-import { chunks } from './assemble.js';
+import { chunks, rowBands } from './assemble.js';
 
 /** Workers to start: one per core, at most `cap` (four already saturate a laptop). */
 export function poolSize(cap = 4) {
@@ -44,24 +45,18 @@ export class Pool {
     return Promise.race([call, stopped]);
   }
 
-  /** The bands of rows of an m-row grid for this pool. */
-  bands(m) {
-    const rows = Math.max(1, Math.ceil(m / (BANDS_PER_WORKER * this.size)));
-    const out = [];
-    for (let start = 0; start < m; start += rows) out.push([start, Math.min(m, start + rows)]);
-    return out;
-  }
-
   /** The cold solves at `nodes` (a Uint32Array) for the ambiguity search, spread over the
    *  pool: resolves to the `cold_probes` results. */
   coldProbes(params, nodes, signal) {
     return Promise.all(chunks(nodes, 2 * this.size).map((part) => this.run('cold_probes', { params, nodes: part }, signal)));
   }
 
-  /** Sample the connection of `params` ({..model, range, grid}) on all `m` rows:
-   *  resolves to the `connection_rows` results; `onProgress(rowsDone, m)` after each band. */
-  async sampleGrid(params, m, { onProgress, signal } = {}) {
-    const queue = this.bands(m);
+  /** Sample the connection of `params` ({..model, range, grid}) on the `rows` [start, end)
+   *  (bindings `sampled_rows`): resolves to the `connection_rows` results;
+   *  `onProgress(rowsDone, rowsTotal)` after each band. */
+  async sampleGrid(params, rows, { onProgress, signal } = {}) {
+    const queue = rowBands(rows, BANDS_PER_WORKER * this.size);
+    const total = rows[1] - rows[0];
     const results = [];
     let done = 0;
     const drain = async () => {
@@ -70,7 +65,7 @@ export class Pool {
         const [start, end] = queue.shift();
         results.push(await this.run('connection_rows', { params, start, end }, signal));
         done += end - start;
-        onProgress?.(done, m);
+        onProgress?.(done, total);
       }
     };
     await Promise.all(this.workers.map(drain));

@@ -76,7 +76,9 @@ test('agreed, the grid beyond the budget is sampled (cancelled after its first b
   await setGrid(251);
   await page.waitForFunction(() => {
     const p = document.getElementById('progress').dataset;
-    return p.total === '251' && Number(p.done) > 0;
+    // 126 rows: granular subsurface has no handedness, so of the 251 rows those from the
+    // centre up are sampled and the others are their mirror images (bindings sampled_rows).
+    return p.total === '126' && Number(p.done) > 0;
   }, null, { timeout: SETTLE_MS, polling: 100 });
   assert.equal(asked('analysis').length, 2, 'asked again for the declined grid');
   assert.equal(await page.$eval('#errors', (el) => el.textContent), '', 'the workers accepted the forced grid');

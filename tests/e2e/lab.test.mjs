@@ -235,7 +235,8 @@ test('the pooled grid equals the serial grid bit for bit in Chromium', async () 
   const same = await page.evaluate(async () => {
     const gp = await import('./pkg/geophase.js');
     const params = { substrate: 'granular-subsurface', range: 6, grid: 7 };
-    const bands = [[3, 7], [0, 3]].map(([s, e]) => gp.connection_rows(params, s, e));
+    // No handedness: the sampled rows are 3..7, rows 0..3 their mirror images.
+    const bands = [[5, 7], [3, 5]].map(([s, e]) => gp.connection_rows(params, s, e));
     const pooled = new gp.Analysis(params, bands).maps();
     const serial = gp.height(params);
     return ['x', 'y', 'theta', 'residual'].every((k) => pooled[k].every((v, i) => Object.is(v, serial[k][i])));

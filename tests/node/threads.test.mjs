@@ -40,14 +40,18 @@ test('--threads is checked: a whole number, once, and only for the pooled comman
 test('bands assembled by Analysis equal the serial height() grid bit for bit (node wasm)', () => {
   const g = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
   const params = { substrate: 'granular-subsurface', range: 6, grid: 7 };
-  const bands = [[4, 7], [0, 1], [1, 4]].map(([s, e]) => g.connection_rows(params, s, e));
+  // No handedness: rows 3..7 are sampled, rows 0..3 are their mirror images.
+  assert.deepEqual(Array.from(g.sampled_rows(params)), [3, 7]);
+  assert.deepEqual(Array.from(g.sampled_rows({ substrate: 'sidewinding', range: 6, grid: 7 })), [0, 7]);
+  const bands = [[5, 7], [3, 4], [4, 5]].map(([s, e]) => g.connection_rows(params, s, e));
   const pooled = new g.Analysis(params, bands).maps();
   const serial = g.height(params);
   for (const k of ['x', 'y', 'theta', 'residual']) {
     assert.deepEqual(Array.from(pooled[k]), Array.from(serial[k]), k); // deepEqual on numbers: Object.is per value
   }
   assert.deepEqual(pooled.solver, serial.solver);
-  assert.throws(() => new g.Analysis(params, bands.slice(1)), /grid row 4 is missing/);
+  assert.throws(() => new g.Analysis(params, bands.slice(1)), /grid row 5 is missing/);
+  assert.throws(() => new g.Analysis(params, [...bands, g.connection_rows(params, 0, 3)]), /grid row 0 is the mirror image of row 6/);
 });
 
 // Bare sidewinding at 1.5 waves has 32 ambiguous nodes on 21 × 21 over ±12 (the count the

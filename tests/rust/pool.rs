@@ -10,19 +10,22 @@ use geophase::geometry::{curve, curve_series, CurveKind, CurveParams};
 use geophase::geometry::{predict, predict_on, PredictParams};
 use geophase::geometry::{AnalysisOptions, SampledModel};
 use geophase::geometry::MpcParams;
-use geophase::physics::ConnectionField;
+use geophase::physics::{mirror, ConnectionField};
 use geophase::physics::{ModelParams, SolverStats};
 use wasm_bindgen_test::wasm_bindgen_test;
 
-/// A model sampled in the bands `splits` (row ranges covering the grid in any order).
-fn pooled(model: &ModelParams, grid: geophase::geometry::Grid, splits: &[std::ops::Range<usize>]) -> SampledModel {
+/// A model sampled in three bands of its sampled rows (all rows, or the upper half when the
+/// model is mirror-symmetric), assembled out of order.
+fn pooled(model: &ModelParams, grid: geophase::geometry::Grid) -> SampledModel {
     let swimmer = model.build().unwrap();
     let mut stats = SolverStats::default();
-    let bands: Vec<_> = splits
-        .iter()
-        .map(|r| ConnectionField::sample_rows(&swimmer, &grid, r.clone(), &mut stats, &mut |_, _| {}).unwrap())
+    let rows = mirror::sampled_rows(&swimmer, grid.m());
+    let (a, b) = (rows.start + rows.len() / 3, rows.start + 2 * rows.len() / 3);
+    let bands: Vec<_> = [b..rows.end, rows.start..a, a..b]
+        .into_iter()
+        .map(|r| ConnectionField::sample_rows(&swimmer, &grid, r, &mut stats, &mut |_, _| {}).unwrap())
         .collect();
-    let base = ConnectionField::from_rows(grid, &bands).unwrap();
+    let base = ConnectionField::from_rows(&swimmer, grid, &bands).unwrap();
     let frame = swimmer.frame();
     let probes: Vec<_> = bands.iter().flat_map(|b| b.probes.iter().copied()).collect();
     let sampled = base.checked(&swimmer, &probes, &mut stats).unwrap();
@@ -46,7 +49,7 @@ fn ambiguity_probes_computed_with_the_bands_give_the_serial_report_and_counts() 
         .collect();
     let probes: Vec<_> = bands.iter().flat_map(|b| b.probes.iter().copied()).collect();
     assert_eq!(probes.len(), 49, "7 × 7 probe nodes, none masked");
-    let (_, report) = ConnectionField::from_rows(grid, &bands).unwrap().checked(&swimmer, &probes, &mut stats).unwrap();
+    let (_, report) = ConnectionField::from_rows(&swimmer, grid, &bands).unwrap().checked(&swimmer, &probes, &mut stats).unwrap();
     assert!(!report.ambiguous.is_empty());
     assert_eq!(report, serial);
     assert_eq!(stats, serial_stats);
@@ -55,14 +58,14 @@ fn ambiguity_probes_computed_with_the_bands_give_the_serial_report_and_counts() 
 #[wasm_bindgen_test(unsupported = test)]
 fn predict_on_pooled_bands_is_predict() {
     let p = PredictParams { amplitude: 5.0, offset: 1.0, options: AnalysisOptions { grid: 11, ..Default::default() }, ..Default::default() };
-    let analysis = pooled(&p.model, p.sample_grid().unwrap(), &[6..11, 0..3, 3..6]);
+    let analysis = pooled(&p.model, p.sample_grid().unwrap());
     assert_eq!(predict_on(&analysis, &p).unwrap(), predict(&p).unwrap());
 }
 
 #[wasm_bindgen_test(unsupported = test)]
 fn curve_series_on_pooled_bands_is_curve() {
     let p = CurveParams { kind: CurveKind::Offset, amplitude: 6.0, points: 3, rft: false, options: AnalysisOptions { grid: 9, ..Default::default() }, ..Default::default() };
-    let analysis = pooled(&p.model, p.sample_grid().unwrap(), &[0..5, 5..9]);
+    let analysis = pooled(&p.model, p.sample_grid().unwrap());
     let serial = curve(&p).unwrap();
     let series = curve_series(&analysis, &p, None).unwrap();
     assert_eq!(format!("{:?}", series), format!("{:?}", serial.series[0]));
@@ -87,9 +90,12 @@ mod bindings {
 
     #[wasm_bindgen_test]
     fn bands_through_the_exports_equal_the_serial_height_export_bit_for_bit() {
+        // Granular subsurface has no handedness: rows 3..7 are sampled, 0..3 are their images.
         let json = r#"{"substrate": "granular-subsurface", "range": 6, "grid": 7}"#;
+        let rows = bindings::sampled_rows(params(json)).unwrap();
+        assert_eq!(rows, [3, 7]);
         let bands = Array::new();
-        for (s, e) in [(4, 7), (0, 2), (2, 4)] {
+        for (s, e) in [(5, 7), (3, 4), (4, 5)] {
             bands.push(&bindings::connection_rows(params(json), s, e).unwrap());
         }
         let pooled = bindings::Analysis::new(params(json), bands).unwrap().maps().unwrap();
@@ -101,12 +107,17 @@ mod bindings {
     }
 
     #[wasm_bindgen_test]
-    fn a_missing_band_is_a_js_error_naming_the_row() {
+    fn a_missing_or_image_band_is_a_js_error_naming_the_row() {
         let json = r#"{"drag_ratio": 2, "range": 6, "grid": 5}"#;
-        let bands = Array::of1(&bindings::connection_rows(params(json), 0, 3).unwrap());
-        let err = bindings::Analysis::new(params(json), bands).err().unwrap();
-        let msg = Reflect::get(&JsValue::from(err), &"message".into()).unwrap().as_string().unwrap();
-        assert!(msg.contains("grid row 3 is missing"), "{msg}");
+        let message = |band: (usize, usize)| {
+            let bands = Array::of1(&bindings::connection_rows(params(json), band.0, band.1).unwrap());
+            let err = bindings::Analysis::new(params(json), bands).err().unwrap();
+            Reflect::get(&JsValue::from(err), &"message".into()).unwrap().as_string().unwrap()
+        };
+        let msg = message((2, 4));
+        assert!(msg.contains("grid row 4 is missing"), "{msg}");
+        let msg = message((0, 5));
+        assert!(msg.contains("grid row 0 is the mirror image of row 4"), "{msg}");
     }
 }
 
@@ -125,7 +136,7 @@ fn the_flood_fed_in_rounds_and_pieces_finds_the_serial_ambiguous_nodes() {
     assert_eq!(serial.ambiguous.len(), 32);
     let mut stats = SolverStats::default();
     let rows = ConnectionField::sample_rows(&swimmer, &grid, 0..21, &mut stats, &mut |_, _| {}).unwrap();
-    let field = ConnectionField::from_rows(grid, std::slice::from_ref(&rows)).unwrap();
+    let field = ConnectionField::from_rows(&swimmer, grid, std::slice::from_ref(&rows)).unwrap();
     let mut flood = Flood::new(&swimmer, &field, &rows.probes);
     let (mut rounds, axis) = (0, grid.axis());
     loop {

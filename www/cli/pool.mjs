@@ -13,7 +13,7 @@
 import { Worker, isMainThread, parentPort } from 'node:worker_threads';
 import { createRequire } from 'node:module';
 import { UsageError, shown } from './types.mjs';
-import { assemble, chunks } from '../assemble.js';
+import { assemble, chunks, rowBands } from '../assemble.js';
 
 export const POOLED = ['height', 'predict', 'sweep', 'curve'];
 const CALLS = ['height', 'predict', 'curve'];
@@ -70,11 +70,10 @@ class ThreadPool {
     return Promise.all(parts.map((part, k) => this.call(this.workers[k % this.workers.length], { params, nodes: part })));
   }
 
-  /** All m rows of `params`' grid, in bands of about four per thread. */
-  async sample(params, m) {
-    const rows = Math.max(1, Math.ceil(m / (4 * this.workers.length)));
-    const queue = [];
-    for (let start = 0; start < m; start += rows) queue.push([start, Math.min(m, start + rows)]);
+  /** The sampled `rows` [start, end) of `params`' grid (bindings `sampled_rows`), in bands
+   *  of about four per thread. */
+  async sample(params, rows) {
+    const queue = rowBands(rows, 4 * this.workers.length);
     const bands = [];
     await Promise.all(this.workers.map(async (w) => {
       while (queue.length) {
@@ -94,7 +93,7 @@ class ThreadPool {
 async function pooledCall(g, pool, name, params) {
   if (name === 'curve' && params.drag_ratios?.length) return g.curve(params); // one grid per ratio
   const sample = g.plan(name, params);
-  const bands = await pool.sample(sample, sample.grid);
+  const bands = await pool.sample(sample, g.sampled_rows(sample));
   const analysis = await assemble(g, sample, bands, (nodes) => pool.coldProbes(sample, nodes));
   try {
     return name === 'height' ? analysis.maps() : analysis[name](params);

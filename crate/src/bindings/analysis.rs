@@ -6,7 +6,8 @@
 //! 1. `plan(command, params)` → `{..model, mpc, force, range, grid}`: the grid the command
 //!    would sample, refused when its work exceeds the budget without `force`
 //!    ([`crate::geometry::budget`]; `work(command, params)` gives the estimate beforehand);
-//! 2. each worker: `connection_rows({..model, range, grid}, start, end)` → `{start, end,
+//! 2. the pool splits `sampled_rows({..model, range, grid})` into bands, and each worker
+//!    computes `connection_rows({..model, range, grid}, start, end)` → `{start, end,
 //!    values, probes, solver}`, `values` a `Float64Array((end − start) · m · 7)` row-major over
 //!    (i, j, entry) with the entries A_x,w1, A_x,w2, A_y,w1, A_y,w2, A_θ,w1, A_θ,w2, residual
 //!    ([`ConnectionRows`]), `probes` a `Float64Array(k · 8)`: per ambiguity probe of these rows
@@ -36,6 +37,7 @@ use crate::geometry::predict::{predict_on, Displacement};
 use crate::geometry::sampled::SampledModel;
 use crate::physics::branches::Probe;
 use crate::physics::connection::{ConnectionField, SampleReport};
+use crate::physics::mirror;
 use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::{simulate, DEFAULT_STEPS};
@@ -119,6 +121,16 @@ pub fn plan(command: &str, params: JsValue) -> Result<JsValue, JsError> {
     to_js(&sample)
 }
 
+/// `sampled_rows({..model, range, grid})` → `[start, end]`: the rows a pool samples (all, or
+/// from the centre up when the model is mirror-symmetric: [`crate::physics::mirror`]).
+#[wasm_bindgen]
+pub fn sampled_rows(params: JsValue) -> Result<Vec<u32>, JsError> {
+    let (p, grid) = grid_params(params)?;
+    let swimmer = p.model.build().map_err(js_error)?;
+    let rows = mirror::sampled_rows(&swimmer, grid.m());
+    Ok(vec![rows.start as u32, rows.end as u32])
+}
+
 /// `connection_rows({..model, range, grid, force}, start, end)` → `{start, end, values,
 /// solver}`: the connection on grid rows `start..end` (see the module doc for the layout);
 /// refused, like `plan`, when the whole grid's work exceeds the budget without `force`.
@@ -184,7 +196,8 @@ impl Analysis {
 
 #[wasm_bindgen]
 impl Analysis {
-    /// Assembles `bands` (an array of `connection_rows` results covering every row once) on
+    /// Assembles `bands` (an array of `connection_rows` results covering the `sampled_rows`
+    /// once) on
     /// the grid of `{..model, range, grid, mpc}` and solves the mpc gauge for frame `mpc`.
     /// The ambiguity search runs here, in this thread; [`super::assembly::Assembly`] gives the
     /// same analysis with its cold solves spread over the pool.
@@ -194,7 +207,7 @@ impl Analysis {
         let (rows, mut stats) = bands_of(&bands)?;
         let probes: Vec<Probe> = rows.iter().flat_map(|r| r.probes.iter().copied()).collect();
         let swimmer = p.model.build().map_err(js_error)?;
-        let sampled = ConnectionField::from_rows(grid, &rows)
+        let sampled = ConnectionField::from_rows(&swimmer, grid, &rows)
             .and_then(|field| field.checked(&swimmer, &probes, &mut stats))
             .map_err(js_error)?;
         Analysis::from_parts(swimmer, sampled, stats, &p.mpc)

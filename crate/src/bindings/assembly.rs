@@ -144,7 +144,7 @@ pub struct Assembly {
 
 #[wasm_bindgen]
 impl Assembly {
-    /// Assembles `bands` (`connection_rows` results covering every row once) on the grid of
+    /// Assembles `bands` (`connection_rows` results covering the `sampled_rows` once) on the grid of
     /// `{..model, range, grid, mpc}`.
     #[wasm_bindgen(constructor)]
     pub fn new(params: JsValue, bands: Array) -> Result<Assembly, JsError> {
@@ -152,7 +152,7 @@ impl Assembly {
         let (rows, stats) = bands_of(&bands)?;
         let probes: Vec<Probe> = rows.iter().flat_map(|r| r.probes.iter().copied()).collect();
         let swimmer = params.model.build().map_err(js_error)?;
-        let field = ConnectionField::from_rows(grid, &rows).map_err(js_error)?;
+        let field = ConnectionField::from_rows(&swimmer, grid, &rows).map_err(js_error)?;
         let failed = field.failed_nodes(&swimmer).map_err(js_error)?;
         let flood = Flood::new(&swimmer, &field, &probes);
         Ok(Assembly { params, swimmer, field, failed, flood, stats })

@@ -21,7 +21,7 @@ mod plots;
 mod science;
 mod work;
 
-pub use analysis::{connection_rows, plan, rft_net, Analysis};
+pub use analysis::{connection_rows, plan, rft_net, sampled_rows, Analysis};
 pub use assembly::{cold_probes, Assembly};
 pub use work::work;
 pub use kinematics::{example_csv, midline_kind, pca, preset_example, PcaReader};

@@ -8,7 +8,9 @@
 //! balance has several solutions (the sidewinder preset below w2 ≈ −4: multi-start Newton finds
 //! three for α̇ = ±e₂ at (w1, w2) = (−1, −8.33)), follows the branch connected to the
 //! unambiguous centre line instead of landing on a different one at every node (the
-//! checkerboard that cold starts from the viscous solution gave).
+//! checkerboard that cold starts from the viscous solution gave). A swimmer without handedness
+//! sweeps only the rows from the centre up; the others are their mirror images, and so are
+//! their cold solves ([`crate::physics::mirror`]).
 //!
 //! **Ambiguous nodes.** Every [`PROBE`]-th node along both axes is also solved from the viscous
 //! start; where that converges to a different ξ (relative difference above
@@ -25,6 +27,7 @@
 
 use crate::error::{Error, Result};
 use crate::physics::connection::{local_connection, solve_node, ConnectionField, NodeSolve};
+use crate::physics::mirror;
 use crate::physics::model::Swimmer;
 use crate::physics::rft::NodeContext;
 use crate::physics::solve::SolverStats;
@@ -123,6 +126,9 @@ pub fn cold_probes(swimmer: &Swimmer, axis: &[f64], nodes: &[usize], stats: &mut
 /// is a probe node or a neighbour of an ambiguous one.
 pub struct Flood {
     m: usize,
+    /// The sampled rows ([`mirror::sampled_rows`]): a node outside them takes the mirror image
+    /// of its image node's cold solve.
+    sampled: std::ops::Range<usize>,
     known: std::collections::HashMap<usize, Probe>,
     checked: Vec<bool>,
     queue: Vec<usize>,
@@ -134,13 +140,27 @@ impl Flood {
     /// one solution).
     pub fn new(swimmer: &Swimmer, field: &ConnectionField, probes: &[Probe]) -> Flood {
         let m = field.grid().m();
+        let sampled = mirror::sampled_rows(swimmer, m);
+        let on_lattice = |n: usize| (n / m).is_multiple_of(PROBE) && (n % m).is_multiple_of(PROBE);
         let queue = if swimmer.law().is_linear() {
             Vec::new()
         } else {
-            (0..m * m).filter(|n| (n / m).is_multiple_of(PROBE) && (n % m).is_multiple_of(PROBE)).collect()
+            (0..m * m).filter(|&n| on_lattice(mirror::source_node(&sampled, m, n))).collect()
         };
         let known = probes.iter().map(|p| (p.node, *p)).collect();
-        Flood { m, known, checked: vec![false; m * m], queue, ambiguous: Vec::new() }
+        Flood { m, sampled, known, checked: vec![false; m * m], queue, ambiguous: Vec::new() }
+    }
+
+    /// A at node `n` from the viscous start, and whether that failed, if known: its own cold
+    /// solve, or the mirror image of its image node's.
+    fn cold(&self, n: usize) -> Option<([f64; 6], bool)> {
+        let source = mirror::source_node(&self.sampled, self.m, n);
+        let probe = self.known.get(&source)?;
+        let mut a = probe.a;
+        if source != n {
+            mirror::mirror_entries(&mut a);
+        }
+        Some((a, probe.failed))
     }
 
     /// Checks every queued node whose cold solve is known; returns the queued nodes still
@@ -149,17 +169,19 @@ impl Flood {
         let m = self.m;
         let at = |n: usize| [0, 1, 2, 3, 4, 5].map(|e| field.entries[e / 2][e % 2].values()[n]);
         let mut need = std::collections::BTreeSet::new();
+        let mut waiting = Vec::new();
         while let Some(n) = self.queue.pop() {
             let here = at(n);
             if self.checked[n] || here.iter().any(|v| v.is_nan()) {
                 continue;
             }
-            let Some(cold) = self.known.get(&n) else {
-                need.insert(n);
+            let Some((cold, failed)) = self.cold(n) else {
+                need.insert(mirror::source_node(&self.sampled, m, n));
+                waiting.push(n);
                 continue;
             };
             self.checked[n] = true;
-            if cold.failed || !differ(&cold.a, &here) {
+            if failed || !differ(&cold, &here) {
                 continue;
             }
             self.ambiguous.push(n);
@@ -170,9 +192,8 @@ impl Flood {
                 }
             }
         }
-        let need: Vec<usize> = need.into_iter().collect();
-        self.queue.extend(need.iter().rev());
-        need
+        self.queue.extend(waiting.iter().rev());
+        need.into_iter().collect()
     }
 
     /// Hands back cold solves ([`cold_probes`]) of pending nodes.

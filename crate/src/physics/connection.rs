@@ -13,6 +13,7 @@ use crate::error::{Error, Result};
 use crate::geometry::grid::{Grid, ScalarField};
 use crate::physics::model::Swimmer;
 use crate::physics::branches;
+use crate::physics::mirror;
 use crate::physics::solve::{solve, SolverStats};
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -178,9 +179,9 @@ impl ConnectionField {
         stats: &mut SolverStats,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<(Self, SampleReport)> {
-        let rows = Self::sample_rows(swimmer, &grid, 0..grid.m(), stats, progress)?;
+        let rows = Self::sample_rows(swimmer, &grid, mirror::sampled_rows(swimmer, grid.m()), stats, progress)?;
         let probes = rows.probes.clone();
-        Self::from_rows(grid, &[rows])?.checked(swimmer, &probes, stats)
+        Self::from_rows(swimmer, grid, &[rows])?.checked(swimmer, &probes, stats)
     }
 
     /// The checks every assembled field gets, serial or from a worker pool's bands (so both
@@ -239,15 +240,22 @@ impl ConnectionField {
         Ok(ConnectionRows { rows, values, probes })
     }
 
-    /// Assembles bands of rows that together cover every row of `grid` once.
-    pub fn from_rows(grid: Grid, bands: &[ConnectionRows]) -> Result<Self> {
+    /// Assembles bands of rows that together cover the sampled rows of `grid` once
+    /// ([`mirror::sampled_rows`]: all rows, or for a mirror-symmetric swimmer those from the
+    /// centre up, whose images fill the others).
+    pub fn from_rows(swimmer: &Swimmer, grid: Grid, bands: &[ConnectionRows]) -> Result<Self> {
         let m = grid.m();
         let e = ConnectionRows::ENTRIES;
+        let sampled = mirror::sampled_rows(swimmer, m);
         let mut values = vec![vec![f64::NAN; m * m]; e];
         let mut covered = vec![false; m];
         for band in bands {
             if band.rows.end > m || band.values.len() != band.rows.len() * m * e {
                 return Err(Error::param("rows", format!("a band of rows {:?} does not fit a {m}-node grid", band.rows)));
+            }
+            if band.rows.start < sampled.start {
+                let i = band.rows.start;
+                return Err(Error::param("rows", format!("grid row {i} is the mirror image of row {}: this model samples rows {sampled:?}", m - 1 - i)));
             }
             for (k, node) in band.values.chunks_exact(e).enumerate() {
                 let (i, j) = (band.rows.start + k / m, k % m);
@@ -259,8 +267,16 @@ impl ConnectionField {
                 }
             }
         }
-        if let Some(i) = covered.iter().position(|&c| !c) {
+        if let Some(i) = sampled.clone().find(|&i| !covered[i]) {
             return Err(Error::param("rows", format!("grid row {i} is missing")));
+        }
+        for n in 0..sampled.start * m {
+            let source = mirror::mirror_node(m, n);
+            let mut node: Vec<f64> = values.iter().map(|v| v[source]).collect();
+            mirror::mirror_entries(&mut node);
+            for (c, v) in node.into_iter().enumerate() {
+                values[c][n] = v;
+            }
         }
         let fields: Vec<ScalarField> = values.into_iter().map(|v| ScalarField::new(grid, v)).collect::<Result<_>>()?;
         let [xw1, xw2, yw1, yw2, tw1, tw2, residual]: [ScalarField; 7] =
@@ -310,16 +326,18 @@ mod tests {
         let grid = Grid::symmetric(7.0, 9).unwrap();
         let mut st = SolverStats::default();
         let serial = ConnectionField::sample(&s, grid, &mut st, &mut |_, _| {}).unwrap();
-        let bands: Vec<_> = [4..9, 0..4]
+        // Viscous drag has no handedness: rows 4..9 are sampled, 0..4 are their images.
+        let bands: Vec<_> = [6..9, 4..6, 0..4]
             .into_iter()
             .map(|r| ConnectionField::sample_rows(&s, &grid, r, &mut st, &mut |_, _| {}).unwrap())
             .collect();
-        let pooled = ConnectionField::from_rows(grid, &bands).unwrap();
+        let pooled = ConnectionField::from_rows(&s, grid, &bands[..2]).unwrap();
         for (a, b) in serial.entries.iter().flatten().zip(pooled.entries.iter().flatten()) {
             assert!(a.values().iter().zip(b.values()).all(|(x, y)| x.to_bits() == y.to_bits()));
         }
-        assert!(ConnectionField::from_rows(grid, &bands[..1]).is_err(), "a missing row is refused");
-        assert!(ConnectionField::from_rows(grid, &[bands[0].clone(), bands[0].clone()]).is_err());
+        assert!(ConnectionField::from_rows(&s, grid, &bands[..1]).is_err(), "a missing row is refused");
+        assert!(ConnectionField::from_rows(&s, grid, &bands).is_err(), "an image row is refused");
+        assert!(ConnectionField::from_rows(&s, grid, &[bands[0].clone(), bands[0].clone()]).is_err());
     }
 
     #[test]

@@ -14,6 +14,7 @@
 //! 6. `connection`: ξ = −A(α) α̇, regressed over shape-velocity directions for nonlinear
 //!    laws, and sampled on a grid;
 //!    `branches` sweeps the grid by continuation, masks failed nodes and finds ambiguous ones;
+//!    `mirror`: A(−α) = −diag(1, −1, −1) A(α) without handedness, so grids solve half their rows;
 //! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on stage 3).
 //!
 //! Units: lengths in body lengths (BL), angles in rad, velocities per unit time of the gait.
@@ -22,6 +23,7 @@ pub(crate) mod body;
 pub(crate) mod branches;
 pub(crate) mod connection;
 pub(crate) mod contact;
+pub mod mirror;
 pub(crate) mod model;
 pub(crate) mod params;
 pub(crate) mod presets;

@@ -35,7 +35,9 @@
 //! (`solve/newton.rs`) takes over. It is not a kink (the laws are C¹) nor the contact weights
 //! (c(s) depends on α only, not on ξ). Not fixed here: a quadratic backtracking model did not
 //! cut the count (tried and measured); what does cut the work per grid point is starting near
-//! the answer (continuation along the grid rows) and solving half of the directions.
+//! the answer (continuation along the grid rows), solving half of the directions (odd laws),
+//! half of the grid rows (laws without handedness, [`crate::physics::mirror`]), and giving up
+//! a continuation stage early (`solve/newton.rs`).
 //!
 //! Rate-independent laws ([`ForceLaw::rate_independent`]) see node velocities divided by the
 //! RMS shape-change speed U = √(∫ |u|² ds), so their regularisation ε is relative to U and ξ is

@@ -60,6 +60,11 @@ impl ForceLaw for Coulomb {
         true
     }
 
+    /// P is built from ĉ (even under the mirror image) and Q from ŝ times even functions.
+    fn is_mirror_symmetric(&self) -> bool {
+        true
+    }
+
     /// The smooth Heaviside turns into 1 − H under v → −v, so only equal μ_f, μ_b keep f odd.
     fn is_odd(&self) -> bool {
         self.mu_forward == self.mu_backward

@@ -77,6 +77,11 @@ impl ForceLaw for GranularSubsurface {
         true
     }
 
+    /// P is built from ĉ (even under the mirror image) and Q from ŝ times even functions.
+    fn is_mirror_symmetric(&self) -> bool {
+        true
+    }
+
     /// ĉ, ŝ are odd in v and the fit uses them through odd products with even |ĉ|, |ŝ|.
     fn is_odd(&self) -> bool {
         true

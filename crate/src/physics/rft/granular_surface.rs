@@ -101,6 +101,11 @@ impl ForceLaw for GranularSurface {
         true
     }
 
+    /// P is built from ĉ (even under the mirror image) and Q from ŝ times even functions.
+    fn is_mirror_symmetric(&self) -> bool {
+        true
+    }
+
     /// The wall terms are odd (sgn ĉ · f_t(ψ(|ŝ|, |ĉ|)) and ŝ · g(ŝ²)); the belly friction
     /// switches μ_f ↔ μ_b under v → −v, so only equal μ_f, μ_b keep f odd.
     fn is_odd(&self) -> bool {

@@ -84,6 +84,16 @@ pub trait ForceLaw: std::fmt::Debug + Send + Sync {
         false
     }
 
+    /// True when the law has no handedness: for the mirror image M = diag(1, −1) of a segment
+    /// and its velocity, f(Mv, Mt) = M f(v, t) exactly. Every law here builds f = −P t − Q n
+    /// from v·t (unchanged by M) and v·n (negated, since n = J t turns into −M n) with P even
+    /// and Q odd in v·n. Then the connection of a shape-symmetric swimmer obeys
+    /// A(−α) = −diag(1, −1, −1) A(α), and a grid samples only half of its rows
+    /// ([`crate::physics::mirror`]).
+    fn is_mirror_symmetric(&self) -> bool {
+        false
+    }
+
     /// The parameter that scales every force of this law (named as the likely culprit when
     /// forces overflow), if there is one.
     fn force_parameter(&self) -> Option<&'static str> {
@@ -189,6 +199,23 @@ pub(crate) fn check_rate_independent(law: &dyn ForceLaw, odd: bool) {
             }
         }
     }
+    check_mirror_symmetric(law);
     let zero = law.force([0.0, 0.0], t, ctx).f;
     assert!(zero[0].abs() < 1e-12 && zero[1].abs() < 1e-12, "f(0) = 0: {zero:?}");
+}
+
+/// f(Mv, Mt) = M f(v, t) bit for bit, M = diag(1, −1), for a law that says it is mirror
+/// symmetric (the connection's mirrored rows rely on it).
+#[cfg(test)]
+pub(crate) fn check_mirror_symmetric(law: &dyn ForceLaw) {
+    assert!(law.is_mirror_symmetric(), "every law here has no handedness");
+    let ctx = NodeContext { contact: 0.4, load: 0.9 };
+    let mirror = |a: [f64; 2]| [a[0], -a[1]];
+    for k in 0..24 {
+        let (phi, tau) = (0.3 + k as f64 * 0.61, 0.1 - k as f64 * 0.37);
+        let (v, t) = ([2.0 * phi.cos(), 2.0 * phi.sin()], [tau.cos(), tau.sin()]);
+        let f = law.force(v, t, ctx).f;
+        let g = law.force(mirror(v), mirror(t), ctx).f;
+        assert_eq!(g, mirror(f), "mirror image at v {v:?}, t {t:?}");
+    }
 }

@@ -44,6 +44,11 @@ impl ForceLaw for Viscous {
     fn is_odd(&self) -> bool {
         true
     }
+
+    /// Drag along t and along n, each proportional to its own velocity component.
+    fn is_mirror_symmetric(&self) -> bool {
+        true
+    }
 }
 
 #[cfg(test)]
@@ -58,6 +63,11 @@ mod tests {
         let across = law.force([0.0, 1.0], t, NodeContext::FULL).f;
         assert_eq!(along, [-1.0, 0.0]);
         assert_eq!(across, [0.0, -2.0]);
+    }
+
+    #[test]
+    fn has_no_handedness() {
+        super::super::check_mirror_symmetric(&Viscous::new(1.3).unwrap());
     }
 
     #[test]

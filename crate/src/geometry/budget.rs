@@ -9,9 +9,12 @@
 //! with D the directions A is fitted on (K = `directions` for a nonlinear law, the two unit
 //! vectors for a linear one, [`crate::physics::connection`]) and N = `segments`. A run that
 //! samples several grids (the series of a curve, the runs of a `--vary` band) adds them up.
-//! Odd laws solve half of the K directions and mirror the rest, and the ambiguity probes of
-//! [`crate::physics::branches`] add about 1/16; both are inside the measured cost below, so
-//! W counts all K.
+//! Odd laws solve half of the K directions and mirror the rest, swimmers without handedness
+//! solve half of the grid rows ([`crate::physics::mirror`]), and the ambiguity probes of
+//! [`crate::physics::branches`] add about 1/16; W counts every node and all K, so it is an
+//! upper bound of the work. The per-unit costs below were measured before the row and
+//! continuation savings of bench/RESULTS.md "Session 5" (sidewinding is 1.3×, the granular laws
+//! 1.8× cheaper now), so the time a refusal quotes is conservative too.
 //!
 //! **Why the limit is [`WORK_LIMIT`].** Measured CPU cost per unit of W (bench/RESULTS.md,
 //! wasm in node, one core, K = 8, N = 100, so 800 units per grid point of a nonlinear law):

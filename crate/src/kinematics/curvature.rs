@@ -16,31 +16,48 @@ use std::f64::consts::PI;
 
 /// Curvature at each point of a midline (≥ 3 points, no duplicate adjacent points).
 pub fn curvature(points: &[[f64; 2]]) -> Vec<f64> {
-    let n = points.len();
-    if n < 3 {
-        return vec![0.0; n];
-    }
-    let mut theta = Vec::with_capacity(n - 1);
-    let mut len = Vec::with_capacity(n - 1);
-    for w in points.windows(2) {
-        let (dx, dy) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
-        theta.push(dy.atan2(dx));
-        len.push((dx * dx + dy * dy).sqrt());
-    }
-    unwrap(&mut theta);
-    let mut kappa = vec![0.0; n];
-    for j in 1..n - 1 {
-        let ds = 0.5 * (len[j - 1] + len[j]);
-        kappa[j] = if ds > 0.0 { (theta[j] - theta[j - 1]) / ds } else { 0.0 };
-    }
-    if n >= 4 {
-        kappa[0] = 2.0 * kappa[1] - kappa[2];
-        kappa[n - 1] = 2.0 * kappa[n - 2] - kappa[n - 3];
-    } else {
-        kappa[0] = kappa[1];
-        kappa[n - 1] = kappa[1];
-    }
+    let mut kappa = Vec::with_capacity(points.len());
+    Curvature::default().curvature(points, &mut kappa);
     kappa
+}
+
+/// [`curvature`] with its buffers (chord angles and lengths) kept from one midline to the next.
+#[derive(Debug, Clone, Default)]
+pub struct Curvature {
+    theta: Vec<f64>,
+    len: Vec<f64>,
+}
+
+impl Curvature {
+    /// [`curvature`] of `points`, into `kappa` (replaced).
+    pub fn curvature(&mut self, points: &[[f64; 2]], kappa: &mut Vec<f64>) {
+        let n = points.len();
+        kappa.clear();
+        kappa.resize(n, 0.0);
+        if n < 3 {
+            return;
+        }
+        let (theta, len) = (&mut self.theta, &mut self.len);
+        theta.clear();
+        len.clear();
+        for w in points.windows(2) {
+            let (dx, dy) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
+            theta.push(dy.atan2(dx));
+            len.push((dx * dx + dy * dy).sqrt());
+        }
+        unwrap(theta);
+        for j in 1..n - 1 {
+            let ds = 0.5 * (len[j - 1] + len[j]);
+            kappa[j] = if ds > 0.0 { (theta[j] - theta[j - 1]) / ds } else { 0.0 };
+        }
+        if n >= 4 {
+            kappa[0] = 2.0 * kappa[1] - kappa[2];
+            kappa[n - 1] = 2.0 * kappa[n - 2] - kappa[n - 3];
+        } else {
+            kappa[0] = kappa[1];
+            kappa[n - 1] = kappa[1];
+        }
+    }
 }
 
 /// Removes 2π jumps so that consecutive angles differ by less than π.

@@ -2,11 +2,11 @@
 //! and the pooled PCA. Layout: frame-major, N values per frame; κ in 1/(file unit).
 
 use super::report::PcaOptions;
-use crate::kinematics::curvature::{curvature, ZeroCrossings};
+use crate::kinematics::curvature::{Curvature, ZeroCrossings};
 use crate::error::{Error, Result};
 use crate::kinematics::midline::Trial;
 use crate::kinematics::pca::Pca;
-use crate::kinematics::resample::{resample, smooth, Degenerate};
+use crate::kinematics::resample::{smooth, Degenerate, Resampler};
 
 /// The curvatures of one trial.
 #[derive(Debug, Clone)]
@@ -45,15 +45,19 @@ pub struct Counts {
 pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvature>, Counts) {
     let mut counts = Counts::default();
     let mut out = Vec::with_capacity(trials.len());
-    let mut pts = Vec::new();
+    let (mut pts, mut points, mut kappa) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut resampler, mut curvature) = (Resampler::default(), Curvature::default());
     for Trial { file, name, frames } in trials {
+        // Sized for every frame at once: growing by doubling would copy κ and touch fresh
+        // memory for each larger copy.
+        let m = frames.len();
         let mut tc = TrialCurvature {
             file,
             name,
-            frames: Vec::new(),
-            t: Vec::new(),
-            lengths: Vec::new(),
-            kappa: Vec::new(),
+            frames: Vec::with_capacity(m),
+            t: Vec::with_capacity(m),
+            lengths: Vec::with_capacity(m),
+            kappa: Vec::with_capacity(m * n),
             crossings: ZeroCrossings::default(),
         };
         for f in frames {
@@ -64,8 +68,8 @@ pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvatu
                 counts.missing += 1;
                 continue;
             }
-            let r = match resample(&pts, n) {
-                Ok(r) => r,
+            let length = match resampler.resample(&pts, n, &mut points) {
+                Ok(length) => length,
                 Err(d) => {
                     counts.degenerate += 1;
                     counts.first_bad.get_or_insert_with(|| {
@@ -80,13 +84,15 @@ pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvatu
                     continue;
                 }
             };
-            let p = if sigma > 0.0 { smooth(&r.points, sigma) } else { r.points };
-            let k = curvature(&p);
-            tc.crossings.add(&k, r.length / (n - 1) as f64);
-            tc.kappa.extend_from_slice(&k);
+            if sigma > 0.0 {
+                points = smooth(&points, sigma);
+            }
+            curvature.curvature(&points, &mut kappa);
+            tc.crossings.add(&kappa, length / (n - 1) as f64);
+            tc.kappa.extend_from_slice(&kappa);
             tc.frames.push(f.frame);
             tc.t.push(f.t);
-            tc.lengths.push(r.length);
+            tc.lengths.push(length);
         }
         out.push(tc);
     }

@@ -24,52 +24,131 @@ const GL3_WEIGHTS: [f64; 2] = [5.0 / 9.0, 8.0 / 9.0];
 /// A not-a-knot cubic spline y(u) through (u_i, y_i), u strictly increasing. Segment i is
 /// y_i + b_i t + c_i t² + d_i t³ with t = u − u_i; the coefficients are computed once, from
 /// the second derivatives m, so that an evaluation is three multiply-adds.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Spline {
     u: Vec<f64>,
     y: Vec<f64>,
     coef: Vec<[f64; 3]>,
 }
 
-impl Spline {
-    /// Fits the spline; needs at least 4 knots and strictly increasing `u`.
-    pub fn new(u: &[f64], y: &[f64]) -> Result<Spline> {
-        let n = u.len().checked_sub(1).filter(|&n| n >= 3 && y.len() == u.len());
+/// The tridiagonal system in the second derivatives m_1..m_{n−1} of the splines through one
+/// set of knots, with the not-a-knot rows that eliminate m_0 and m_n. It depends on the knots
+/// only, so the Thomas algorithm's elimination of the matrix is done once ([`Knots::factor`])
+/// for the x and the y spline of a midline, and only the right-hand side per spline; the
+/// operations are those of solving each system on its own, so the results are the same bits.
+/// The buffers are kept from one midline to the next.
+#[derive(Debug, Clone, Default)]
+struct Knots {
+    /// Knot spacings h_i = u_{i+1} − u_i.
+    h: Vec<f64>,
+    /// Sub-diagonal of the system.
+    a: Vec<f64>,
+    /// Eliminated super-diagonal c_i / denom_i.
+    cp: Vec<f64>,
+    /// Pivots of the elimination.
+    denom: Vec<f64>,
+    /// Per-spline scratch: chord slopes, right-hand side (solved in place), second derivatives.
+    slope: Vec<f64>,
+    r: Vec<f64>,
+    m: Vec<f64>,
+}
+
+impl Knots {
+    /// Sets up and eliminates the system of knots `u` (at least 4, strictly increasing).
+    fn factor(&mut self, u: &[f64]) -> Result<()> {
+        let n = u.len().checked_sub(1).filter(|&n| n >= 3);
         let n = n.ok_or_else(|| Error::Internal("spline needs >= 4 matching knots".into()))?;
-        let h: Vec<f64> = u.windows(2).map(|w| w[1] - w[0]).collect();
+        let h = &mut self.h;
+        h.clear();
+        h.extend(u.windows(2).map(|w| w[1] - w[0]));
         if h.iter().any(|&h| h.is_nan() || h <= 0.0) {
             return Err(Error::Internal("spline knots must increase strictly".into()));
         }
-        let slope: Vec<f64> = (0..n).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
-        // Tridiagonal system in m_1..m_{n-1}; the not-a-knot rows eliminate m_0 and m_n.
         // n >= 3 segments, so k >= 2 and the two modified rows are distinct.
         let k = n - 1;
-        let (mut a, mut b, mut c, mut r) = (vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]);
-        for j in 0..k {
+        let row = |j: usize| {
             let i = j + 1;
-            a[j] = h[i - 1];
-            b[j] = 2.0 * (h[i - 1] + h[i]);
-            c[j] = h[i];
-            r[j] = 6.0 * (slope[i] - slope[i - 1]);
+            let (h0, h1) = (h[0], h[1]);
+            let (hp, hl) = (h[n - 2], h[n - 1]);
+            let b = match j {
+                0 => (h0 + h1) * (h0 + 2.0 * h1) / h1,
+                _ if j == k - 1 => (hp + hl) * (2.0 * hp + hl) / hp,
+                _ => 2.0 * (h[i - 1] + h[i]),
+            };
+            let a = if j == k - 1 { (hp * hp - hl * hl) / hp } else { h[i - 1] };
+            let c = if j == 0 { (h1 * h1 - h0 * h0) / h1 } else { h[i] };
+            (a, b, c)
+        };
+        let (a, cp, denom) = (&mut self.a, &mut self.cp, &mut self.denom);
+        a.clear();
+        cp.clear();
+        denom.clear();
+        for i in 0..k {
+            let (ai, bi, ci) = row(i);
+            let d = if i > 0 { bi - ai * cp[i - 1] } else { bi };
+            if !d.is_finite() || d.abs() <= 1e-300 {
+                return Err(Error::Internal("singular spline system".into()));
+            }
+            a.push(ai);
+            cp.push(ci / d);
+            denom.push(d);
         }
+        Ok(())
+    }
+
+    /// The second derivatives m_0..m_n of the spline through (u_i, y_i), into `self.m`.
+    fn solve(&mut self, y: &[f64]) {
+        let (h, n) = (&self.h, self.h.len());
+        let k = n - 1;
+        self.slope.clear();
+        self.slope.extend((0..n).map(|i| (y[i + 1] - y[i]) / h[i]));
+        let (slope, r) = (&self.slope, &mut self.r);
+        r.clear();
+        r.extend((0..k).map(|j| 6.0 * (slope[j + 1] - slope[j])));
+        for i in 0..k {
+            r[i] = (r[i] - if i > 0 { self.a[i] * r[i - 1] } else { 0.0 }) / self.denom[i];
+        }
+        for i in (0..k.saturating_sub(1)).rev() {
+            r[i] -= self.cp[i] * r[i + 1];
+        }
+        let m = &mut self.m;
+        m.clear();
+        m.push(0.0);
+        m.extend_from_slice(r);
+        m.push(0.0);
         let (h0, h1) = (h[0], h[1]);
-        b[0] = (h0 + h1) * (h0 + 2.0 * h1) / h1;
-        c[0] = (h1 * h1 - h0 * h0) / h1;
         let (hp, hl) = (h[n - 2], h[n - 1]);
-        a[k - 1] = (hp * hp - hl * hl) / hp;
-        b[k - 1] = (hp + hl) * (2.0 * hp + hl) / hp;
-        let inner = thomas(&a, &b, &c, &r)?;
-        let mut m = vec![0.0; n + 1];
-        m[1..n].copy_from_slice(&inner);
         m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
         m[n] = ((hp + hl) * m[n - 1] - hl * m[n - 2]) / hp;
-        let coef = (0..n)
-            .map(|i| {
-                let (h, m0, m1) = (h[i], m[i], m[i + 1]);
-                [(y[i + 1] - y[i]) / h - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
-            })
-            .collect();
-        Ok(Spline { u: u.to_vec(), y: y.to_vec(), coef })
+    }
+}
+
+impl Spline {
+    /// Fits the spline; needs at least 4 knots and strictly increasing `u`.
+    pub fn new(u: &[f64], y: &[f64]) -> Result<Spline> {
+        if y.len() != u.len() {
+            return Err(Error::Internal("spline needs >= 4 matching knots".into()));
+        }
+        let mut knots = Knots::default();
+        knots.factor(u)?;
+        let mut spline = Spline::default();
+        spline.fit(u, y, &mut knots);
+        Ok(spline)
+    }
+
+    /// Fits the spline through (u_i, y_i) on the factored system of `u`, in this spline's buffers.
+    fn fit(&mut self, u: &[f64], y: &[f64], knots: &mut Knots) {
+        knots.solve(y);
+        let (h, m) = (&knots.h, &knots.m);
+        self.coef.clear();
+        self.coef.extend((0..h.len()).map(|i| {
+            let (h, m0, m1) = (h[i], m[i], m[i + 1]);
+            [(y[i + 1] - y[i]) / h - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
+        }));
+        self.u.clear();
+        self.u.extend_from_slice(u);
+        self.y.clear();
+        self.y.extend_from_slice(y);
     }
 
     fn segment(&self, u: f64) -> usize {
@@ -97,26 +176,6 @@ impl Spline {
     }
 }
 
-fn thomas(a: &[f64], b: &[f64], c: &[f64], r: &[f64]) -> Result<Vec<f64>> {
-    let k = b.len();
-    let (mut cp, mut rp) = (vec![0.0; k], vec![0.0; k]);
-    let mut denom = b[0];
-    for i in 0..k {
-        if i > 0 {
-            denom = b[i] - a[i] * cp[i - 1];
-        }
-        if !denom.is_finite() || denom.abs() <= 1e-300 {
-            return Err(Error::Internal("singular spline system".into()));
-        }
-        cp[i] = c[i] / denom;
-        rp[i] = (r[i] - if i > 0 { a[i] * rp[i - 1] } else { 0.0 }) / denom;
-    }
-    for i in (0..k.saturating_sub(1)).rev() {
-        rp[i] -= cp[i] * rp[i + 1];
-    }
-    Ok(rp)
-}
-
 /// Why a frame cannot be resampled (the facade skips and counts such frames).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Degenerate {
@@ -141,79 +200,111 @@ pub struct Resampled {
 
 /// Resamples `points` (≥ 4, head first) to `n` (≥ 2) points evenly spaced in arc length.
 pub fn resample(points: &[[f64; 2]], n: usize) -> std::result::Result<Resampled, Degenerate> {
-    if points.len() < 4 || n < 2 {
-        return Err(Degenerate::TooFewPoints);
-    }
-    let mut u = Vec::with_capacity(points.len());
-    u.push(0.0);
-    for (j, w) in points.windows(2).enumerate() {
-        let d = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
-        if d.is_nan() || d <= 0.0 {
-            return Err(Degenerate::DuplicatePoint(j + 1));
-        }
-        u.push(u[j] + d);
-    }
-    let total = u[u.len() - 1];
-    if !total.is_finite() {
-        return Err(Degenerate::NonFinite);
-    }
-    // Relative to the coordinates' size, a body shorter than this is a point.
-    let scale = points.iter().fold(0.0f64, |a, p| a.max(p[0].abs()).max(p[1].abs()));
-    if total.is_nan() || total <= 1e-12 * scale.max(1e-300) {
-        return Err(Degenerate::ZeroLength);
-    }
-    let xs: Vec<f64> = points.iter().map(|p| p[0]).collect();
-    let ys: Vec<f64> = points.iter().map(|p| p[1]).collect();
-    let sx = Spline::new(&u, &xs).map_err(|_| Degenerate::ZeroLength)?;
-    let sy = Spline::new(&u, &ys).map_err(|_| Degenerate::ZeroLength)?;
-    // Plain sqrt, not hypot (5x slower): overflowing input is caught as NonFinite below.
-    let speed = |i: usize, t: f64| {
-        let (dx, dy) = (sx.slope_in(i, t), sy.slope_in(i, t));
-        (dx * dx + dy * dy).sqrt()
-    };
-    // ∫ speed over [a, b] inside segment i, 3-point Gauss–Legendre (exact to degree 5).
-    let gl = |i: usize, a: f64, b: f64| {
-        let (c, r) = (0.5 * (a + b), 0.5 * (b - a));
-        let x = r * GL3_NODE;
-        r * (GL3_WEIGHTS[0] * (speed(i, c - x) + speed(i, c + x)) + GL3_WEIGHTS[1] * speed(i, c))
-    };
-    // Arc-length table at the ends of SUBSTEPS sub-intervals of every segment.
-    let steps = (u.len() - 1) * SUBSTEPS;
-    let (mut tu, mut ts, mut tseg) = (Vec::with_capacity(steps + 1), Vec::with_capacity(steps + 1), Vec::with_capacity(steps));
-    tu.push(0.0);
-    ts.push(0.0);
-    for seg in 0..u.len() - 1 {
-        let h = (u[seg + 1] - u[seg]) / SUBSTEPS as f64;
-        for k in 0..SUBSTEPS {
-            let a = u[seg] + k as f64 * h;
-            ts.push(ts[ts.len() - 1] + gl(seg, a, a + h));
-            tu.push(a + h);
-            tseg.push(seg);
-        }
-    }
-    let length = ts[ts.len() - 1];
     let mut out = Vec::with_capacity(n);
-    let mut k = 0;
-    for j in 0..n {
-        let target = length * j as f64 / (n - 1) as f64;
-        while k + 2 < ts.len() && ts[k + 1] < target {
-            k += 1;
-        }
-        let span = ts[k + 1] - ts[k];
-        let f = if span > 0.0 { ((target - ts[k]) / span).clamp(0.0, 1.0) } else { 0.0 };
-        let seg = tseg[k];
-        let mut uu = tu[k] + f * (tu[k + 1] - tu[k]);
-        // One Newton step on s(u) = target removes the linear guess's O(h²) error.
-        let v = speed(seg, uu);
-        if v > 0.0 && j > 0 && j + 1 < n {
-            uu += (target - ts[k] - gl(seg, tu[k], uu)) / v;
-        }
-        out.push([sx.eval_in(seg, uu).0, sy.eval_in(seg, uu).0]);
-    }
-    if !length.is_finite() || out.iter().any(|p| !(p[0].is_finite() && p[1].is_finite())) {
-        return Err(Degenerate::NonFinite);
-    }
+    let length = Resampler::default().resample(points, n, &mut out)?;
     Ok(Resampled { points: out, length })
+}
+
+/// [`resample`] with its buffers kept from one midline to the next, so that resampling the
+/// frames of a file allocates nothing after the first frame.
+#[derive(Debug, Clone, Default)]
+pub struct Resampler {
+    u: Vec<f64>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    knots: Knots,
+    sx: Spline,
+    sy: Spline,
+    /// Arc-length table: u, s and segment at the ends of the sub-intervals.
+    tu: Vec<f64>,
+    ts: Vec<f64>,
+    tseg: Vec<usize>,
+}
+
+impl Resampler {
+    /// [`resample`] of `points` into `out` (replaced); returns the arc length.
+    pub fn resample(&mut self, points: &[[f64; 2]], n: usize, out: &mut Vec<[f64; 2]>) -> std::result::Result<f64, Degenerate> {
+        if points.len() < 4 || n < 2 {
+            return Err(Degenerate::TooFewPoints);
+        }
+        let u = &mut self.u;
+        u.clear();
+        u.push(0.0);
+        for (j, w) in points.windows(2).enumerate() {
+            let d = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+            if d.is_nan() || d <= 0.0 {
+                return Err(Degenerate::DuplicatePoint(j + 1));
+            }
+            u.push(u[j] + d);
+        }
+        let total = u[u.len() - 1];
+        if !total.is_finite() {
+            return Err(Degenerate::NonFinite);
+        }
+        // Relative to the coordinates' size, a body shorter than this is a point.
+        let scale = points.iter().fold(0.0f64, |a, p| a.max(p[0].abs()).max(p[1].abs()));
+        if total.is_nan() || total <= 1e-12 * scale.max(1e-300) {
+            return Err(Degenerate::ZeroLength);
+        }
+        self.xs.clear();
+        self.xs.extend(points.iter().map(|p| p[0]));
+        self.ys.clear();
+        self.ys.extend(points.iter().map(|p| p[1]));
+        self.knots.factor(u).map_err(|_| Degenerate::ZeroLength)?;
+        self.sx.fit(u, &self.xs, &mut self.knots);
+        self.sy.fit(u, &self.ys, &mut self.knots);
+        let (sx, sy) = (&self.sx, &self.sy);
+        // Plain sqrt, not hypot (5x slower): overflowing input is caught as NonFinite below.
+        let speed = |i: usize, t: f64| {
+            let (dx, dy) = (sx.slope_in(i, t), sy.slope_in(i, t));
+            (dx * dx + dy * dy).sqrt()
+        };
+        // ∫ speed over [a, b] inside segment i, 3-point Gauss–Legendre (exact to degree 5).
+        let gl = |i: usize, a: f64, b: f64| {
+            let (c, r) = (0.5 * (a + b), 0.5 * (b - a));
+            let x = r * GL3_NODE;
+            r * (GL3_WEIGHTS[0] * (speed(i, c - x) + speed(i, c + x)) + GL3_WEIGHTS[1] * speed(i, c))
+        };
+        // Arc-length table at the ends of SUBSTEPS sub-intervals of every segment.
+        let (tu, ts, tseg) = (&mut self.tu, &mut self.ts, &mut self.tseg);
+        tu.clear();
+        ts.clear();
+        tseg.clear();
+        tu.push(0.0);
+        ts.push(0.0);
+        for seg in 0..u.len() - 1 {
+            let h = (u[seg + 1] - u[seg]) / SUBSTEPS as f64;
+            for k in 0..SUBSTEPS {
+                let a = u[seg] + k as f64 * h;
+                ts.push(ts[ts.len() - 1] + gl(seg, a, a + h));
+                tu.push(a + h);
+                tseg.push(seg);
+            }
+        }
+        let length = ts[ts.len() - 1];
+        out.clear();
+        let mut k = 0;
+        for j in 0..n {
+            let target = length * j as f64 / (n - 1) as f64;
+            while k + 2 < ts.len() && ts[k + 1] < target {
+                k += 1;
+            }
+            let span = ts[k + 1] - ts[k];
+            let f = if span > 0.0 { ((target - ts[k]) / span).clamp(0.0, 1.0) } else { 0.0 };
+            let seg = tseg[k];
+            let mut uu = tu[k] + f * (tu[k + 1] - tu[k]);
+            // One Newton step on s(u) = target removes the linear guess's O(h²) error.
+            let v = speed(seg, uu);
+            if v > 0.0 && j > 0 && j + 1 < n {
+                uu += (target - ts[k] - gl(seg, tu[k], uu)) / v;
+            }
+            out.push([sx.eval_in(seg, uu).0, sy.eval_in(seg, uu).0]);
+        }
+        if !length.is_finite() || out.iter().any(|p| !(p[0].is_finite() && p[1].is_finite())) {
+            return Err(Degenerate::NonFinite);
+        }
+        Ok(length)
+    }
 }
 
 /// Gaussian smoothing along the body, σ = `sigma` × body length (0 = no smoothing).

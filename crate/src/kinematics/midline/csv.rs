@@ -8,6 +8,7 @@
 //! are missing values; `Inf` is an error. Points are ordered by their numeric `point` value,
 //! which must run head to tail; frames by their numeric frame value.
 
+use super::decimal;
 use super::records::{Record, Records, Rows};
 use super::sniff::snippet;
 use super::{coordinate, is_missing, RawFrame, ReadOptions, Trial};
@@ -62,6 +63,9 @@ fn find_columns(file: &str, header: &[String], opts: &ReadOptions) -> Result<Col
 }
 
 fn number(file: &str, line: usize, field: &str, cell: &[u8]) -> Result<Option<f64>> {
+    if let Some(v) = decimal::parse(cell) {
+        return coordinate(field, v).map(Some).map_err(|m| parse_err(file, line, m));
+    }
     // The text is UTF-8 and fields split at ASCII bytes, so a cell is UTF-8 too.
     // A cell that starts with a digit, sign or point and ends with a digit or point is not
     // a missing-value word and has no white space to trim: parse it straight away.

@@ -16,6 +16,7 @@
 
 pub mod archive;
 pub mod csv;
+mod decimal;
 pub mod dlc;
 pub mod json;
 pub mod prep;

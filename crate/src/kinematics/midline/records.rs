@@ -11,6 +11,13 @@
 //! editors do: a record's line is the line of its first byte that is not a line end.
 //! Each record is handed to a [`Rows`] sink; its fields live in one buffer reused for every
 //! record, so a row costs no allocation.
+//!
+//! After the first record, a record whose line lies whole in the input and holds no `"` is
+//! split at its commas directly ([`Records::plain`]) instead of byte by byte through
+//! csv_core: csv_core reads such a line the same way (a quote is the only byte that makes a
+//! field anything but the bytes between delimiters), and csv_core is between records before
+//! and after it, so its state is untouched. The first record stays with csv_core, which
+//! drops the byte order mark.
 
 use crate::error::{Error, Result};
 
@@ -20,21 +27,21 @@ pub(super) trait Rows {
     fn row(&mut self, line: usize, record: &Record) -> Result<()>;
 }
 
-/// One CSV record: its unescaped fields, back to back, and where each ends.
-pub(super) struct Record {
-    data: Vec<u8>,
-    ends: Vec<usize>,
-    len: usize,
+/// One CSV record: its unescaped fields in `data`, field i ending at `ends[i]` and the next
+/// one starting `gap` bytes later (0 for csv_core's output, fields back to back; 1 for a
+/// plain line read where it lies, fields between commas).
+pub(super) struct Record<'a> {
+    data: &'a [u8],
+    ends: &'a [usize],
+    gap: usize,
 }
 
-impl Record {
+impl Record<'_> {
     /// Field `i`, trimmed of ASCII white space (`None` past the last field).
     pub(super) fn get(&self, i: usize) -> Option<&[u8]> {
-        if i >= self.len {
-            return None;
-        }
-        let start = if i == 0 { 0 } else { self.ends[i - 1] };
-        Some(self.data[start..self.ends[i]].trim_ascii())
+        let end = *self.ends.get(i)?;
+        let start = if i == 0 { 0 } else { self.ends[i - 1] + self.gap };
+        Some(self.data[start..end].trim_ascii())
     }
 
     /// Field `i` as text (`""` past the last field; the callers validate UTF-8 separately).
@@ -44,26 +51,38 @@ impl Record {
 
     /// The number of fields.
     pub(super) fn len(&self) -> usize {
-        self.len
+        self.ends.len()
     }
 
     /// True when every field is empty after trimming (a row of bare commas).
     pub(super) fn is_blank(&self) -> bool {
-        (0..self.len).all(|i| self.get(i).is_some_and(<[u8]>::is_empty))
+        (0..self.len()).all(|i| self.get(i).is_some_and(<[u8]>::is_empty))
     }
+}
+
+/// csv_core's output buffers for the record being read: fields back to back in `data`,
+/// their ends in `ends`, `len` of them so far.
+struct Buffer {
+    data: Vec<u8>,
+    ends: Vec<usize>,
+    len: usize,
 }
 
 /// The incremental CSV reader feeding a [`Rows`] sink.
 pub(super) struct Records<S> {
     core: csv_core::Reader,
-    record: Record,
+    record: Buffer,
     out: usize,
+    /// Field ends of a plain line, within the line.
+    cuts: Vec<usize>,
     /// Current line: 1 + the `\n` bytes consumed so far.
     line: usize,
     /// Line of the record being read; `None` between records.
     start: Option<usize>,
     fields: Option<usize>,
     file: String,
+    /// Whether quote-free lines bypass csv_core (off only to test that both agree).
+    plain_lines: bool,
     /// The sink, fed every complete record.
     pub(super) sink: S,
 }
@@ -72,12 +91,14 @@ impl<S: Rows> Records<S> {
     pub(super) fn new(file: &str, sink: S) -> Self {
         Records {
             core: csv_core::Reader::new(),
-            record: Record { data: vec![0; 1024], ends: vec![0; 16], len: 0 },
+            record: Buffer { data: vec![0; 1024], ends: vec![0; 16], len: 0 },
             out: 0,
+            cuts: Vec::new(),
             line: 1,
             start: None,
             fields: None,
             file: file.to_string(),
+            plain_lines: true,
             sink,
         }
     }
@@ -110,6 +131,18 @@ impl<S: Rows> Records<S> {
                 if input.is_empty() && !eof {
                     return Ok(());
                 }
+                if self.plain_lines && self.fields.is_some() {
+                    if let Some(len) = self.plain(input) {
+                        // The line end is consumed; one that is `\n` ends this line.
+                        let line = self.line;
+                        self.line += usize::from(input[len] == b'\n');
+                        let record = Record { data: &input[..len], ends: &self.cuts, gap: 1 };
+                        Self::check_width(&self.file, &mut self.fields, line, &record)?;
+                        self.sink.row(line, &record)?;
+                        input = &input[len + 1..];
+                        continue;
+                    }
+                }
                 self.start = Some(self.line);
             }
             let rec = &mut self.record;
@@ -124,20 +157,106 @@ impl<S: Rows> Records<S> {
                 R::OutputEndsFull => rec.ends.resize(2 * rec.ends.len(), 0),
                 R::Record => {
                     let line = self.start.take().unwrap_or(self.line);
-                    let expected = *self.fields.get_or_insert(rec.len);
-                    if rec.len != expected {
-                        let message = format!("malformed CSV: a row of {} fields, the first row has {expected}", rec.len);
-                        return Err(Error::Parse { file: self.file.clone(), line: Some(line), message });
-                    }
-                    let result = self.sink.row(line, &self.record);
-                    (self.out, self.record.len) = (0, 0);
+                    let record = Record { data: &rec.data, ends: &rec.ends[..rec.len], gap: 0 };
+                    Self::check_width(&self.file, &mut self.fields, line, &record)?;
+                    let result = self.sink.row(line, &record);
+                    (self.out, rec.len) = (0, 0);
                     result?;
                 }
             }
         }
     }
+
+    /// Finds the end of the line at the start of `input`, cutting it at its commas into
+    /// `self.cuts`, when it ends within `input` and holds no quote: returns the position of
+    /// its line end (`None`: leave the line to csv_core).
+    fn plain(&mut self, input: &[u8]) -> Option<usize> {
+        self.cuts.clear();
+        for (i, &b) in input.iter().enumerate() {
+            match b {
+                b',' => self.cuts.push(i),
+                b'\n' | b'\r' => {
+                    self.cuts.push(i);
+                    return Some(i);
+                }
+                b'"' => return None,
+                _ => {}
+            }
+        }
+        None
+    }
+
+    /// Refuses a record whose field count differs from the first record's.
+    fn check_width(file: &str, fields: &mut Option<usize>, line: usize, record: &Record) -> Result<()> {
+        let expected = *fields.get_or_insert(record.len());
+        if record.len() != expected {
+            let message = format!("malformed CSV: a row of {} fields, the first row has {expected}", record.len());
+            return Err(Error::Parse { file: file.to_string(), line: Some(line), message });
+        }
+        Ok(())
+    }
 }
 
 fn newlines(bytes: &[u8]) -> usize {
     bytes.iter().filter(|&&b| b == b'\n').count()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Collects every record as (line, fields).
+    #[derive(Default)]
+    struct Collect(Vec<(usize, Vec<Vec<u8>>)>);
+
+    impl Rows for Collect {
+        fn row(&mut self, line: usize, record: &Record) -> Result<()> {
+            self.0.push((line, (0..record.len()).map(|i| record.get(i).unwrap_or(b"").to_vec()).collect()));
+            Ok(())
+        }
+    }
+
+    /// The records of `text` pushed in chunks of `size` bytes (the first one holding a byte
+    /// order mark whole, as the callers guarantee), with or without the plain-line path; an
+    /// error as its text.
+    fn records(text: &[u8], size: usize, plain_lines: bool) -> std::result::Result<Vec<(usize, Vec<Vec<u8>>)>, String> {
+        let mut r = Records::new("t.csv", Collect::default());
+        r.plain_lines = plain_lines;
+        let (head, rest) = text.split_at(size.max(3).min(text.len()));
+        for chunk in std::iter::once(head).chain(rest.chunks(size)) {
+            r.push(chunk).map_err(|e| e.to_string())?;
+        }
+        r.finish().map(|c| c.0).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn plain_lines_read_as_csv_core_reads_them() {
+        // Each text mixes quote-free lines with what only csv_core reads: quoted fields (with
+        // a delimiter, a doubled quote and a line end inside), a quote inside an unquoted
+        // field, CR, LF and CRLF line ends, blank lines, padded and empty fields, a BOM, a
+        // last line without a line end, and a row of the wrong width.
+        let texts: [&[u8]; 7] = [
+            b"\xef\xbb\xbfa,b,c\r\n1,2,3\r\n\r\n4, 5 ,6\r\n\"7,x\",8,\"9\"\"\"\r\n10,,\n,,\n",
+            b"h1,h2\n1,\"two\nlines\"\n3,4\r5,6\n\n\n7,8",
+            b"h1,h2\nx\"y,z\n1,2\r\n",
+            b"a,b\n1,2\n3\n4,5\n",
+            b"a,b\n1,2\n\"3\",4,5\n",
+            b"a\n\n \n\t\nlast",
+            b"only,a,header",
+        ];
+        for text in texts {
+            let want = records(text, text.len(), false);
+            assert!(want.as_ref().map_or(true, |r| !r.is_empty()), "the text gives records or an error");
+            for size in 1..=text.len() {
+                assert_eq!(records(text, size, true), want, "chunks of {size} bytes of {:?}", String::from_utf8_lossy(text));
+            }
+        }
+        // The plain path's reading of the first text, so that the comparison compares something:
+        // lines 1, 2, 4 and 5 (line 3 blank), the trimmed ` 5 `, the quoted fields unescaped.
+        let got = records(texts[0], texts[0].len(), true).unwrap();
+        let lines: Vec<usize> = got.iter().map(|r| r.0).collect();
+        assert_eq!(lines, [1, 2, 4, 5, 6, 7]);
+        assert_eq!(got[2].1, [b"4".to_vec(), b"5".to_vec(), b"6".to_vec()]);
+        assert_eq!(got[3].1, [b"7,x".to_vec(), b"8".to_vec(), b"9\"".to_vec()]);
+    }
 }

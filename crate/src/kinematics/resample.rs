@@ -27,8 +27,24 @@ const GL3_WEIGHTS: [f64; 2] = [5.0 / 9.0, 8.0 / 9.0];
 #[derive(Debug, Clone, Default)]
 pub struct Spline {
     u: Vec<f64>,
-    y: Vec<f64>,
-    coef: Vec<[f64; 3]>,
+    /// [y_i, b_i, c_i, d_i] of each segment.
+    cubic: Vec<[f64; 4]>,
+}
+
+/// [y_i, b_i, c_i, d_i] of the segment of width `h` from (u_i, y0) to (u_{i+1}, y1) with
+/// second derivatives m0 and m1 at its ends.
+fn cubic(h: f64, y0: f64, y1: f64, m0: f64, m1: f64) -> [f64; 4] {
+    [y0, (y1 - y0) / h - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
+}
+
+/// The value of cubic `[y, b, c, d]` at t.
+fn value([y, b, c, d]: [f64; 4], t: f64) -> f64 {
+    y + t * (b + t * (c + t * d))
+}
+
+/// The first derivative of cubic `[y, b, c, d]` at t.
+fn slope([_, b, c, d]: [f64; 4], t: f64) -> f64 {
+    b + t * (2.0 * c + 3.0 * t * d)
 }
 
 /// The tridiagonal system in the second derivatives m_1..m_{n−1} of the splines through one
@@ -140,15 +156,10 @@ impl Spline {
     fn fit(&mut self, u: &[f64], y: &[f64], knots: &mut Knots) {
         knots.solve(y);
         let (h, m) = (&knots.h, &knots.m);
-        self.coef.clear();
-        self.coef.extend((0..h.len()).map(|i| {
-            let (h, m0, m1) = (h[i], m[i], m[i + 1]);
-            [(y[i + 1] - y[i]) / h - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
-        }));
+        self.cubic.clear();
+        self.cubic.extend((0..h.len()).map(|i| cubic(h[i], y[i], y[i + 1], m[i], m[i + 1])));
         self.u.clear();
         self.u.extend_from_slice(u);
-        self.y.clear();
-        self.y.extend_from_slice(y);
     }
 
     fn segment(&self, u: f64) -> usize {
@@ -164,15 +175,12 @@ impl Spline {
     /// [`Spline::eval`] with the cubic of segment `i` (no search; the caller knows it).
     pub fn eval_in(&self, i: usize, u: f64) -> (f64, f64) {
         let t = u - self.u[i];
-        let [b, c, d] = self.coef[i];
-        (self.y[i] + t * (b + t * (c + t * d)), b + t * (2.0 * c + 3.0 * t * d))
+        (value(self.cubic[i], t), slope(self.cubic[i], t))
     }
 
     /// The first derivative at `u` in segment `i` (the arc-length integrand needs no value).
     pub fn slope_in(&self, i: usize, u: f64) -> f64 {
-        let t = u - self.u[i];
-        let [b, c, d] = self.coef[i];
-        b + t * (2.0 * c + 3.0 * t * d)
+        slope(self.cubic[i], u - self.u[i])
     }
 }
 
@@ -205,6 +213,14 @@ pub fn resample(points: &[[f64; 2]], n: usize) -> std::result::Result<Resampled,
     Ok(Resampled { points: out, length })
 }
 
+/// One segment of the midline's x and y splines: its first knot and its two cubics.
+#[derive(Debug, Clone, Copy)]
+struct Segment {
+    u: f64,
+    x: [f64; 4],
+    y: [f64; 4],
+}
+
 /// [`resample`] with its buffers kept from one midline to the next, so that resampling the
 /// frames of a file allocates nothing after the first frame.
 #[derive(Debug, Clone, Default)]
@@ -213,8 +229,8 @@ pub struct Resampler {
     xs: Vec<f64>,
     ys: Vec<f64>,
     knots: Knots,
-    sx: Spline,
-    sy: Spline,
+    /// The x and y cubics of each segment (one knot, one load for both in the speed).
+    segments: Vec<Segment>,
     /// Arc-length table: u, s and segment at the ends of the sub-intervals.
     tu: Vec<f64>,
     ts: Vec<f64>,
@@ -251,12 +267,24 @@ impl Resampler {
         self.ys.clear();
         self.ys.extend(points.iter().map(|p| p[1]));
         self.knots.factor(u).map_err(|_| Degenerate::ZeroLength)?;
-        self.sx.fit(u, &self.xs, &mut self.knots);
-        self.sy.fit(u, &self.ys, &mut self.knots);
-        let (sx, sy) = (&self.sx, &self.sy);
+        let (knots, segments) = (&mut self.knots, &mut self.segments);
+        knots.solve(&self.xs);
+        segments.clear();
+        segments.extend((0..u.len() - 1).map(|i| Segment {
+            u: u[i],
+            x: cubic(knots.h[i], self.xs[i], self.xs[i + 1], knots.m[i], knots.m[i + 1]),
+            y: [0.0; 4],
+        }));
+        knots.solve(&self.ys);
+        for (i, s) in segments.iter_mut().enumerate() {
+            s.y = cubic(knots.h[i], self.ys[i], self.ys[i + 1], knots.m[i], knots.m[i + 1]);
+        }
+        let segments = &self.segments;
         // Plain sqrt, not hypot (5x slower): overflowing input is caught as NonFinite below.
-        let speed = |i: usize, t: f64| {
-            let (dx, dy) = (sx.slope_in(i, t), sy.slope_in(i, t));
+        let speed = |i: usize, u: f64| {
+            let s = &segments[i];
+            let t = u - s.u;
+            let (dx, dy) = (slope(s.x, t), slope(s.y, t));
             (dx * dx + dy * dy).sqrt()
         };
         // ∫ speed over [a, b] inside segment i, 3-point Gauss–Legendre (exact to degree 5).
@@ -298,7 +326,8 @@ impl Resampler {
             if v > 0.0 && j > 0 && j + 1 < n {
                 uu += (target - ts[k] - gl(seg, tu[k], uu)) / v;
             }
-            out.push([sx.eval_in(seg, uu).0, sy.eval_in(seg, uu).0]);
+            let s = &segments[seg];
+            out.push([value(s.x, uu - s.u), value(s.y, uu - s.u)]);
         }
         if !length.is_finite() || out.iter().any(|p| !(p[0].is_finite() && p[1].is_finite())) {
             return Err(Degenerate::NonFinite);

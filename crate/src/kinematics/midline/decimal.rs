@@ -45,7 +45,8 @@ pub(super) fn parse(cell: &[u8]) -> Option<f64> {
     if digits == 0 || digits > MAX_DIGITS || w > 1 << 53 || frac >= POW10.len() {
         return None;
     }
-    let v = w as f64 / POW10[frac];
+    // An integer needs no division (x / 1 is x).
+    let v = if frac == 0 { w as f64 } else { w as f64 / POW10[frac] };
     Some(if negative { -v } else { v })
 }
 

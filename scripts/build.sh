@@ -39,10 +39,16 @@ WASM_OPT="$ROOT/node_modules/.bin/wasm-opt"
 # wasm-opt must accept them, and must not introduce any others.
 FEATURES=(--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
           --enable-mutable-globals --enable-reference-types --enable-multivalue)
+# Functions kept as calls of their own (wasm-opt inlines every function that has one caller):
+# V8 runs a wasm call that began in its baseline tier there to its end (it has no on-stack
+# replacement for wasm), so per-item work inlined into a loop entered once never reaches the
+# optimising tier. Patterns match the functions' names; each is explained where it is defined
+# (pooling.rs: FrameWork::frame, the per-frame resampling of the pca command).
+NO_INLINE=(--no-inline='*pooling::FrameWork::frame*')
 opt() { # opt FILE
   local f="$1" before after
   before=$(stat -c %s "$f")
-  if "$WASM_OPT" -O3 "${FEATURES[@]}" "$f" -o "$f.opt" 2>"$f.opt.log"; then
+  if "$WASM_OPT" "${NO_INLINE[@]}" -O3 "${FEATURES[@]}" "$f" -o "$f.opt" 2>"$f.opt.log"; then
     mv "$f.opt" "$f"; rm -f "$f.opt.log"
     after=$(stat -c %s "$f")
     say "wasm-opt -O3 $(basename "$(dirname "$f")")/$(basename "$f"): $before -> $after bytes"

@@ -4,7 +4,7 @@
 use super::report::PcaOptions;
 use crate::kinematics::curvature::{Curvature, ZeroCrossings};
 use crate::error::{Error, Result};
-use crate::kinematics::midline::Trial;
+use crate::kinematics::midline::{RawFrame, Trial};
 use crate::kinematics::pca::Pca;
 use crate::kinematics::resample::{smooth, Degenerate, Resampler};
 
@@ -45,8 +45,7 @@ pub struct Counts {
 pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvature>, Counts) {
     let mut counts = Counts::default();
     let mut out = Vec::with_capacity(trials.len());
-    let (mut pts, mut points, mut kappa) = (Vec::new(), Vec::new(), Vec::new());
-    let (mut resampler, mut curvature) = (Resampler::default(), Curvature::default());
+    let mut work = FrameWork::default();
     for Trial { file, name, frames } in trials {
         // Sized for every frame at once: growing by doubling would copy κ and touch fresh
         // memory for each larger copy.
@@ -62,15 +61,10 @@ pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvatu
         };
         for f in frames {
             counts.total += 1;
-            pts.clear();
-            pts.extend(f.points.iter().flatten().copied());
-            if f.points.is_empty() || pts.len() != f.points.len() {
-                counts.missing += 1;
-                continue;
-            }
-            let length = match resampler.resample(&pts, n, &mut points) {
-                Ok(length) => length,
-                Err(d) => {
+            match work.frame(&f, n, sigma, &mut tc) {
+                Ok(()) => {}
+                Err(None) => counts.missing += 1,
+                Err(Some(d)) => {
                     counts.degenerate += 1;
                     counts.first_bad.get_or_insert_with(|| {
                         let why = match d {
@@ -81,22 +75,52 @@ pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvatu
                         };
                         format!("{}: frame {} (line/record {}): {why}", tc.file, f.frame, f.line)
                     });
-                    continue;
                 }
-            };
-            if sigma > 0.0 {
-                points = smooth(&points, sigma);
             }
-            curvature.curvature(&points, &mut kappa);
-            tc.crossings.add(&kappa, length / (n - 1) as f64);
-            tc.kappa.extend_from_slice(&kappa);
-            tc.frames.push(f.frame);
-            tc.t.push(f.t);
-            tc.lengths.push(length);
         }
         out.push(tc);
     }
     (out, counts)
+}
+
+/// The buffers of [`curvatures`], kept from one frame to the next.
+#[derive(Default)]
+struct FrameWork {
+    pts: Vec<[f64; 2]>,
+    points: Vec<[f64; 2]>,
+    kappa: Vec<f64>,
+    resampler: Resampler,
+    curvature: Curvature,
+}
+
+impl FrameWork {
+    /// Resamples frame `f`, takes its curvature and adds it to `tc`; the error is `None` for
+    /// a frame with a missing point, else why the frame is degenerate.
+    ///
+    /// Never inlined: V8 runs a wasm function in its baseline tier for the whole of a call
+    /// that began there (it has no on-stack replacement for wasm), so the work of all frames
+    /// inside the one call of [`curvatures`] would never reach the optimising tier; as a call
+    /// per frame it does from the first frames on. (wasm-opt, which inlines functions with one
+    /// caller, is told to keep this one: `scripts/build.sh`, `NO_INLINE`.)
+    #[inline(never)]
+    fn frame(&mut self, f: &RawFrame, n: usize, sigma: f64, tc: &mut TrialCurvature) -> std::result::Result<(), Option<Degenerate>> {
+        self.pts.clear();
+        self.pts.extend(f.points.iter().flatten().copied());
+        if f.points.is_empty() || self.pts.len() != f.points.len() {
+            return Err(None);
+        }
+        let length = self.resampler.resample(&self.pts, n, &mut self.points).map_err(Some)?;
+        if sigma > 0.0 {
+            self.points = smooth(&self.points, sigma);
+        }
+        self.curvature.curvature(&self.points, &mut self.kappa);
+        tc.crossings.add(&self.kappa, length / (n - 1) as f64);
+        tc.kappa.extend_from_slice(&self.kappa);
+        tc.frames.push(f.frame);
+        tc.t.push(f.t);
+        tc.lengths.push(length);
+        Ok(())
+    }
 }
 
 pub(super) fn median(v: &mut [f64]) -> f64 {

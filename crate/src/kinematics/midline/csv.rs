@@ -247,11 +247,12 @@ impl Rows for LongCsv {
             self.header = Some(Header { cols, names });
             return Ok(());
         };
-        if rec.is_blank() {
-            return Ok(());
-        }
         let (cols, names) = (header.cols, &header.names);
         let cell = |i: usize| rec.get(i).unwrap_or(b"");
+        // A row with a frame is not blank: only rows without one are looked at whole.
+        if cell(cols.frame).is_empty() && rec.is_blank() {
+            return Ok(());
+        }
         let frame = required(file, line, &names[cols.frame], cell(cols.frame))?;
         let point = required(file, line, &names[cols.point], cell(cols.point))?;
         let x = number(file, line, &names[cols.x], cell(cols.x))?;

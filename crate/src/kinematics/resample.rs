@@ -31,12 +31,6 @@ pub struct Spline {
     cubic: Vec<[f64; 4]>,
 }
 
-/// [y_i, b_i, c_i, d_i] of the segment of width `h` from (u_i, y0) to (u_{i+1}, y1) with
-/// second derivatives m0 and m1 at its ends.
-fn cubic(h: f64, y0: f64, y1: f64, m0: f64, m1: f64) -> [f64; 4] {
-    [y0, (y1 - y0) / h - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
-}
-
 /// The value of cubic `[y, b, c, d]` at t.
 fn value([y, b, c, d]: [f64; 4], t: f64) -> f64 {
     y + t * (b + t * (c + t * d))
@@ -137,6 +131,13 @@ impl Knots {
         m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
         m[n] = ((hp + hl) * m[n - 1] - hl * m[n - 2]) / hp;
     }
+
+    /// [y_i, b_i, c_i, d_i] of segment i of the spline last solved for, whose value at u_i is
+    /// `y0` (b_i from the chord slope that the solve computed, not divided again).
+    fn cubic(&self, i: usize, y0: f64) -> [f64; 4] {
+        let (h, m0, m1) = (self.h[i], self.m[i], self.m[i + 1]);
+        [y0, self.slope[i] - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
+    }
 }
 
 impl Spline {
@@ -155,9 +156,8 @@ impl Spline {
     /// Fits the spline through (u_i, y_i) on the factored system of `u`, in this spline's buffers.
     fn fit(&mut self, u: &[f64], y: &[f64], knots: &mut Knots) {
         knots.solve(y);
-        let (h, m) = (&knots.h, &knots.m);
         self.cubic.clear();
-        self.cubic.extend((0..h.len()).map(|i| cubic(h[i], y[i], y[i + 1], m[i], m[i + 1])));
+        self.cubic.extend((0..knots.h.len()).map(|i| knots.cubic(i, y[i])));
         self.u.clear();
         self.u.extend_from_slice(u);
     }
@@ -272,12 +272,12 @@ impl Resampler {
         segments.clear();
         segments.extend((0..u.len() - 1).map(|i| Segment {
             u: u[i],
-            x: cubic(knots.h[i], self.xs[i], self.xs[i + 1], knots.m[i], knots.m[i + 1]),
+            x: knots.cubic(i, self.xs[i]),
             y: [0.0; 4],
         }));
         knots.solve(&self.ys);
         for (i, s) in segments.iter_mut().enumerate() {
-            s.y = cubic(knots.h[i], self.ys[i], self.ys[i + 1], knots.m[i], knots.m[i + 1]);
+            s.y = knots.cubic(i, self.ys[i]);
         }
         let segments = &self.segments;
         // Plain sqrt, not hypot (5x slower): overflowing input is caught as NonFinite below.

@@ -24,30 +24,40 @@ pub(super) fn parse(cell: &[u8]) -> Option<f64> {
         [b'-', rest @ ..] => (true, rest),
         _ => (false, cell),
     };
-    // One pass over the bytes; wrapping arithmetic, as a 20-digit w is refused below anyway.
-    let (mut w, mut point) = (0u64, None);
-    for (i, &b) in body.iter().enumerate() {
-        let d = b.wrapping_sub(b'0');
-        if d < 10 {
-            w = w.wrapping_mul(10).wrapping_add(u64::from(d));
-        } else if b == b'.' && point.is_none() {
-            point = Some(i);
-        } else {
-            return None;
-        }
+    if body.len() > MAX_DIGITS + 1 {
+        return None;
     }
-    let frac = match point {
-        None => 0,
-        Some(p) if p > 0 && p + 1 < body.len() => body.len() - p - 1,
-        Some(_) => return None,
+    // At most 20 bytes, so at most 19 digits when one is a point, and wrapping arithmetic
+    // only where a 20-digit w is refused below anyway.
+    let (w, int) = digits(0, body);
+    let (w, frac) = match &body[int..] {
+        [] if int > 0 => (w, 0),
+        [b'.', rest @ ..] if int > 0 && !rest.is_empty() => match digits(w, rest) {
+            (w, n) if n == rest.len() => (w, n),
+            _ => return None,
+        },
+        _ => return None,
     };
-    let digits = body.len() - usize::from(point.is_some());
-    if digits == 0 || digits > MAX_DIGITS || w > 1 << 53 || frac >= POW10.len() {
+    if int + frac > MAX_DIGITS || w > 1 << 53 || frac >= POW10.len() {
         return None;
     }
     // An integer needs no division (x / 1 is x).
     let v = if frac == 0 { w as f64 } else { w as f64 / POW10[frac] };
     Some(if negative { -v } else { v })
+}
+
+/// `w` extended by the leading ASCII digits of `bytes`, and how many there were.
+fn digits(mut w: u64, bytes: &[u8]) -> (u64, usize) {
+    let mut n = 0;
+    for &b in bytes {
+        let d = b.wrapping_sub(b'0');
+        if d >= 10 {
+            break;
+        }
+        w = w.wrapping_mul(10).wrapping_add(u64::from(d));
+        n += 1;
+    }
+    (w, n)
 }
 
 #[cfg(test)]

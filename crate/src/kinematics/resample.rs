@@ -4,7 +4,8 @@
 //! length u (so a straight or circular input stays exact to O(h⁴) and the ends are not
 //! forced straight, as a natural spline would do). The spline's arc length is tabulated on
 //! [`SUBSTEPS`] sub-intervals per segment (Gauss–Legendre) and inverted by linear
-//! interpolation plus one Newton step.
+//! interpolation plus one Newton step. [`Resampler`] does this for many frames with one set
+//! of buffers, and solves the x and y splines with one elimination of their common system.
 //! Output layout: `points[j]` at arc length s_j = j·L/(N−1), j = 0 (head) … N−1 (tail);
 //! units are those of the input.
 //!

@@ -92,7 +92,7 @@ mod tests {
             if point > 0 {
                 cell.insert(point, '.');
             }
-            if rng.next_u64() % 2 == 0 {
+            if rng.next_u64().is_multiple_of(2) {
                 cell.insert(0, '-');
             }
             fast += usize::from(parse(cell.as_bytes()).is_some());

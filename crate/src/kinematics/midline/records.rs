@@ -9,11 +9,11 @@
 //!
 //! Line numbers are 1-based and count `\n` only, so that CRLF files number their lines as
 //! editors do: a record's line is the line of its first byte that is not a line end.
-//! Each record is handed to a [`Rows`] sink; its fields live in one buffer reused for every
-//! record, so a row costs no allocation.
+//! Each record is handed to a [`Rows`] sink as a view ([`Record`]) of csv_core's output
+//! buffer, reused for every record, or of the input itself, so a row costs no allocation.
 //!
 //! After the first record, a record whose line lies whole in the input and holds no `"` is
-//! split at its commas directly ([`Records::plain`]) instead of byte by byte through
+//! cut at its commas where it lies ([`Records::plain`]) instead of going byte by byte through
 //! csv_core: csv_core reads such a line the same way (a quote is the only byte that makes a
 //! field anything but the bytes between delimiters), and csv_core is between records before
 //! and after it, so its state is untouched. The first record stays with csv_core, which
@@ -205,9 +205,12 @@ fn newlines(bytes: &[u8]) -> usize {
 mod tests {
     use super::*;
 
-    /// Collects every record as (line, fields).
+    /// One record as (line, fields).
+    type Row = (usize, Vec<Vec<u8>>);
+
+    /// Collects every record.
     #[derive(Default)]
-    struct Collect(Vec<(usize, Vec<Vec<u8>>)>);
+    struct Collect(Vec<Row>);
 
     impl Rows for Collect {
         fn row(&mut self, line: usize, record: &Record) -> Result<()> {
@@ -219,7 +222,7 @@ mod tests {
     /// The records of `text` pushed in chunks of `size` bytes (the first one holding a byte
     /// order mark whole, as the callers guarantee), with or without the plain-line path; an
     /// error as its text.
-    fn records(text: &[u8], size: usize, plain_lines: bool) -> std::result::Result<Vec<(usize, Vec<Vec<u8>>)>, String> {
+    fn records(text: &[u8], size: usize, plain_lines: bool) -> std::result::Result<Vec<Row>, String> {
         let mut r = Records::new("t.csv", Collect::default());
         r.plain_lines = plain_lines;
         let (head, rest) = text.split_at(size.max(3).min(text.len()));

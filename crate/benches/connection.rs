@@ -36,29 +36,31 @@ fn connection(c: &mut Criterion) {
     group.finish();
 }
 
-/// A whole 21 × 21 grid per law (warm starts along rows, ambiguity probes included): divide by
-/// 441 for the cost per grid point as a height function sees it.
-fn grid(c: &mut Criterion) {
+/// Whole grids per law (warm starts along rows, ambiguity probes included, image rows for the
+/// laws without handedness): divide by m² for the cost per grid point as a height function sees
+/// it. 21 × 21 for every law; 51 × 51 and 101 × 101 (issue 10) for the granular laws.
+fn grids(c: &mut Criterion) {
     let d = ModelParams::default;
-    let cases = [
-        ("granular-subsurface", ModelParams { substrate: Some(Substrate::GranularSubsurface), ..d() }),
-        ("granular-surface", ModelParams { substrate: Some(Substrate::GranularSurface), ..d() }),
-        ("sidewinding", ModelParams { preset: Some("sidewinder".into()), ..d() }),
-    ];
-    let mut group = c.benchmark_group("grid21");
-    group.sample_size(10).measurement_time(Duration::from_secs(5)).warm_up_time(Duration::from_secs(1));
-    let g = Grid::symmetric(8.0, 21).expect("grid");
-    for (name, params) in cases {
-        let swimmer = params.build().expect("benchmark parameters are valid");
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                let mut st = SolverStats::default();
-                black_box(ConnectionField::sample(&swimmer, g, &mut st, &mut |_, _| {}).expect("grid"))
-            })
-        });
+    let subsurface = ("granular-subsurface", ModelParams { substrate: Some(Substrate::GranularSubsurface), ..d() });
+    let surface = ("granular-surface", ModelParams { substrate: Some(Substrate::GranularSurface), ..d() });
+    let sidewinding = ("sidewinding", ModelParams { preset: Some("sidewinder".into()), ..d() });
+    let sizes = [(21, vec![subsurface.clone(), surface.clone(), sidewinding]), (51, vec![subsurface.clone(), surface]), (101, vec![subsurface])];
+    for (m, cases) in sizes {
+        let mut group = c.benchmark_group(format!("grid{m}"));
+        group.sample_size(10).measurement_time(Duration::from_secs(5)).warm_up_time(Duration::from_secs(1));
+        let g = Grid::symmetric(8.0, m).expect("grid");
+        for (name, params) in cases {
+            let swimmer = params.build().expect("benchmark parameters are valid");
+            group.bench_function(name, |b| {
+                b.iter(|| {
+                    let mut st = SolverStats::default();
+                    black_box(ConnectionField::sample(&swimmer, g, &mut st, &mut |_, _| {}).expect("grid"))
+                })
+            });
+        }
+        group.finish();
     }
-    group.finish();
 }
 
-criterion_group!(benches, connection, grid);
+criterion_group!(benches, connection, grids);
 criterion_main!(benches);

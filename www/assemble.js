@@ -4,8 +4,9 @@
 // spreads them over the pool. The result is bit for bit `new Analysis(params, bands)`, whose
 // search would run all those solves in the calling thread (the page's main thread).
 
-/** The rows `[start, end)` a pool samples (bindings `sampled_rows`: every row, or the upper
- *  half for a mirror-symmetric model, whose other rows are images) in about `parts` bands. */
+/** `[start, end)` in about `parts` consecutive bands: the rows a pool samples (bindings
+ *  `sampled_rows`: every row, or the upper half for a mirror-symmetric model, whose other rows
+ *  are images), or the indices of a list. */
 export function rowBands([start, end], parts) {
   const rows = Math.max(1, Math.ceil((end - start) / parts));
   const out = [];
@@ -15,10 +16,7 @@ export function rowBands([start, end], parts) {
 
 /** Split `nodes` (a Uint32Array) into about `parts` chunks of consecutive nodes. */
 export function chunks(nodes, parts) {
-  const size = Math.max(1, Math.ceil(nodes.length / parts));
-  const out = [];
-  for (let k = 0; k < nodes.length; k += size) out.push(nodes.slice(k, k + size));
-  return out;
+  return rowBands([0, nodes.length], parts).map(([s, e]) => nodes.slice(s, e));
 }
 
 /** The Analysis of `bands` on `params`' grid; `coldProbes(nodes)` resolves to an array of

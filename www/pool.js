@@ -4,11 +4,10 @@
 // works (no COOP/COEP headers).
 //
 // Bands: rows [start, end) of the grid's sampled rows (w1 index; bindings `sampled_rows`),
-// about eight per worker, so that the
-// last band to finish idles the other workers for an eighth of their share at most, and the
-// progress bar moves in steps of a few rows and a cancel waits for at most one band. The
-// bands come back in any order; bindings `Assembly` (assemble.js) joins them bit for bit as the serial
-// field (ConnectionField::from_rows).
+// about eight per worker, so that the last band to finish idles the other workers for an
+// eighth of their share at most, the progress bar moves in steps of a few rows and a cancel
+// waits for at most one band. The bands come back in any order; bindings `Assembly`
+// (assemble.js) joins them bit for bit as the serial field (ConnectionField::from_rows).
 import { Compute } from './rpc.js';
 import { chunks, rowBands } from './assemble.js';
 

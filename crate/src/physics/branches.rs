@@ -120,9 +120,10 @@ pub fn cold_probes(swimmer: &Swimmer, axis: &[f64], nodes: &[usize], stats: &mut
 /// anywhere (a worker pool): every round checks the queued nodes whose cold solve is known,
 /// queues the neighbours (within two nodes) of those found ambiguous, and names the nodes it
 /// still needs ([`Flood::pending`]); their cold solves come back through [`Flood::feed`].
-/// The probe nodes (every 4th along both axes) seed the queue, with the cold solves
-/// computed with the rows (`ConnectionRows::probes`). The result does not depend on the rounds or the
-/// order: a node is checked once, by its own cold solve, and it is checked if and only if it
+/// The probe nodes (every 4th along both axes of the sampled rows, and their mirror images)
+/// seed the queue, with the cold solves computed with the rows (`ConnectionRows::probes`). The
+/// result does not depend on the rounds or the order: a node is checked once, by its own cold
+/// solve (or its image node's, [`crate::physics::mirror`]), and it is checked if and only if it
 /// is a probe node or a neighbour of an ambiguous one.
 pub struct Flood {
     m: usize,

@@ -35,10 +35,11 @@ gen nodejs www/pkg-node
 printf '{\n  "type": "commonjs"\n}\n' > www/pkg-node/package.json
 
 WASM_OPT="$ROOT/node_modules/.bin/wasm-opt"
-# Features that stable Rust emits for wasm32-unknown-unknown by default (LLVM 19+);
-# wasm-opt must accept them, and must not introduce any others.
+# Features that stable Rust emits for wasm32-unknown-unknown by default (LLVM 19+), and
+# simd128, which .cargo/config.toml turns on; wasm-opt must accept them, and must not
+# introduce any others.
 FEATURES=(--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext
-          --enable-mutable-globals --enable-reference-types --enable-multivalue)
+          --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd)
 # Functions kept as calls of their own (wasm-opt inlines every function that has one caller):
 # V8 runs a wasm call that began in its baseline tier there to its end (it has no on-stack
 # replacement for wasm), so per-item work inlined into a loop entered once never reaches the

@@ -51,6 +51,13 @@ mod bindings {
     }
 
     #[wasm_bindgen_test]
+    fn the_build_has_simd128() {
+        // .cargo/config.toml turns simd128 on for wasm32 (the dual numbers' gradient pairs,
+        // crate/src/physics/rft/dual.rs); a RUSTFLAGS variable would silently replace it.
+        assert!(cfg!(target_feature = "simd128"));
+    }
+
+    #[wasm_bindgen_test]
     fn predict_export_returns_the_documented_object() {
         let out = bindings::predict(params(r#"{"drag_ratio": 2, "amplitude": 6}"#)).unwrap();
         let dx = get(&out, &["rft", "dx"]).as_f64().unwrap();

@@ -3,11 +3,113 @@
 //! The nonlinear force laws are written once, as ordinary formulas on [`D`], and the exact
 //! Jacobian ∂f/∂v that the Newton solve in [`crate::physics::solve`] needs falls out of the chain rule
 //! (forward-mode automatic differentiation). No finite differences, so no step-size error.
+//!
+//! **The gradient pair in wasm.** Every operation does the same arithmetic on both gradient
+//! entries. Natively LLVM packs those pairs into SSE2 instructions by itself; for wasm32 it does
+//! not, and V8 ran the pairs as twice the scalar instructions: the nonlinear laws were 1.3×
+//! slower in wasm than natively. [`pair`] does them as one 128-bit SIMD operation when the
+//! build has `simd128` (`.cargo/config.toml` turns it on for wasm32; bench/RESULTS.md has the
+//! measurement). Lane operations are the IEEE operations of the scalar code, in the same order
+//! and without fused multiply-adds, so both paths give the same bits.
 
 // The product and quotient rules mix + and − into * and /, which is the point of dual numbers.
 #![allow(clippy::suspicious_arithmetic_impl)]
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// The gradient-pair arithmetic of [`D`], lane by lane: 128-bit SIMD in wasm with `simd128`.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod pair {
+    use core::arch::wasm32::{f64x2, f64x2_add, f64x2_div, f64x2_extract_lane, f64x2_mul, f64x2_neg, f64x2_splat, f64x2_sub, v128};
+
+    // The loads and stores between [f64; 2] and v128 fold away once inlined (LLVM keeps the
+    // pair in one register from one operation to the next).
+    #[inline(always)]
+    fn load(a: [f64; 2]) -> v128 {
+        f64x2(a[0], a[1])
+    }
+
+    #[inline(always)]
+    fn store(v: v128) -> [f64; 2] {
+        [f64x2_extract_lane::<0>(v), f64x2_extract_lane::<1>(v)]
+    }
+
+    /// a + b.
+    #[inline(always)]
+    pub fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+        store(f64x2_add(load(a), load(b)))
+    }
+
+    /// a − b.
+    #[inline(always)]
+    pub fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+        store(f64x2_sub(load(a), load(b)))
+    }
+
+    /// a k.
+    #[inline(always)]
+    pub fn scale(a: [f64; 2], k: f64) -> [f64; 2] {
+        store(f64x2_mul(load(a), f64x2_splat(k)))
+    }
+
+    /// −a.
+    #[inline(always)]
+    pub fn neg(a: [f64; 2]) -> [f64; 2] {
+        store(f64x2_neg(load(a)))
+    }
+
+    /// a p + q b (the product rule).
+    #[inline(always)]
+    pub fn mix(a: [f64; 2], p: f64, b: [f64; 2], q: f64) -> [f64; 2] {
+        store(f64x2_add(f64x2_mul(load(a), f64x2_splat(p)), f64x2_mul(f64x2_splat(q), load(b))))
+    }
+
+    /// (a − q b) / r (the quotient rule).
+    #[inline(always)]
+    pub fn quot(a: [f64; 2], b: [f64; 2], q: f64, r: f64) -> [f64; 2] {
+        store(f64x2_div(f64x2_sub(load(a), f64x2_mul(f64x2_splat(q), load(b))), f64x2_splat(r)))
+    }
+}
+
+/// The gradient-pair arithmetic of [`D`], lane by lane (scalar; natively LLVM packs it itself).
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+mod pair {
+    /// a + b.
+    #[inline(always)]
+    pub fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+        [a[0] + b[0], a[1] + b[1]]
+    }
+
+    /// a − b.
+    #[inline(always)]
+    pub fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+        [a[0] - b[0], a[1] - b[1]]
+    }
+
+    /// a k.
+    #[inline(always)]
+    pub fn scale(a: [f64; 2], k: f64) -> [f64; 2] {
+        [a[0] * k, a[1] * k]
+    }
+
+    /// −a.
+    #[inline(always)]
+    pub fn neg(a: [f64; 2]) -> [f64; 2] {
+        [-a[0], -a[1]]
+    }
+
+    /// a p + q b (the product rule).
+    #[inline(always)]
+    pub fn mix(a: [f64; 2], p: f64, b: [f64; 2], q: f64) -> [f64; 2] {
+        [a[0] * p + q * b[0], a[1] * p + q * b[1]]
+    }
+
+    /// (a − q b) / r (the quotient rule).
+    #[inline(always)]
+    pub fn quot(a: [f64; 2], b: [f64; 2], q: f64, r: f64) -> [f64; 2] {
+        [(a[0] - q * b[0]) / r, (a[1] - q * b[1]) / r]
+    }
+}
 
 /// A value and its gradient with respect to (v_x, v_y).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,7 +129,7 @@ impl D {
     /// Builds the value from its chain-rule parts: value `v`, derivative `dv` of the outer
     /// function at `self`.
     fn chain(self, v: f64, dv: f64) -> D {
-        D { v, d: [dv * self.d[0], dv * self.d[1]] }
+        D { v, d: pair::scale(self.d, dv) }
     }
 
     /// √x (x > 0 by construction where it is used: every argument carries a + ε² or + 1).
@@ -74,22 +176,21 @@ impl D {
 impl Add for D {
     type Output = D;
     fn add(self, o: D) -> D {
-        D { v: self.v + o.v, d: [self.d[0] + o.d[0], self.d[1] + o.d[1]] }
+        D { v: self.v + o.v, d: pair::add(self.d, o.d) }
     }
 }
 
 impl Sub for D {
     type Output = D;
     fn sub(self, o: D) -> D {
-        D { v: self.v - o.v, d: [self.d[0] - o.d[0], self.d[1] - o.d[1]] }
+        D { v: self.v - o.v, d: pair::sub(self.d, o.d) }
     }
 }
 
 impl Mul for D {
     type Output = D;
     fn mul(self, o: D) -> D {
-        let d = [0, 1].map(|i| self.d[i] * o.v + self.v * o.d[i]);
-        D { v: self.v * o.v, d }
+        D { v: self.v * o.v, d: pair::mix(self.d, o.v, o.d, self.v) }
     }
 }
 
@@ -97,15 +198,14 @@ impl Div for D {
     type Output = D;
     fn div(self, o: D) -> D {
         let q = self.v / o.v;
-        let d = [0, 1].map(|i| (self.d[i] - q * o.d[i]) / o.v);
-        D { v: q, d }
+        D { v: q, d: pair::quot(self.d, o.d, q, o.v) }
     }
 }
 
 impl Neg for D {
     type Output = D;
     fn neg(self) -> D {
-        D { v: -self.v, d: [-self.d[0], -self.d[1]] }
+        D { v: -self.v, d: pair::neg(self.d) }
     }
 }
 
@@ -119,7 +219,7 @@ impl Add<f64> for D {
 impl Mul<f64> for D {
     type Output = D;
     fn mul(self, o: f64) -> D {
-        D { v: self.v * o, d: [self.d[0] * o, self.d[1] * o] }
+        D { v: self.v * o, d: pair::scale(self.d, o) }
     }
 }
 
@@ -154,6 +254,39 @@ impl Sub<D> for f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use wasm_bindgen_test::wasm_bindgen_test;
+
+    /// The rules of every operation written out lane by lane, for the SIMD pair to match.
+    fn scalar_rules(a: D, b: D, k: f64) -> [[f64; 2]; 7] {
+        let q = a.v / b.v;
+        [
+            [a.d[0] + b.d[0], a.d[1] + b.d[1]],
+            [a.d[0] - b.d[0], a.d[1] - b.d[1]],
+            [a.d[0] * b.v + a.v * b.d[0], a.d[1] * b.v + a.v * b.d[1]],
+            [(a.d[0] - q * b.d[0]) / b.v, (a.d[1] - q * b.d[1]) / b.v],
+            [-a.d[0], -a.d[1]],
+            [a.d[0] * k, a.d[1] * k],
+            [0.5 / a.v.sqrt() * a.d[0], 0.5 / a.v.sqrt() * a.d[1]],
+        ]
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn gradient_pairs_are_the_scalar_rules_bit_for_bit() {
+        // In wasm with simd128 the pair is one v128 operation; natively this checks the scalar
+        // path against the same rules. Values span signs, magnitudes and a subnormal.
+        let values: [f64; 8] = [0.3, -0.7, 1.0, -2.5e-3, 7.25e5, 1e-310, 3.0e-9, -41.0];
+        for (i, &x) in values.iter().enumerate() {
+            for (j, &y) in values.iter().enumerate() {
+                let a = D { v: x.abs() + 0.1, d: [y, values[(i + j) % values.len()]] };
+                let b = D { v: y, d: [values[(i + 3) % values.len()], x] };
+                let k = values[(j + 5) % values.len()];
+                let got = [(a + b).d, (a - b).d, (a * b).d, (a / b).d, (-a).d, (a * k).d, a.sqrt().d];
+                for (g, want) in got.iter().zip(scalar_rules(a, b, k)) {
+                    assert_eq!(g.map(f64::to_bits), want.map(f64::to_bits), "a {a:?} b {b:?} k {k}: {g:?} vs {want:?}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn gradients_match_finite_differences() {

@@ -1,8 +1,18 @@
 // Shared by the page tests: the static server (scripts/serve.mjs on a free port), headless
 // Chromium through playwright-core (the system browser, no download), and canvas read-outs.
 import { spawn } from 'node:child_process';
+import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
+
+/** Where a test saves the screenshot `name` that the README shows: docs/ when
+ *  GEOPHASE_UPDATE_DOCS=1 (refreshing them is a deliberate step, so that a test run leaves the
+ *  checkout clean), else the ignored tests/e2e/artifacts/. */
+export function docImage(root, name) {
+  const dir = process.env.GEOPHASE_UPDATE_DOCS === '1' ? path.join(root, 'docs') : path.join(root, 'tests', 'e2e', 'artifacts');
+  fs.mkdirSync(dir, { recursive: true });
+  return path.join(dir, name);
+}
 
 /** Serves www/ of the checkout at `root`; resolves to {child, url}. */
 export function startServer(root) {

@@ -1,7 +1,8 @@
 // End-to-end test of the page in headless Chromium (playwright-core, no browser download):
 // serves www/ with scripts/serve.mjs on a free port, waits for the built-in example, checks
 // the three plots, the read-outs and the controls (substrates, presets, frames, the data
-// template), and saves docs/screenshot.png from the c-elegans preset with the animal overlay.
+// template), and saves the screenshot.png of the README (see docImage) from the c-elegans preset
+// with the animal overlay.
 // Needs `make build`. Run: node --test tests/e2e/
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -9,11 +10,11 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
-import { changedFrom, launchChromium, pixels, startServer } from './browser.mjs';
+import { changedFrom, docImage, launchChromium, pixels, startServer } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const WORMPOSE = path.join(ROOT, '..', 'shared', 'data', 'wormpose_sample_skeletons', 'skeletons_long.csv');
-const SCREENSHOT = path.join(ROOT, 'docs', 'screenshot.png');
+const SCREENSHOT = docImage(ROOT, 'screenshot.png');
 const ARTIFACTS = path.join(ROOT, 'tests', 'e2e', 'artifacts');
 const DPR = 2; // exercise the device-pixel-ratio canvas sizing
 const SETTLE_MS = 180_000;

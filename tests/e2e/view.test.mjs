@@ -1,19 +1,18 @@
 // End-to-end test of the view layer of issue 13 in headless Chromium (playwright-core):
 // the new plots draw for the built-in example and the worm file, every export kind downloads
 // contents that match the numbers shown, the view survives a reload and a copied link, and
-// the body animation advances and ends where the direct RFT table says. Saves the
-// screenshots docs/view-default.png, docs/view-worm.png and docs/view-animation.png.
+// the body animation advances and ends where the direct RFT table says. Saves the README's
+// screenshots view-default.png, view-worm.png and view-animation.png (see docImage).
 // Needs `make build`. Run: node --test tests/e2e/view.test.mjs
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, startServer } from './browser.mjs';
+import { docImage, launchChromium, startServer } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const WORMPOSE = path.join(ROOT, '..', 'shared', 'data', 'wormpose_sample_skeletons', 'skeletons_long.csv');
-const DOCS = path.join(ROOT, 'docs');
 const DPR = 2;
 const SETTLE_MS = 240_000;
 // Panel -> its canvases. The panels compute and draw when scrolled into view.
@@ -118,8 +117,7 @@ test('the default example draws every new plot', async () => {
     await reveal(panel);
     for (const id of ids) await assertDrawn(id);
   }
-  fs.mkdirSync(DOCS, { recursive: true });
-  await page.screenshot({ path: path.join(DOCS, 'view-default.png'), fullPage: true });
+  await page.screenshot({ path: docImage(ROOT, 'view-default.png'), fullPage: true });
 });
 
 test('exports match the numbers shown', async () => {
@@ -165,7 +163,7 @@ test('the animation advances and ends at the direct RFT displacement', async () 
   assert.ok(Math.abs((await value('anim-dy')) - (await value('rft-dy'))) < 1e-12);
   assert.ok(Math.abs((await value('anim-dtheta')) - (await value('rft-dtheta'))) < 1e-12);
   await page.$eval('#animation-panel', (el) => el.scrollIntoView());
-  await page.screenshot({ path: path.join(DOCS, 'view-animation.png') });
+  await page.screenshot({ path: docImage(ROOT, 'view-animation.png') });
 });
 
 test('in frame mpc the animation ends at the mpc table Δ (conjugated by β), not the mean frame\'s', async () => {
@@ -230,6 +228,6 @@ test('the worm file draws every shape-space plot and says whether it is kept', a
   const density = JSON.parse(await download('export-density-json'));
   assert.equal(density.variance_fraction[0], await value('variance-1'));
   await page.$eval('#data-panel', (el) => el.scrollIntoView());
-  await page.screenshot({ path: path.join(DOCS, 'view-worm.png'), fullPage: true });
+  await page.screenshot({ path: docImage(ROOT, 'view-worm.png'), fullPage: true });
   assert.deepEqual(pageErrors, []);
 });

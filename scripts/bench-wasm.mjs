@@ -37,7 +37,10 @@ for (const [name, p] of [
   ['granular-subsurface', { substrate: 'granular-subsurface' }],
   ['granular-surface', { substrate: 'granular-surface' }],
   ['coulomb', { substrate: 'coulomb' }],
+  // n = 1.5 has a region of a second solution branch, and its ambiguity search;
+  // n = 1 (the default, the issue's configuration) has none.
   ['sidewinding', { substrate: 'sidewinding', waves: 1.5 }],
+  ['sidewinding n = 1', { substrate: 'sidewinding' }],
 ]) {
   const ms = time(`height ${name}, grid 21 (441 connections)`, () => g.height({ ...p, range: 8, grid: 21 }), 1);
   console.log(`[bench-wasm]   -> ${(ms / 441).toFixed(3)} ms per connection`);

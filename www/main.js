@@ -71,6 +71,14 @@ function redrawAll() {
   view.redraw();
 }
 
+/** True when the browser validates a module with one 128-bit SIMD instruction (the build
+ *  uses simd128: .cargo/config.toml), so that an old browser is told why the page cannot run. */
+function hasWasmSimd() {
+  // (module (func (result v128) i32.const 0 i8x16.splat i8x16.popcnt))
+  const bytes = [0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11];
+  return WebAssembly.validate(new Uint8Array(bytes));
+}
+
 async function main() {
   window.addEventListener('error', (e) => reportError('page', e.error ?? e.message));
   window.addEventListener('unhandledrejection', (e) => reportError('page', e.reason));
@@ -82,7 +90,9 @@ async function main() {
     end();
   } catch (e) {
     console.error('geophase: cannot load the wasm', e);
-    end(new Error(`cannot load www/pkg/geophase_bg.wasm (run \`make build\`): ${e.message}`));
+    end(new Error(hasWasmSimd()
+      ? `cannot load www/pkg/geophase_bg.wasm (run \`make build\`): ${e.message}`
+      : 'this browser has no WebAssembly SIMD, which geophase needs (Chrome or Edge 91+, Firefox 89+, Safari 16.4+)'));
     return;
   }
   app.compute = new Compute();

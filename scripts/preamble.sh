@@ -5,3 +5,9 @@ cd "$ROOT"
 export PATH="$HOME/.cargo/bin:$PATH"
 say() { printf '[%s] %s\n' "${TAG:-geophase}" "$*"; }
 die() { printf '[%s] error: %s\n' "${TAG:-geophase}" "$*" >&2; exit 1; }
+# A RUSTFLAGS variable would replace the per-target flags of .cargo/config.toml (wasm32's
+# simd128, which the wasm tests check), so the project's scripts build without it.
+if [ -n "${RUSTFLAGS:-}" ]; then
+  say "ignoring RUSTFLAGS=$RUSTFLAGS (it would replace the wasm32 flags of .cargo/config.toml)"
+fi
+unset RUSTFLAGS

@@ -54,7 +54,7 @@ mod bindings {
     fn the_build_has_simd128() {
         // .cargo/config.toml turns simd128 on for wasm32 (the dual numbers' gradient pairs,
         // crate/src/physics/rft/dual.rs); a RUSTFLAGS variable would silently replace it.
-        assert!(cfg!(target_feature = "simd128"));
+        assert!(cfg!(target_feature = "simd128"), "wasm32 built without simd128: unset RUSTFLAGS, which replaces .cargo/config.toml's flags");
     }
 
     #[wasm_bindgen_test]

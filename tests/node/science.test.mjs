@@ -28,6 +28,16 @@ test('--vary is repeatable (full factorial) and refuses unknown names with exit 
   assert.match(fails(2, 'predict', ...WORM, '--vary', 'drag_ratio=2:1'), /vary/);
 });
 
+test('--vary grid=15:21:2 varies an integer parameter: the band ends are the runs on 15 and 21 nodes', () => {
+  // A grid-convergence check of the geometric prediction; RFT does not use the grid.
+  const r = json('predict', '--preset', 'c-elegans', '--vary', 'grid=15:21:2');
+  const runs = [15, 21].map((m) => json('predict', '--preset', 'c-elegans', '--grid', String(m)).geometric.bl);
+  assert.deepEqual(r.band.values, [[15], [21]]);
+  assert.equal(r.band.geometric.bl.min, Math.min(...runs));
+  assert.equal(r.band.geometric.bl.max, Math.max(...runs));
+  assert.equal(r.band.rft.bl.min, r.band.rft.bl.max);
+});
+
 test('predict --decompose gives the five entries; for a viscous law the ansatz term vanishes', () => {
   const r = json('predict', ...WORM, '--decompose');
   const keys = ['linear_curl', 'linear_total', 'exp_map', 'body_velocity_integral', 'rft'];

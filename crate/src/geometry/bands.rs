@@ -98,11 +98,22 @@ pub fn runs(base: &serde_json::Value, vary: &[Vary], allowed: &[String]) -> Resu
         }
         let mut o = obj.clone();
         for (v, x) in vary.iter().zip(&picked) {
-            o.insert(v.name.clone(), serde_json::json!(x));
+            o.insert(v.name.clone(), json_number(*x));
         }
         out.push((picked, serde_json::Value::Object(o)));
     }
     Ok(out)
+}
+
+/// A sampled value as JSON: whole numbers as integers, so that the integer parameters (`grid`,
+/// `segments`, `directions`) can be varied too (serde reads an integer as an f64, not an f64
+/// as an integer).
+fn json_number(x: f64) -> serde_json::Value {
+    if x.fract() == 0.0 && x.abs() < 9.0e15 {
+        serde_json::json!(x as i64)
+    } else {
+        serde_json::json!(x)
+    }
 }
 
 /// min, median, max of a set of values; all three NaN (null in JSON) when a value is withheld
@@ -210,6 +221,17 @@ mod tests {
         assert_eq!(r[0].1["preset"], "c-elegans");
         assert!(runs(&base, &[Vary::parse("honey=1:2").unwrap()], &allowed).is_err());
         assert!(runs(&base, &[vary[0].clone(), vary[0].clone()], &allowed).is_err());
+    }
+
+    #[test]
+    fn whole_values_vary_integer_parameters() {
+        // grid = 5, 7 must reach the model as integers (serde refuses 5.0 for a usize).
+        let allowed = vec!["grid".to_string()];
+        let r = runs(&serde_json::json!({}), &[Vary::parse("grid=5:7:2").unwrap()], &allowed).unwrap();
+        let grids: Vec<Option<u64>> = r.iter().map(|(_, p)| p["grid"].as_u64()).collect();
+        assert_eq!(grids, vec![Some(5), Some(7)]);
+        let half = runs(&serde_json::json!({}), &[Vary::parse("grid=5:6:3").unwrap()], &allowed).unwrap();
+        assert_eq!(half[1].1["grid"], 5.5);
     }
 
     #[test]

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Run every test of geophase, one timed step after another, and print a summary.
 # Exits non-zero if any step fails. Steps (names for GEOPHASE_TEST_STEPS, space separated):
-#   native   cargo test --workspace                                      (native Rust)
+#   native   cargo test --workspace, then cargo doc with -D warnings     (native Rust)
 #   wasm-node    cargo test --target wasm32-unknown-unknown -p geophase  (wasm-bindgen tests in node)
 #   wasm-browser the same in headless Chromium (WASM_BINDGEN_USE_BROWSER=1)
 #   wasm-pack    wasm-pack test --headless --chrome crate
@@ -23,7 +23,8 @@ export RUNNER=CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER
 run_setup()        { bash scripts/setup.sh; }
 run_build()        { bash scripts/build.sh; }
 
-run_native()       { cargo test --workspace --no-fail-fast; }
+run_native()       { cargo test --workspace --no-fail-fast \
+                       && RUSTDOCFLAGS="-D warnings" cargo doc -p geophase --no-deps; }
 run_wasm-node()    { env "$RUNNER=wasm-bindgen-test-runner" \
                        cargo test --target wasm32-unknown-unknown -p geophase --no-fail-fast; }
 run_wasm-browser() { env "$RUNNER=wasm-bindgen-test-runner" WASM_BINDGEN_USE_BROWSER=1 \

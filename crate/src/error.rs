@@ -1,7 +1,7 @@
 //! The crate's one error type and its `Result` alias.
 //!
 //! Every public entry checks its inputs and returns [`Error`] instead of panicking; the
-//! bindings turn it into a JS `Error` carrying [`Error::to_string`], and the CLI prints that
+//! bindings turn it into a JS `Error` carrying [`Error::to_string`](ToString::to_string), and the CLI prints that
 //! string as the single stderr line. Input errors (exit code 2 in the CLI) are every variant
 //! but [`Error::Internal`] (exit code 1).
 

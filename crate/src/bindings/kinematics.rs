@@ -42,7 +42,7 @@ pub fn example_csv(options: JsValue) -> Result<String, JsError> {
 }
 
 /// `preset_example(name)` → the built-in example of preset `name` (its n and κ_mλ_s, see
-/// [`crate::kinematics::examples`]) as a long CSV.
+/// [`crate::kinematics::preset_example`]) as a long CSV.
 #[wasm_bindgen]
 pub fn preset_example(name: &str) -> Result<String, JsError> {
     crate::kinematics::preset_example_csv(name).map_err(js_error)

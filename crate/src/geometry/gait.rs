@@ -263,7 +263,7 @@ impl Gait for Polyline {
 }
 
 /// Signed area ½∮(w1 dw2 − w2 dw1): shoelace for polylines, else the periodic trapezoid rule
-/// over [`AREA_SAMPLES`] phases (spectrally accurate for smooth periodic paths).
+/// over `AREA_SAMPLES` phases (spectrally accurate for smooth periodic paths).
 pub fn signed_area(gait: &dyn Gait) -> f64 {
     if let Some(v) = gait.vertices() {
         let n = v.len();

@@ -244,7 +244,7 @@ impl ScalarField {
     /// H(w1, w2) = ∫_lo^{w1} f(u, w2) du of the interpolant (clamped to the grid).
     ///
     /// The w2 interpolation is linear in the node values, so the sum over the whole cells left
-    /// of w1 commutes with it: H = h (Σ_b W_b(τ₂) P[i][j+b−1] + ∫₀^τ₁ of cell i), with P the
+    /// of w1 commutes with it: H = h (Σ_b W_b(τ₂) `P[i][j+b−1]` + ∫₀^τ₁ of cell i), with P the
     /// cumulative table of whole-cell integrals at every w2 node (ghost columns included).
     pub fn row_primitive(&self, p: [f64; 2]) -> f64 {
         self.row_primitive_stencil(&self.grid.stencil(p))

@@ -82,7 +82,7 @@ impl ZeroCrossings {
     /// Adds one frame: `kappa` sampled at arc spacing `ds`.
     ///
     /// Noise makes κ flicker around zero and would add spurious pairs of close crossings,
-    /// so a sign change only counts once κ has gone past ±[`HYSTERESIS`] × rms(κ) on the
+    /// so a sign change only counts once κ has gone past ±`HYSTERESIS` × rms(κ) on the
     /// new side (a Schmitt trigger); the crossing is placed at the last raw zero before it.
     pub fn add(&mut self, kappa: &[f64], ds: f64) {
         let m = kappa.len();

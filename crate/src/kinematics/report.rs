@@ -158,7 +158,7 @@ pub struct PcaReport {
     pub lambda_s_source: String,
     /// All eigenvalue fractions, descending, summing to 1.
     pub variance_fraction: Vec<f64>,
-    /// K modes of length N, scaled so that a pure sine has amplitude 1 (see [`crate::kinematics::pca`]).
+    /// K modes of length N, scaled so that a pure sine has amplitude 1 (see `crate::kinematics::pca`).
     pub modes: Vec<Vec<f64>>,
     /// Sine fit of each reported mode.
     pub fit: Vec<ModeFit>,
@@ -188,7 +188,7 @@ pub struct PcaReport {
     /// Covariance of κλ_s, N rows of N.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub covariance: Option<Vec<Vec<f64>>>,
-    /// Plausibility warnings ([`crate::kinematics::plausibility`]); empty when all looks right.
+    /// Plausibility warnings (`crate::kinematics::plausibility`); empty when all looks right.
     pub warnings: Vec<String>,
 }
 

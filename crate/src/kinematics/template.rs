@@ -177,7 +177,7 @@ pub struct Density {
     pub w1: Vec<f64>,
     /// Cell centres along w₂ (column index).
     pub w2: Vec<f64>,
-    /// density[i][j] at (w1[i], w2[j]); Σ density × cell area = 1.
+    /// `density[i][j]` at (`w1[i]`, `w2[j]`); Σ density × cell area = 1.
     pub density: Vec<Vec<f64>>,
 }
 

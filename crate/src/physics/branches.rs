@@ -66,8 +66,8 @@ pub(crate) fn sweep_row(
 }
 
 /// The cold solve (from the viscous start) at one node, for the ambiguity check: A's six
-/// entries in the order of [`crate::physics::connection::ConnectionRows`] and whether a solve
-/// failed. The probe nodes' ones are computed with their rows ([`probes_of_row`]), so that a
+/// entries in the order of `crate::physics::connection::ConnectionRows` and whether a solve
+/// failed. The probe nodes' ones are computed with their rows (`probes_of_row`), so that a
 /// worker pool spreads them with the sampling; the flood's few extra nodes are solved later.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probe {

@@ -172,7 +172,7 @@ impl ConnectionField {
     }
 
     /// [`ConnectionField::sample`] with the list of failed and ambiguous nodes. Refuses a grid
-    /// where most nodes fail (see [`crate::physics::branches`]).
+    /// where most nodes fail (see `crate::physics::branches`).
     pub fn sample_with_report(
         swimmer: &Swimmer,
         grid: Grid,
@@ -186,7 +186,7 @@ impl ConnectionField {
 
     /// The checks every assembled field gets, serial or from a worker pool's bands (so both
     /// give the same result and the same solver counts): the refusal of a mostly failed grid,
-    /// and the search for ambiguous nodes (from the bands' `probes`, see [`ConnectionRows`]).
+    /// and the search for ambiguous nodes (from the bands' `probes`, see `ConnectionRows`).
     pub fn checked(self, swimmer: &Swimmer, probes: &[branches::Probe], stats: &mut SolverStats) -> Result<(Self, SampleReport)> {
         let failed = self.failed_nodes(swimmer)?;
         let ambiguous = branches::find_ambiguous(swimmer, &self, probes, stats)?;
@@ -206,7 +206,7 @@ impl ConnectionField {
 
     /// Samples A on the grid rows `rows` (w₁ indices), calling `progress(done, rows.len())`
     /// after every row. Each row is solved by continuation from its centre
-    /// ([`branches::sweep_row`]), independently of the other rows; failed nodes are NaN.
+    /// (`branches::sweep_row`), independently of the other rows; failed nodes are NaN.
     pub fn sample_rows(
         swimmer: &Swimmer,
         grid: &Grid,

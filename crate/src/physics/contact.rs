@@ -40,7 +40,7 @@ pub struct SidewindingContact {
 
 impl SidewindingContact {
     /// Contact with amplitude `a`, offset `b` on a body with `waves` waves. Rejects parameters
-    /// for which some posture has a contact fraction below [`MIN_FRACTION`].
+    /// for which some posture has a contact fraction below `MIN_FRACTION`.
     pub fn new(a: f64, b: f64, waves: f64) -> Result<Self> {
         let model = SidewindingContact {
             a: require_finite("contact_a", a)?,

@@ -107,7 +107,7 @@ pub(crate) fn quiver_of(height: &JsValue, component: &str, options: JsValue) -> 
 /// with the gait `{amplitude, offset}` (`null`: no gait); `title` (optional) replaces "Height
 /// function dA_c"; `options = {quiver: true}` overlays `height.connection.{c}_w1, {c}_w2` as
 /// arrows. Nodes of `height.ambiguous_nodes` (if any) are marked with crosses. On a canvas it
-/// returns the [`PlotArea`] (SVG target: the SVG text).
+/// returns the `PlotArea` (SVG target: the SVG text).
 #[wasm_bindgen]
 pub fn plot_height(
     target: JsValue,

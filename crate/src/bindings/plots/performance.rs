@@ -130,7 +130,7 @@ impl Plot for Performance {
 /// grey, 1 red, as the curves; a NaN in `lo` or `hi`, a withheld value, breaks the band);
 /// `gait` (optional) `{amplitude | null, value}` marks the gait being edited (a triangle at its
 /// amplitude, or a line at its value for a gait that is not a circle). On a canvas it returns
-/// the [`CurveArea`] (SVG: the SVG text).
+/// the `CurveArea` (SVG: the SVG text).
 #[wasm_bindgen]
 pub fn plot_performance(
     target: JsValue,

@@ -147,8 +147,8 @@ pub fn read(file: &str, text: &str, opts: &ReadOptions) -> Result<Vec<Trial>> {
     read_with_units(file, text, opts).map(|r| r.0)
 }
 
-/// [`read`], plus the length unit named by the x column (see [`unit_suffix`]): the
-/// chunked reader ([`LongCsv`]) fed the whole text as one chunk.
+/// [`read`], plus the length unit named by the x column (see `unit_suffix`): the
+/// chunked reader (`LongCsv`) fed the whole text as one chunk.
 pub fn read_with_units(file: &str, text: &str, opts: &ReadOptions) -> Result<(Vec<Trial>, Option<String>)> {
     let mut records = Records::new(file, LongCsv::new(file, opts));
     records.push(text.as_bytes())?;

@@ -41,7 +41,7 @@ pub fn read(file: &str, text: &str, min_likelihood: f64) -> Result<Vec<Trial>> {
 }
 
 /// [`read`], plus the number of points set missing because their likelihood was below
-/// `min_likelihood`: the chunked reader ([`Dlc`]) fed the whole text as one chunk.
+/// `min_likelihood`: the chunked reader (`Dlc`) fed the whole text as one chunk.
 pub fn read_counted(file: &str, text: &str, min_likelihood: f64) -> Result<(Vec<Trial>, usize)> {
     let mut records = Records::new(file, Dlc::new(file, min_likelihood));
     records.push(text.as_bytes())?;

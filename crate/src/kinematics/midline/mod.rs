@@ -12,7 +12,7 @@
 //! instead: [`sniff`] tells what they are (refusing empty, image and binary files by name),
 //! [`archive`] opens zip archives, and a UTF-8 byte order mark is dropped for every format.
 //! [`stream::Reader`] takes the bytes in chunks (long CSV and DeepLabCut CSV are parsed as
-//! they arrive, by [`records`]); `read_bytes` is that reader fed one chunk.
+//! they arrive, by `records`); `read_bytes` is that reader fed one chunk.
 
 pub mod archive;
 pub mod csv;

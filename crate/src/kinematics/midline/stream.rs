@@ -5,7 +5,7 @@
 //! [`super::read_bytes`] gives for the whole file, bit for bit: `read_bytes` *is* this reader
 //! fed one chunk. The first [`sniff::PROBE`] bytes (after any white space) are held until
 //! they tell the file's kind and format; long CSV and DeepLabCut CSV are then parsed as the
-//! chunks arrive ([`super::records`]), everything else (zip archives, WCON, geophase JSON) is
+//! chunks arrive (`super::records`), everything else (zip archives, WCON, geophase JSON) is
 //! gathered and read whole at the end.
 //!
 //! Errors keep the whole-file precedence: what the file is (empty, an image, binary) first,

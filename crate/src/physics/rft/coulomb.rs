@@ -7,11 +7,11 @@
 //!
 //! W the weight per unit length, ℓ the normal-load share ([`NodeContext::load`]), c the contact
 //! weight, μ_f for motion towards the head (+t), μ_b backwards, μ_t sideways. Defaults
-//! ([`crate::physics::substrate`]) are Hu et al.'s milk-snake values. Units: force per unit length in
+//! ([`crate::physics::substrates`]) are Hu et al.'s milk-snake values. Units: force per unit length in
 //! units of W (ξ does not depend on W, so W = 1). Validity: dry sliding, no stiction, no
 //! scale anchoring.
 //!
-//! **Regularisation.** v̂ → v / √(|v|² + ε²) (see [`super::direction`]) and the Heaviside
+//! **Regularisation.** v̂ → v / √(|v|² + ε²) (see `super::direction`) and the Heaviside
 //! H(x) → ½ (1 + x / √(x² + ε²)), both with the same dimensionless width ε (relative to the RMS
 //! shape-change speed): friction then grows smoothly from 0 over |v| ≲ ε instead of jumping, so
 //! the Newton Jacobian is finite; for |v| ≫ ε the law is Coulomb's to O(ε²).

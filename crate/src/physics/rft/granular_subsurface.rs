@@ -9,7 +9,7 @@
 //! - each component opposes its velocity component: f = −sgn(v·t) F_∥ t − sgn(v·n) F_⊥ n.
 //!
 //! Maladen's fit C_S = 3.21, C_F = 1.34, C_L = −0.82, γ = 2.79 (the defaults of
-//! [`crate::physics::substrate`]) is in force per unit length at the
+//! [`crate::physics::substrates`]) is in force per unit length at the
 //! reference depth [`REFERENCE_DEPTH`] = 7.6 cm (only force *ratios* matter for ξ). Granular
 //! stress is hydrostatic-like (∝ depth) and the body is fully buried, so forces scale linearly
 //! with depth. Validity: slow (quasi-static, rate-independent) intrusion of loosely packed
@@ -17,8 +17,8 @@
 //!
 //! Signs are folded in without a discontinuity: sgn(v·t) cos ψ = ĉ, sgn(v·n) sin ψ = ŝ and
 //! sgn(v·t)(1 − sin ψ) = ĉ|ĉ| / (1 + |ŝ|) (exact on the unit circle, since 1 − sin ψ =
-//! cos²ψ / (1 + sin ψ)), with ĉ, ŝ the regularised cosines of [`super::direction`]. The fit's own
-//! kink at ψ = 0 (dF_∥/dψ = −C_L ≠ 0) is rounded over |ŝ| ≲ ε by [`super::smooth_abs`], so that
+//! cos²ψ / (1 + sin ψ)), with ĉ, ŝ the regularised cosines of `super::direction`. The fit's own
+//! kink at ψ = 0 (dF_∥/dψ = −C_L ≠ 0) is rounded over |ŝ| ≲ ε by `super::smooth_abs`, so that
 //! Newton's Jacobian is continuous.
 
 use super::dual::D;

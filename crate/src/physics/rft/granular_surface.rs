@@ -16,7 +16,7 @@
 //!
 //! f = −c [sgn(v·t) f_t t + sgn(v·n) f_n n] (c = contact) − belly. **Units:** the fit gives the
 //! force (N) on the measured plate at 8 mm depth; we use it as the force per plate length ℓ_p,
-//! and W (default 0.016 N in [`crate::physics::substrate`]) is the weight on the same length, W = m g ℓ_p / L. The paper and
+//! and W (default 0.016 N in [`crate::physics::substrates`]) is the weight on the same length, W = m g ℓ_p / L. The paper and
 //! issue do not give ℓ_p; we estimate ℓ_p ≈ 3.8 cm ≈ L/10 for *Ch. occipitalis* from granular
 //! RFT, where a wall of depth d in glass beads feels α d²/2 ≈ 0.048 N/cm (α ≈ 0.15 N/cm³) against
 //! the fit's 0.18 N at ψ = π/2. The belly force is then ≈ 2 % of the wall force, consistent with
@@ -27,8 +27,8 @@
 //! (the measured speed dependence is weak in the animals' range), no track memory.
 //!
 //! The sign of f_t at ψ = π/2 (where f_t(π/2) ≈ 0.0017 ≠ 0) and the forward/backward switch of
-//! μ use the smooth sign ĉ / √(ĉ² + ε²), ĉ the regularised cos ψ of [`super::direction`]; ψ
-//! itself is atan2 of smoothed |ŝ|, |ĉ| ([`super::smooth_abs`]), rounding the fit's kinks at
+//! μ use the smooth sign ĉ / √(ĉ² + ε²), ĉ the regularised cos ψ of `super::direction`; ψ
+//! itself is atan2 of smoothed |ŝ|, |ĉ| (`super::smooth_abs`), rounding the fit's kinks at
 //! ψ = 0 and π/2 over a width ε so that Newton's Jacobian is continuous.
 
 use super::dual::D;

@@ -13,10 +13,10 @@
 //!
 //! **Rate-independent laws** (granular, Coulomb) depend on the direction of v only. They are
 //! written in the regularised direction cosines ĉ = (v·t)/|v|_ε, ŝ = (v·n)/|v|_ε with
-//! |v|_ε = √(|v|² + ε²) (see [`direction`]), so that f is continuous at v = 0 and its Jacobian is
+//! |v|_ε = √(|v|² + ε²) (see `direction`), so that f is continuous at v = 0 and its Jacobian is
 //! finite (≈ 1/ε there). ε is dimensionless because [`crate::physics::solve`] rescales the node
 //! velocities of rate-independent laws by the body's RMS shape-change speed before calling them:
-//! ε = 10⁻² (the default, [`crate::physics::substrate::REGULARIZATION`]) then means "one hundredth of the typical segment speed",
+//! ε = 10⁻² (the default, `crate::physics::substrate::REGULARIZATION`) then means "one hundredth of the typical segment speed",
 //! and the rescaling keeps ξ exactly proportional to α̇ (displacement per cycle independent of
 //! speed). Forces change by a relative O(ε²) where |v| is of the typical speed; the predicted
 //! displacements of the presets agree to 3 digits for ε = 10⁻⁴ … 10⁻². Smaller ε makes Newton

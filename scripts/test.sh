@@ -2,7 +2,7 @@
 # Run every test of geophase, one timed step after another, and print a summary.
 # Exits non-zero if any step fails. Steps (names for GEOPHASE_TEST_STEPS, space separated):
 #   native   cargo test --workspace, then cargo doc with -D warnings     (native Rust)
-#   wasm-node    cargo test --target wasm32-unknown-unknown -p geophase  (wasm-bindgen tests in node)
+#   wasm-node    cargo test --target wasm32-unknown-unknown -p geophase  (wasm-bindgen tests in node), then its cargo doc with -D warnings
 #   wasm-browser the same in headless Chromium (WASM_BINDGEN_USE_BROWSER=1)
 #   wasm-pack    wasm-pack test --headless --chrome crate
 #   cli      node --test tests/node/      (the node CLI, against www/pkg-node)
@@ -26,7 +26,8 @@ run_build()        { bash scripts/build.sh; }
 run_native()       { cargo test --workspace --no-fail-fast \
                        && RUSTDOCFLAGS="-D warnings" cargo doc -p geophase --no-deps; }
 run_wasm-node()    { env "$RUNNER=wasm-bindgen-test-runner" \
-                       cargo test --target wasm32-unknown-unknown -p geophase --no-fail-fast; }
+                       cargo test --target wasm32-unknown-unknown -p geophase --no-fail-fast \
+                       && RUSTDOCFLAGS="-D warnings" cargo doc -p geophase --no-deps --target wasm32-unknown-unknown; }
 run_wasm-browser() { env "$RUNNER=wasm-bindgen-test-runner" WASM_BINDGEN_USE_BROWSER=1 \
                        cargo test --target wasm32-unknown-unknown -p geophase --no-fail-fast; }
 # wasm-pack sets WASM_BINDGEN_TEST_ONLY_WEB but not the browser mode itself; without it the

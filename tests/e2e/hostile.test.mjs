@@ -99,6 +99,23 @@ test('a file over 4 MiB is read in chunks by the worker: it loads, and a bad cel
   await refused('bigbad.csv', `${rows.join('\r\n')}\r\n`, /bigbad\.csv:100002: field `y`: `zebra` is not a number/);
 });
 
+test('a browser without WebAssembly SIMD is told so instead of a compile error', async () => {
+  // The build uses simd128; here the page sees an engine that refuses it (validate false,
+  // compilation failing as an old engine's would).
+  const old = await browser.newPage();
+  await old.addInitScript(() => {
+    const refuse = () => Promise.reject(new WebAssembly.CompileError('invalid opcode 0xfd'));
+    WebAssembly.validate = () => false;
+    WebAssembly.instantiateStreaming = refuse;
+    WebAssembly.instantiate = refuse;
+  });
+  await old.goto(page.url().split('#')[0]);
+  await old.waitForFunction(() => /no WebAssembly SIMD/.test(document.getElementById('errors').textContent),
+    null, { timeout: 60_000, polling: 100 });
+  assert.match(await old.$eval('#errors', (el) => el.textContent), /Chrome or Edge 91\+, Firefox 89\+, Safari 16\.4\+/);
+  await old.close();
+});
+
 test('no page errors (no wasm trap)', () => {
   assert.deepEqual(pageErrors, []);
 });

@@ -183,11 +183,12 @@ test('granular update: the progress bar advances by rows, and cancel leaves the 
     new MutationObserver(() => window.progressSeen.push([Number(el.dataset.done), Number(el.dataset.total)]))
       .observe(el, { attributes: true, attributeFilter: ['data-done'] });
   });
-  // 41 rows (not the default 21): the cancel must land while rows are still being sampled.
+  // 151 rows (not the default 21): the cancel must land while rows are still being sampled,
+  // and a 41-row grid (0.1 s of work since the SIMD build) can be done before the click lands.
   await page.evaluate(() => {
     document.getElementById('substrate').value = 'granular-subsurface';
     document.getElementById('substrate').dispatchEvent(new Event('change', { bubbles: true }));
-    document.getElementById('grid').value = '41';
+    document.getElementById('grid').value = '151';
     document.getElementById('grid').dispatchEvent(new Event('change', { bubbles: true }));
   });
   await page.waitForFunction(() => window.progressSeen.some(([d, t]) => d > 0 && d < t), null, { timeout: SETTLE_MS, polling: 20 });

@@ -34,7 +34,8 @@ test('the regression corpus is refused naming what is wrong', () => {
   // A gait beyond the given range is refused before anything is sampled.
   assert.match(message(11), /`amplitude` 8 reaches beyond the grid \[-4, 4\]²; enlarge `range`/);
   // serde's type errors name the key.
-  assert.match(message(12), /^invalid parameter `preset`: invalid type: floating point `1\.0`, expected a string$/);
+  // (--vary sets whole values as integers.)
+  assert.match(message(12), /^invalid parameter `preset`: invalid type: integer `1`, expected a string$/);
   assert.match(message(14), /^invalid parameter `gait`: `NaN` is not a finite number$/);
 });
 

@@ -4,110 +4,66 @@
 //! Jacobian ∂f/∂v that the Newton solve in [`crate::physics::solve`] needs falls out of the chain rule
 //! (forward-mode automatic differentiation). No finite differences, so no step-size error.
 //!
-//! **The gradient pair in wasm.** Every operation does the same arithmetic on both gradient
-//! entries. Natively LLVM packs those pairs into SSE2 instructions by itself; for wasm32 it does
-//! not, and V8 ran the pairs as twice the scalar instructions: the nonlinear laws were 1.3×
-//! slower in wasm than natively. [`pair`] does them as one 128-bit SIMD operation when the
-//! build has `simd128` (`.cargo/config.toml` turns it on for wasm32; bench/RESULTS.md has the
-//! measurement). Lane operations are the IEEE operations of the scalar code, in the same order
-//! and without fused multiply-adds, so both paths give the same bits.
+//! **The gradient pair.** Every operation does the same arithmetic on both gradient entries.
+//! Natively LLVM packed those pairs into SSE2 instructions by itself; for wasm32 it did not,
+//! and V8 ran the pairs as twice the scalar instructions: the nonlinear laws were 1.3× slower
+//! in wasm than natively. `pair` does them as one two-lane operation of the `wide` crate, which
+//! is 128-bit SIMD in wasm when the build has `simd128` (`.cargo/config.toml` turns it on for
+//! wasm32; bench/RESULTS.md has the measurement). Lane operations are the IEEE operations of
+//! the scalar rules, in the same order and without fused multiply-adds, so every target gives
+//! the same bits.
 
 // The product and quotient rules mix + and − into * and /, which is the point of dual numbers.
 #![allow(clippy::suspicious_arithmetic_impl)]
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-/// The gradient-pair arithmetic of [`D`], lane by lane: 128-bit SIMD in wasm with `simd128`.
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+/// The gradient-pair arithmetic of [`D`], lane by lane, as `wide`'s two-lane vectors: SSE2
+/// natively, 128-bit SIMD in wasm with `simd128`, scalar otherwise.
 mod pair {
-    use core::arch::wasm32::{f64x2, f64x2_add, f64x2_div, f64x2_extract_lane, f64x2_mul, f64x2_neg, f64x2_splat, f64x2_sub, v128};
+    use wide::f64x2;
 
-    // The loads and stores between [f64; 2] and v128 fold away once inlined (LLVM keeps the
+    // The conversions between [f64; 2] and the vector fold away once inlined (LLVM keeps the
     // pair in one register from one operation to the next).
     #[inline(always)]
-    fn load(a: [f64; 2]) -> v128 {
-        f64x2(a[0], a[1])
-    }
-
-    #[inline(always)]
-    fn store(v: v128) -> [f64; 2] {
-        [f64x2_extract_lane::<0>(v), f64x2_extract_lane::<1>(v)]
+    fn lanes(a: [f64; 2]) -> f64x2 {
+        f64x2::from_array(a)
     }
 
     /// a + b.
     #[inline(always)]
     pub fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-        store(f64x2_add(load(a), load(b)))
+        (lanes(a) + lanes(b)).to_array()
     }
 
     /// a − b.
     #[inline(always)]
     pub fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-        store(f64x2_sub(load(a), load(b)))
+        (lanes(a) - lanes(b)).to_array()
     }
 
     /// a k.
     #[inline(always)]
     pub fn scale(a: [f64; 2], k: f64) -> [f64; 2] {
-        store(f64x2_mul(load(a), f64x2_splat(k)))
+        (lanes(a) * f64x2::splat(k)).to_array()
     }
 
     /// −a.
     #[inline(always)]
     pub fn neg(a: [f64; 2]) -> [f64; 2] {
-        store(f64x2_neg(load(a)))
+        (-lanes(a)).to_array()
     }
 
     /// a p + q b (the product rule).
     #[inline(always)]
     pub fn mix(a: [f64; 2], p: f64, b: [f64; 2], q: f64) -> [f64; 2] {
-        store(f64x2_add(f64x2_mul(load(a), f64x2_splat(p)), f64x2_mul(f64x2_splat(q), load(b))))
+        (lanes(a) * f64x2::splat(p) + f64x2::splat(q) * lanes(b)).to_array()
     }
 
     /// (a − q b) / r (the quotient rule).
     #[inline(always)]
     pub fn quot(a: [f64; 2], b: [f64; 2], q: f64, r: f64) -> [f64; 2] {
-        store(f64x2_div(f64x2_sub(load(a), f64x2_mul(f64x2_splat(q), load(b))), f64x2_splat(r)))
-    }
-}
-
-/// The gradient-pair arithmetic of [`D`], lane by lane (scalar; natively LLVM packs it itself).
-#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-mod pair {
-    /// a + b.
-    #[inline(always)]
-    pub fn add(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-        [a[0] + b[0], a[1] + b[1]]
-    }
-
-    /// a − b.
-    #[inline(always)]
-    pub fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-        [a[0] - b[0], a[1] - b[1]]
-    }
-
-    /// a k.
-    #[inline(always)]
-    pub fn scale(a: [f64; 2], k: f64) -> [f64; 2] {
-        [a[0] * k, a[1] * k]
-    }
-
-    /// −a.
-    #[inline(always)]
-    pub fn neg(a: [f64; 2]) -> [f64; 2] {
-        [-a[0], -a[1]]
-    }
-
-    /// a p + q b (the product rule).
-    #[inline(always)]
-    pub fn mix(a: [f64; 2], p: f64, b: [f64; 2], q: f64) -> [f64; 2] {
-        [a[0] * p + q * b[0], a[1] * p + q * b[1]]
-    }
-
-    /// (a − q b) / r (the quotient rule).
-    #[inline(always)]
-    pub fn quot(a: [f64; 2], b: [f64; 2], q: f64, r: f64) -> [f64; 2] {
-        [(a[0] - q * b[0]) / r, (a[1] - q * b[1]) / r]
+        ((lanes(a) - f64x2::splat(q) * lanes(b)) / f64x2::splat(r)).to_array()
     }
 }
 
@@ -272,8 +228,9 @@ mod tests {
 
     #[wasm_bindgen_test(unsupported = test)]
     fn gradient_pairs_are_the_scalar_rules_bit_for_bit() {
-        // In wasm with simd128 the pair is one v128 operation; natively this checks the scalar
-        // path against the same rules. Values span signs, magnitudes and a subnormal.
+        // The pair is a `wide` vector on every target (SSE2 natively, v128 in wasm with
+        // simd128): checked here against the rules written out lane by lane, over values that
+        // span signs, magnitudes and a subnormal.
         let values: [f64; 8] = [0.3, -0.7, 1.0, -2.5e-3, 7.25e5, 1e-310, 3.0e-9, -41.0];
         for (i, &x) in values.iter().enumerate() {
             for (j, &y) in values.iter().enumerate() {

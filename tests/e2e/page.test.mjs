@@ -1,8 +1,7 @@
 // End-to-end test of the page in headless Chromium (playwright-core, no browser download):
 // serves www/ with scripts/serve.mjs on a free port, waits for the built-in example, checks
 // the three plots, the read-outs and the controls (substrates, presets, frames, the data
-// template), and saves the screenshot.png of the README (see docImage) from the c-elegans preset
-// with the animal overlay.
+// template), and saves the README's screenshot.png (docImage) of c-elegans with its overlay.
 // Needs `make build`. Run: node --test tests/e2e/
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

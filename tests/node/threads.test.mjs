@@ -54,14 +54,14 @@ test('bands assembled by Analysis equal the serial height() grid bit for bit (no
   assert.throws(() => new g.Analysis(params, [...bands, g.connection_rows(params, 0, 3)]), /grid row 0 is the mirror image of row 6/);
 });
 
-// Bare sidewinding at 1.5 waves has 32 ambiguous nodes on 21 × 21 over ±12 (the count the
+// Bare sidewinding at 1.5 waves has 38 ambiguous nodes on 21 × 21 over ±12 (the count the
 // serial search finds; see crate/src/physics/branches.rs): their flood's cold solves run in the
 // pool (Assembly, www/assemble.js), in rounds split over the threads, and must give the same
 // nodes, field and solver tally as the search done in one thread.
 test('height with ambiguous nodes: --threads 2 prints the bytes of --threads 1 (flood in the pool)', () => {
   const args = ['height', '--substrate', 'sidewinding', '--waves', '1.5', '--grid', '21', '--range', '12'];
   same(...args);
-  assert.equal(JSON.parse(cli(...args).stdout).ambiguous_nodes.length, 32);
+  assert.equal(JSON.parse(cli(...args).stdout).ambiguous_nodes.length, 38);
 });
 
 test('Assembly with its cold solves fed in any split equals new Analysis (node wasm)', () => {
@@ -79,7 +79,7 @@ test('Assembly with its cold solves fed in any split equals new Analysis (node w
   assert.ok(rounds >= 2, `the flood took ${rounds} rounds`);
   const pooled = assembly.finish().maps();
   assert.deepEqual(pooled.ambiguous_nodes, serial.ambiguous_nodes);
-  assert.equal(serial.ambiguous_nodes.length, 32);
+  assert.equal(serial.ambiguous_nodes.length, 38);
   assert.deepEqual(pooled.solver, serial.solver);
   for (const k of ['x', 'y', 'theta', 'residual']) assert.deepEqual(Array.from(pooled[k]), Array.from(serial[k]), k);
   const unfinished = new g.Assembly(params, bands);

@@ -336,16 +336,16 @@ fn a_sidewinding_balance_the_fixed_continuation_lost_converges_on_the_same_branc
     let post = sharp.posture(alpha).unwrap();
     let ctx = sharp.contact(alpha, &post).unwrap();
     let mut stats = SolverStats::default();
-    let direct = solve(sharp.law(), &post, &ctx, dir, None, &mut stats).unwrap();
+    let direct = solve(sharp.law(), &post, &ctx, dir, &[], &mut stats).unwrap();
     assert!(direct.converged, "{stats:?}");
-    let (mut eps, mut start) = (0.06, None);
+    let (mut eps, mut start) = (0.06, Vec::new());
     while eps > 0.01 {
-        let s = solve(model(eps).law(), &post, &ctx, dir, start, &mut SolverStats::default()).unwrap();
+        let s = solve(model(eps).law(), &post, &ctx, dir, &start, &mut SolverStats::default()).unwrap();
         assert!(s.converged, "the ε path converges at ε = {eps}");
-        start = Some(s.xi);
+        start = vec![s.xi];
         eps = (eps * 0.97f64).max(0.01);
         if eps == 0.01 {
-            let s = solve(sharp.law(), &post, &ctx, dir, start, &mut SolverStats::default()).unwrap();
+            let s = solve(sharp.law(), &post, &ctx, dir, &start, &mut SolverStats::default()).unwrap();
             let gap = (0..3).map(|k| (s.xi[k] - direct.xi[k]).abs()).fold(0.0, f64::max);
             assert!(gap < 1e-6 * direct.xi[2].abs(), "{:?} vs {:?}", s.xi, direct.xi);
             break;

@@ -123,8 +123,9 @@ mod bindings {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_flood_fed_in_rounds_and_pieces_finds_the_serial_ambiguous_nodes() {
-    // Bare sidewinding at 1.5 waves: 32 ambiguous nodes on 21 × 21 over ±12 (the serial search,
-    // which the page once ran on its main thread). The pool's path (bindings Assembly) asks the
+    // Bare sidewinding at 1.5 waves: 38 ambiguous nodes on 21 × 21 over ±12 (the serial search,
+    // which the page once ran on its main thread; 32 before the rows' secant starts, which move
+    // some nodes of the region to another of their solutions). The pool's path (bindings Assembly) asks the
     // Flood for its pending nodes, solves them anywhere, in any split, and feeds them back; the
     // nodes found and the solver tally must be the serial ones exactly.
     use geophase::physics::{cold_probes, Flood};
@@ -133,7 +134,7 @@ fn the_flood_fed_in_rounds_and_pieces_finds_the_serial_ambiguous_nodes() {
     let grid = geophase::geometry::Grid::symmetric(12.0, 21).unwrap();
     let mut serial_stats = SolverStats::default();
     let (_, serial) = ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {}).unwrap();
-    assert_eq!(serial.ambiguous.len(), 32);
+    assert_eq!(serial.ambiguous.len(), 38);
     let mut stats = SolverStats::default();
     let rows = ConnectionField::sample_rows(&swimmer, &grid, 0..21, &mut stats, &mut |_, _| {}).unwrap();
     let field = ConnectionField::from_rows(&swimmer, grid, std::slice::from_ref(&rows)).unwrap();

@@ -3,11 +3,15 @@
 //! Issue 11 (failed solves) and issue 10 (warm starts). Every grid row (fixed w1, i.e. a band
 //! of the worker pool) is solved on its own, so bands stay bit-identical to the serial field:
 //! the centre node (w1, w2 ≈ 0) from the viscous start, then outwards along w2 in both
-//! directions, each node's Newton started from the previous node's converged solution,
-//! direction by direction. Starting near the answer saves iterations and, where the force
-//! balance has several solutions (the sidewinder preset below w2 ≈ −4: multi-start Newton finds
-//! three for α̇ = ±e₂ at (w1, w2) = (−1, −8.33)), follows the branch connected to the
-//! unambiguous centre line instead of landing on a different one at every node (the
+//! directions, direction by direction, each node's Newton started from the secant
+//! extrapolation of the two previous converged nodes (predictor–corrector continuation), and
+//! from the previous node's solution itself if that fails. The secant start leaves a relative
+//! force residual of 1–8 % where the previous solution left 20–60 %: one Newton iteration
+//! fewer (measured, bare sidewinding 21 × 21 over ±8: 34 057 → 27 504 evaluations; the
+//! presets' default grids: 10–14 % fewer). Starting near the answer saves iterations and,
+//! where the force balance has several solutions (the sidewinder preset below w2 ≈ −4:
+//! multi-start Newton finds three for α̇ = ±e₂ at (w1, w2) = (−1, −8.33)), follows the branch
+//! connected to the unambiguous centre line instead of landing on a different one at every node (the
 //! checkerboard that cold starts from the viscous solution gave). A swimmer without handedness
 //! sweeps only the rows from the centre up; the others are their mirror images, and so are
 //! their cold solves ([`crate::physics::mirror`]).
@@ -16,7 +20,10 @@
 //! start; where that converges to a different ξ (relative difference above
 //! [`BRANCH_TOLERANCE`]), the node is ambiguous, and its neighbours within two nodes are checked
 //! the same way, flooding the whole ambiguous region. Isolated ambiguous nodes between probes
-//! are not found (a documented limit: the probes cost 1/[`PROBE`]² of a cold sweep). The
+//! are not found (a documented limit: the probes cost 1/[`PROBE`]² of a cold sweep). Which of
+//! the solutions an ambiguous node continues depends on the starts: the secant predictor moved
+//! 14 of the 441 nodes of sidewinding at n = 1.5 (21 × 21 over ±8) to another solution, every
+//! one of them flagged ambiguous before or after (54 → 56 flagged, the same 2 failed). The
 //! flood runs in rounds ([`Flood`]) so that a worker pool can do its cold solves (bare
 //! sidewinding, 21 × 21: 138 cold nodes in 4 rounds, as much work as the rows themselves).
 //!
@@ -52,17 +59,46 @@ pub(crate) fn sweep_row(
     let linear = swimmer.law().is_linear();
     let mut nodes: Vec<Option<NodeSolve>> = (0..m).map(|_| None).collect();
     for leg in [(centre..m).collect::<Vec<_>>(), (0..centre).rev().collect()] {
-        let mut anchor = (leg.first() != Some(&centre)).then_some(centre);
+        // Converged nodes of the leg so far, nearest last; the second leg continues the first
+        // through the centre.
+        let mut behind: Vec<usize> = match leg.first() == Some(&centre) {
+            true => Vec::new(),
+            false => {
+                let converged = |k: &usize| nodes.get(*k).and_then(Option::as_ref).is_some_and(|n| n.converged);
+                [centre + 1, centre].into_iter().filter(converged).collect()
+            }
+        };
         for j in leg {
-            let start = anchor.filter(|_| !linear).and_then(|a| nodes[a].as_ref()).map(|n| n.xis.as_slice());
-            let node = solve_node(swimmer, [w1, axis[j]], dirs, start, stats)?;
+            let starts = if linear { Vec::new() } else { predictors(&nodes, &behind, j) };
+            let node = solve_node(swimmer, [w1, axis[j]], dirs, &starts, stats)?;
             if node.converged {
-                anchor = Some(j);
+                behind.push(j);
             }
             nodes[j] = Some(node);
         }
     }
     nodes.into_iter().map(|n| n.ok_or_else(|| Error::Internal("row node left unsolved".into()))).collect()
+}
+
+/// Starting guesses for node `j` from the converged nodes `behind` it on its row (nearest
+/// last): the secant predictor ξ_a + (ξ_a − ξ_b)(j − a)/(a − b) through the last two, then the
+/// nearest node's ξ itself, which Newton falls back to where the secant overshoots (near a fold
+/// of the solution branch). A three-node (quadratic) predictor was tried and needed more
+/// evaluations: ξ(w2) bends sharply where the contact pattern changes.
+fn predictors(nodes: &[Option<NodeSolve>], behind: &[usize], j: usize) -> Vec<Vec<[f64; 3]>> {
+    let xis = |k: usize| nodes[k].as_ref().map(|n| n.xis.as_slice());
+    match *behind {
+        [.., b, a] => match (xis(a), xis(b)) {
+            (Some(xa), Some(xb)) => {
+                let f = (j as f64 - a as f64) / (a as f64 - b as f64);
+                let secant = xa.iter().zip(xb).map(|(p, q)| [0, 1, 2].map(|r| p[r] + (p[r] - q[r]) * f)).collect();
+                vec![secant, xa.to_vec()]
+            }
+            _ => Vec::new(),
+        },
+        [a] => xis(a).map(<[_]>::to_vec).into_iter().collect(),
+        [] => Vec::new(),
+    }
 }
 
 /// The cold solve (from the viscous start) at one node, for the ambiguity check: A's six

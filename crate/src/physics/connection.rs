@@ -49,14 +49,15 @@ pub(crate) struct NodeSolve {
     pub(crate) converged: bool,
 }
 
-/// Solves every direction at `alpha`, Newton started from `starts` (the same directions at a
-/// neighbouring shape) when given. For an odd law with an even K, direction k + K/2 is −(direction
-/// k), so ξ_{k+K/2} = −ξ_k exactly and only the first half is solved.
+/// Solves every direction at `alpha`, Newton started from each of `starts` in turn (guesses for
+/// every direction from neighbouring shapes, best first) before the viscous start. For an odd
+/// law with an even K, direction k + K/2 is −(direction k), so ξ_{k+K/2} = −ξ_k exactly and
+/// only the first half is solved.
 pub(crate) fn solve_node(
     swimmer: &Swimmer,
     alpha: [f64; 2],
     dirs: &[[f64; 2]],
-    starts: Option<&[[f64; 3]]>,
+    starts: &[Vec<[f64; 3]>],
     stats: &mut SolverStats,
 ) -> Result<NodeSolve> {
     let posture = swimmer.posture(alpha)?;
@@ -67,7 +68,8 @@ pub(crate) fn solve_node(
     let mut xis = Vec::with_capacity(k);
     let mut converged = true;
     for (d, &dir) in dirs.iter().enumerate().take(solved) {
-        let s = solve(law, &posture, &ctx, dir, starts.map(|s| s[d]), stats)?;
+        let guesses: Vec<[f64; 3]> = starts.iter().filter_map(|s| s.get(d).copied()).collect();
+        let s = solve(law, &posture, &ctx, dir, &guesses, stats)?;
         converged &= s.converged;
         xis.push(s.xi);
     }
@@ -113,7 +115,7 @@ pub fn local_connection(
     stats: &mut SolverStats,
 ) -> Result<LocalConnection> {
     let dirs = directions(swimmer);
-    let node = solve_node(swimmer, alpha, &dirs, None, stats)?;
+    let node = solve_node(swimmer, alpha, &dirs, &[], stats)?;
     Ok(fit(swimmer.law().is_linear(), &dirs, &node.xis))
 }
 

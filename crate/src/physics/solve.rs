@@ -21,8 +21,9 @@
 //! **Cost.** One evaluation of R is one force-law call per node; ∂f/∂v (from the laws' dual
 //! numbers) is kept per node and the 3 × 3 Jacobian is assembled in closed form
 //! (`Problem::jacobian`) only at accepted iterates, never at rejected line-search trials.
-//! [`solve`] starts Newton from a neighbouring solution when given one (grid continuation, see
-//! [`crate::physics::branches`]) and computes the viscous start only if that attempt fails.
+//! [`solve`] starts Newton from the guesses it is given, in turn (grid continuation: a secant
+//! prediction, then the neighbouring solution, see [`crate::physics::branches`]), and computes
+//! the viscous start only if those attempts fail.
 //!
 //! **Why sidewinding rejects about half of its line-search trials** (measured: 112 522 of
 //! 212 057 evaluations on the preset's 51 × 51 grid, against 3–5 % for the other laws). The
@@ -210,18 +211,18 @@ pub fn body_velocity(
     alpha_dot: [f64; 2],
     stats: &mut SolverStats,
 ) -> Result<[f64; 3]> {
-    Ok(solve(law, posture, ctx, alpha_dot, None, stats)?.xi)
+    Ok(solve(law, posture, ctx, alpha_dot, &[], stats)?.xi)
 }
 
-/// Solves the balance starting Newton from `start` (a neighbouring solution) when given; the
-/// viscous start is computed only if that attempt fails. Never returns an unconverged ξ as
-/// converged.
+/// Solves the balance starting Newton from each of `starts` in turn (neighbouring solutions,
+/// best guess first) until one converges; the viscous start is computed only if all of them
+/// fail. Never returns an unconverged ξ as converged.
 pub fn solve(
     law: &dyn ForceLaw,
     posture: &Posture,
     ctx: &[NodeContext],
     alpha_dot: [f64; 2],
-    start: Option<[f64; 3]>,
+    starts: &[[f64; 3]],
     stats: &mut SolverStats,
 ) -> Result<Solution> {
     if ctx.len() != posture.pos.len() {
@@ -233,7 +234,7 @@ pub fn solve(
     let problem = Problem::new(law, posture, ctx, alpha_dot);
     stats.solves += 1;
     let mut rejected = 0;
-    let solution = solve_problem(&problem, start, &mut rejected);
+    let solution = solve_problem(&problem, starts, &mut rejected);
     stats.evaluations += problem.evaluations.get();
     stats.rejected += rejected;
     let solution = solution?;
@@ -243,7 +244,7 @@ pub fn solve(
     Ok(solution)
 }
 
-fn solve_problem(problem: &Problem, start: Option<[f64; 3]>, rejected: &mut u64) -> Result<Solution> {
+fn solve_problem(problem: &Problem, starts: &[[f64; 3]], rejected: &mut u64) -> Result<Solution> {
     let done = |xi: Vector3<f64>| Solution { xi: [xi[0], xi[1], xi[2]], converged: true };
     if problem.law.is_linear() {
         return Ok(done(problem.linear_solve()?));
@@ -251,8 +252,8 @@ fn solve_problem(problem: &Problem, start: Option<[f64; 3]>, rejected: &mut u64)
     if problem.law.rate_independent() && velocity_scale(problem.law, problem.posture, &problem.u).is_none() {
         return Ok(done(Vector3::zeros()));
     }
-    if let Some(s) = start.filter(|s| s.iter().all(|v| v.is_finite())) {
-        let (xi, ok) = problem.newton(Vector3::from(s), 1.0, TOLERANCE, DIRECT_ITERATIONS, false, rejected);
+    for s in starts.iter().filter(|s| s.iter().all(|v| v.is_finite())) {
+        let (xi, ok) = problem.newton(Vector3::from(*s), 1.0, TOLERANCE, DIRECT_ITERATIONS, false, rejected);
         if ok {
             return Ok(done(xi));
         }

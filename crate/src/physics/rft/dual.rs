@@ -104,10 +104,10 @@ impl D {
         self.chain(self.v.cos(), -self.v.sin())
     }
 
-    /// (sin x, cos x) from one `sin_cos`: half the transcendental calls of `sin` and `cos`
-    /// apart, which each need both.
+    /// (sin x, cos x) from one `libm::sincos`: one range reduction for both, where std's
+    /// `sin_cos` is a call of `sin` and one of `cos`.
     pub fn sin_cos(self) -> (D, D) {
-        let (s, c) = self.v.sin_cos();
+        let (s, c) = libm::sincos(self.v);
         (self.chain(s, c), self.chain(c, -s))
     }
 

@@ -13,8 +13,8 @@
 //! solve half of the grid rows ([`crate::physics::mirror`]), and the ambiguity probes of
 //! [`crate::physics::branches`] add about 1/16; W counts every node and all K, so it is an
 //! upper bound of the work. The per-unit costs below were measured in session 3, before the
-//! savings of bench/RESULTS.md (now sidewinding 0.8–1.6 ms per point instead of 4.03, granular
-//! surface 0.26 instead of 1.18), so the time a refusal quotes is conservative too.
+//! savings of bench/RESULTS.md (now sidewinding 0.6–1.4 ms per point instead of 4.03, granular
+//! surface 0.21–0.23 instead of 1.18), so the time a refusal quotes is conservative too.
 //!
 //! **Why the limit is [`WORK_LIMIT`].** Measured CPU cost per unit of W (bench/RESULTS.md,
 //! wasm in node, one core, K = 8, N = 100, so 800 units per grid point of a nonlinear law):

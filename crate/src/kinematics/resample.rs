@@ -5,7 +5,8 @@
 //! forced straight, as a natural spline would do). The spline's arc length is tabulated on
 //! [`SUBSTEPS`] sub-intervals per segment (Gauss–Legendre) and inverted by linear
 //! interpolation plus one Newton step. [`Resampler`] does this for many frames with one set
-//! of buffers, and solves the x and y splines with one elimination of their common system.
+//! of buffers, and solves the x and y splines with one elimination of their common system,
+//! x and y as the two lanes of one SIMD pair.
 //! Output layout: `points[j]` at arc length s_j = j·L/(N−1), j = 0 (head) … N−1 (tail);
 //! units are those of the input.
 //!
@@ -14,6 +15,7 @@
 //! kernel does not pull them inward.
 
 use crate::error::{Error, Result};
+use wide::f64x2;
 
 /// Sub-intervals per spline segment when tabulating arc length; with 3-point
 /// Gauss–Legendre on each, the relative length error stays below 1e-9 for smooth midlines.
@@ -45,9 +47,11 @@ fn slope([_, b, c, d]: [f64; 4], t: f64) -> f64 {
 /// The tridiagonal system in the second derivatives m_1..m_{n−1} of the splines through one
 /// set of knots, with the not-a-knot rows that eliminate m_0 and m_n. It depends on the knots
 /// only, so the Thomas algorithm's elimination of the matrix is done once ([`Knots::factor`])
-/// for the x and the y spline of a midline, and only the right-hand side per spline; the
-/// operations are those of solving each system on its own, so the results are the same bits.
-/// The buffers are kept from one midline to the next.
+/// for the x and the y spline of a midline, and the two right-hand sides are solved together,
+/// x and y as the two lanes of one `wide::f64x2` (one vector division per step of the
+/// elimination's dependent chain instead of two in turn). Lane operations are the IEEE
+/// operations of solving each system on its own, in the same order, so the results are the
+/// same bits. The buffers are kept from one midline to the next.
 #[derive(Debug, Clone, Default)]
 struct Knots {
     /// Knot spacings h_i = u_{i+1} − u_i.
@@ -58,10 +62,11 @@ struct Knots {
     cp: Vec<f64>,
     /// Pivots of the elimination.
     denom: Vec<f64>,
-    /// Per-spline scratch: chord slopes, right-hand side (solved in place), second derivatives.
-    slope: Vec<f64>,
-    r: Vec<f64>,
-    m: Vec<f64>,
+    /// Scratch, (x, y) per knot: chord slopes, right-hand side (solved in place), second
+    /// derivatives.
+    slope: Vec<f64x2>,
+    r: Vec<f64x2>,
+    m: Vec<f64x2>,
 }
 
 impl Knots {
@@ -107,37 +112,43 @@ impl Knots {
         Ok(())
     }
 
-    /// The second derivatives m_0..m_n of the spline through (u_i, y_i), into `self.m`.
-    fn solve(&mut self, y: &[f64]) {
+    /// The second derivatives m_0..m_n of the splines through (u_i, x_i) and (u_i, y_i),
+    /// `xy[i]` = [x_i, y_i], into `self.m`.
+    fn solve(&mut self, xy: &[[f64; 2]]) {
         let (h, n) = (&self.h, self.h.len());
         let k = n - 1;
+        let c = f64x2::splat;
         self.slope.clear();
-        self.slope.extend((0..n).map(|i| (y[i + 1] - y[i]) / h[i]));
+        self.slope.extend((0..n).map(|i| (f64x2::from_array(xy[i + 1]) - f64x2::from_array(xy[i])) / c(h[i])));
         let (slope, r) = (&self.slope, &mut self.r);
         r.clear();
-        r.extend((0..k).map(|j| 6.0 * (slope[j + 1] - slope[j])));
+        r.extend((0..k).map(|j| c(6.0) * (slope[j + 1] - slope[j])));
         for i in 0..k {
-            r[i] = (r[i] - if i > 0 { self.a[i] * r[i - 1] } else { 0.0 }) / self.denom[i];
+            r[i] = (r[i] - if i > 0 { c(self.a[i]) * r[i - 1] } else { c(0.0) }) / c(self.denom[i]);
         }
         for i in (0..k.saturating_sub(1)).rev() {
-            r[i] -= self.cp[i] * r[i + 1];
+            r[i] = r[i] - c(self.cp[i]) * r[i + 1];
         }
         let m = &mut self.m;
         m.clear();
-        m.push(0.0);
+        m.push(c(0.0));
         m.extend_from_slice(r);
-        m.push(0.0);
+        m.push(c(0.0));
         let (h0, h1) = (h[0], h[1]);
         let (hp, hl) = (h[n - 2], h[n - 1]);
-        m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
-        m[n] = ((hp + hl) * m[n - 1] - hl * m[n - 2]) / hp;
+        m[0] = (c(h0 + h1) * m[1] - c(h0) * m[2]) / c(h1);
+        m[n] = (c(hp + hl) * m[n - 1] - c(hl) * m[n - 2]) / c(hp);
     }
 
-    /// [y_i, b_i, c_i, d_i] of segment i of the spline last solved for, whose value at u_i is
-    /// `y0` (b_i from the chord slope that the solve computed, not divided again).
-    fn cubic(&self, i: usize, y0: f64) -> [f64; 4] {
+    /// The x and y cubics [y_i, b_i, c_i, d_i] of segment i of the splines last solved for,
+    /// whose values at u_i are `p0` (b_i from the chord slope that the solve computed, not
+    /// divided again).
+    fn cubic(&self, i: usize, p0: [f64; 2]) -> [[f64; 4]; 2] {
+        let c = f64x2::splat;
         let (h, m0, m1) = (self.h[i], self.m[i], self.m[i + 1]);
-        [y0, self.slope[i] - h * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h)]
+        let b = (self.slope[i] - c(h) * (c(2.0) * m0 + m1) / c(6.0)).to_array();
+        let (c2, d) = ((m0 / c(2.0)).to_array(), ((m1 - m0) / c(6.0 * h)).to_array());
+        [0, 1].map(|l| [p0[l], b[l], c2[l], d[l]])
     }
 }
 
@@ -156,9 +167,11 @@ impl Spline {
 
     /// Fits the spline through (u_i, y_i) on the factored system of `u`, in this spline's buffers.
     fn fit(&mut self, u: &[f64], y: &[f64], knots: &mut Knots) {
-        knots.solve(y);
+        // One series: the same values in both lanes of the paired solve.
+        let yy: Vec<[f64; 2]> = y.iter().map(|&v| [v, v]).collect();
+        knots.solve(&yy);
         self.cubic.clear();
-        self.cubic.extend((0..knots.h.len()).map(|i| knots.cubic(i, y[i])));
+        self.cubic.extend((0..knots.h.len()).map(|i| knots.cubic(i, yy[i])[0]));
         self.u.clear();
         self.u.extend_from_slice(u);
     }
@@ -214,12 +227,34 @@ pub fn resample(points: &[[f64; 2]], n: usize) -> std::result::Result<Resampled,
     Ok(Resampled { points: out, length })
 }
 
-/// One segment of the midline's x and y splines: its first knot and its two cubics.
+/// One segment of the midline's x and y splines: its first knot and its two cubics, as
+/// (x, y) lanes of each coefficient, so that both are evaluated at once.
 #[derive(Debug, Clone, Copy)]
 struct Segment {
     u: f64,
-    x: [f64; 4],
-    y: [f64; 4],
+    xy: [f64x2; 4],
+}
+
+impl Segment {
+    fn new(u: f64, [x, y]: [[f64; 4]; 2]) -> Segment {
+        Segment { u, xy: [0, 1, 2, 3].map(|k| f64x2::from_array([x[k], y[k]])) }
+    }
+
+    /// (x, y) at u: [`value`] in both lanes.
+    fn point(&self, u: f64) -> [f64; 2] {
+        let [y, b, c, d] = self.xy;
+        let t = f64x2::splat(u - self.u);
+        (y + t * (b + t * (c + t * d))).to_array()
+    }
+
+    /// |(x', y')| at u: [`slope`] in both lanes; plain sqrt, not hypot (5x slower):
+    /// overflowing input is caught as NonFinite after the resampling.
+    fn speed(&self, u: f64) -> f64 {
+        let [_, b, c, d] = self.xy;
+        let t = f64x2::splat(u - self.u);
+        let [dx, dy] = (b + t * (f64x2::splat(2.0) * c + f64x2::splat(3.0) * t * d)).to_array();
+        (dx * dx + dy * dy).sqrt()
+    }
 }
 
 /// [`resample`] with its buffers kept from one midline to the next, so that resampling the
@@ -227,8 +262,6 @@ struct Segment {
 #[derive(Debug, Clone, Default)]
 pub struct Resampler {
     u: Vec<f64>,
-    xs: Vec<f64>,
-    ys: Vec<f64>,
     knots: Knots,
     /// The x and y cubics of each segment (one knot, one load for both in the speed).
     segments: Vec<Segment>,
@@ -263,31 +296,13 @@ impl Resampler {
         if total.is_nan() || total <= 1e-12 * scale.max(1e-300) {
             return Err(Degenerate::ZeroLength);
         }
-        self.xs.clear();
-        self.xs.extend(points.iter().map(|p| p[0]));
-        self.ys.clear();
-        self.ys.extend(points.iter().map(|p| p[1]));
         self.knots.factor(u).map_err(|_| Degenerate::ZeroLength)?;
         let (knots, segments) = (&mut self.knots, &mut self.segments);
-        knots.solve(&self.xs);
+        knots.solve(points);
         segments.clear();
-        segments.extend((0..u.len() - 1).map(|i| Segment {
-            u: u[i],
-            x: knots.cubic(i, self.xs[i]),
-            y: [0.0; 4],
-        }));
-        knots.solve(&self.ys);
-        for (i, s) in segments.iter_mut().enumerate() {
-            s.y = knots.cubic(i, self.ys[i]);
-        }
+        segments.extend((0..u.len() - 1).map(|i| Segment::new(u[i], knots.cubic(i, points[i]))));
         let segments = &self.segments;
-        // Plain sqrt, not hypot (5x slower): overflowing input is caught as NonFinite below.
-        let speed = |i: usize, u: f64| {
-            let s = &segments[i];
-            let t = u - s.u;
-            let (dx, dy) = (slope(s.x, t), slope(s.y, t));
-            (dx * dx + dy * dy).sqrt()
-        };
+        let speed = |i: usize, u: f64| segments[i].speed(u);
         // ∫ speed over [a, b] inside segment i, 3-point Gauss–Legendre (exact to degree 5).
         let gl = |i: usize, a: f64, b: f64| {
             let (c, r) = (0.5 * (a + b), 0.5 * (b - a));
@@ -328,7 +343,7 @@ impl Resampler {
                 uu += (target - ts[k] - gl(seg, tu[k], uu)) / v;
             }
             let s = &segments[seg];
-            out.push([value(s.x, uu - s.u), value(s.y, uu - s.u)]);
+            out.push(s.point(uu));
         }
         if !length.is_finite() || out.iter().any(|p| !(p[0].is_finite() && p[1].is_finite())) {
             return Err(Degenerate::NonFinite);

@@ -7,14 +7,15 @@
 //! extrapolation of the two previous converged nodes (predictor–corrector continuation), and
 //! from the previous node's solution itself if that fails. The secant start leaves a relative
 //! force residual of 1–8 % where the previous solution left 20–60 %: one Newton iteration
-//! fewer (measured, bare sidewinding 21 × 21 over ±8: 34 057 → 27 504 evaluations; the
-//! presets' default grids: 10–14 % fewer). Starting near the answer saves iterations and,
-//! where the force balance has several solutions (the sidewinder preset below w2 ≈ −4:
-//! multi-start Newton finds three for α̇ = ±e₂ at (w1, w2) = (−1, −8.33)), follows the branch
-//! connected to the unambiguous centre line instead of landing on a different one at every node (the
-//! checkerboard that cold starts from the viscous solution gave). A swimmer without handedness
-//! sweeps only the rows from the centre up; the others are their mirror images, and so are
-//! their cold solves ([`crate::physics::mirror`]).
+//! fewer (measured, bare sidewinding 21 × 21 over ±8: 34 057 → 27 463 evaluations; the
+//! presets' default grids: 10–14 % fewer; bench/RESULTS.md, session 7). Starting near the
+//! answer saves iterations and, where the force balance has several solutions (the sidewinder
+//! preset below w2 ≈ −4: multi-start Newton finds three for α̇ = ±e₂ at (w1, w2) =
+//! (−1, −8.33)), follows the branch connected to the unambiguous centre line instead of
+//! landing on a different one at every node (the checkerboard that cold starts from the
+//! viscous solution gave). A swimmer without handedness sweeps only the rows from the centre
+//! up; the others are their mirror images, and so are their cold solves
+//! ([`crate::physics::mirror`]).
 //!
 //! **Ambiguous nodes.** Every [`PROBE`]-th node along both axes is also solved from the viscous
 //! start; where that converges to a different ξ (relative difference above
@@ -25,7 +26,7 @@
 //! 14 of the 441 nodes of sidewinding at n = 1.5 (21 × 21 over ±8) to another solution, every
 //! one of them flagged ambiguous before or after (54 → 56 flagged, the same 2 failed). The
 //! flood runs in rounds ([`Flood`]) so that a worker pool can do its cold solves (bare
-//! sidewinding, 21 × 21: 138 cold nodes in 4 rounds, as much work as the rows themselves).
+//! sidewinding at n = 1.5, 21 × 21 over ±12: 148 cold nodes in 4 rounds besides the 36 probes).
 //!
 //! **Failed nodes** (no convergence from the warm start, the viscous start or the
 //! ε-continuation of [`crate::physics::solve`]) are masked: NaN in every entry of the field,

@@ -12,21 +12,21 @@
 //! Odd laws solve half of the K directions and mirror the rest, swimmers without handedness
 //! solve half of the grid rows ([`crate::physics::mirror`]), and the ambiguity probes of
 //! [`crate::physics::branches`] add about 1/16; W counts every node and all K, so it is an
-//! upper bound of the work. The per-unit costs below were measured in session 3, before the
-//! savings of bench/RESULTS.md (now sidewinding 0.6–1.4 ms per point instead of 4.03, granular
-//! surface 0.21–0.23 instead of 1.18), so the time a refusal quotes is conservative too.
+//! upper bound of the work.
 //!
 //! **Why the limit is [`WORK_LIMIT`].** Measured CPU cost per unit of W (bench/RESULTS.md,
-//! wasm in node, one core, K = 8, N = 100, so 800 units per grid point of a nonlinear law):
-//! sidewinding 4.03 ms per point → 5.0 µs per unit ([`COSTLIEST_SECONDS_PER_UNIT`]), granular
-//! surface 1.18 ms → 1.5 µs, Coulomb 0.47 ms → 0.58 µs, granular subsurface 0.13–0.20 ms →
-//! 0.16–0.25 µs, viscous 0.048 ms for its 200 units → 0.24 µs. W = 5 × 10⁷ is then about
-//! 4 minutes of one core for the costliest law (sidewinding), 1¼ minutes for the granular
-//! surface and under 15 s for the others: a few minutes at most, while every default run fits
-//! with room (a nonlinear law at its defaults stays within up to a 249 × 249 grid; the page's
-//! grids are 21–41). Beyond it a run is refused before any solve with the estimate, the limit
-//! and what to change, unless `force` is set; the run at the largest accepted body,
-//! `--grid 401 --directions 360 --segments 2000`, is W = 1.2 × 10¹¹: about a week at that rate.
+//! session 7: wasm in node, one core, K = 8, N = 100, so 800 units per grid point of a
+//! nonlinear law): sidewinding at n = 1.5 (the costliest: a second solution branch and its
+//! search) 1.30–1.42 ms per point → 1.8 µs per unit ([`COSTLIEST_SECONDS_PER_UNIT`]), at n = 1
+//! 0.56–0.60 ms → 0.75 µs, granular surface 0.20–0.23 ms → 0.29 µs, Coulomb 0.10 ms →
+//! 0.13 µs, granular subsurface 0.06 ms → 0.08 µs, viscous 0.04–0.05 ms for its 200 units →
+//! 0.25 µs. (Session 3 measured 5.0 µs for sidewinding; the limit was set then.) W = 5 × 10⁷
+//! is then about 1½ minutes of one core for the costliest law, 15 s for the granular surface
+//! and under 15 s for the others, while every default run fits with room (a nonlinear law at
+//! its defaults stays within up to a 249 × 249 grid; the page's grids are 21–41). Beyond it a
+//! run is refused before any solve with the estimate, the limit and what to change, unless
+//! `force` is set; the run at the largest accepted body, `--grid 401 --directions 360
+//! --segments 2000`, is W = 1.2 × 10¹¹: about 2½ days at that rate.
 
 use crate::error::{Error, Result};
 use crate::geometry::grid::Grid;
@@ -38,7 +38,7 @@ use serde::Serialize;
 /// Largest work W (body-velocity solves × body nodes) a run may take without `force`.
 pub const WORK_LIMIT: u64 = 50_000_000;
 /// CPU seconds per unit of W of the costliest law measured (sidewinding, see the module doc).
-pub const COSTLIEST_SECONDS_PER_UNIT: f64 = 5.0e-6;
+pub const COSTLIEST_SECONDS_PER_UNIT: f64 = 1.8e-6;
 
 /// The work of a run: W and the factors of its largest grid.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]

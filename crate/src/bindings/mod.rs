@@ -153,6 +153,13 @@ mod tests {
     use super::*;
     use wasm_bindgen_test::wasm_bindgen_test;
 
+    /// The dual numbers' SIMD pair (`crate::physics::rft::dual`) is wasm's v128 here: its
+    /// rules must be the scalar ones bit for bit in node and in Chromium too.
+    #[wasm_bindgen_test]
+    fn gradient_pairs_are_the_scalar_rules_bit_for_bit_in_wasm() {
+        crate::physics::rft::dual::check_gradient_pairs_bit_for_bit();
+    }
+
     #[wasm_bindgen_test]
     fn field_names_lists_every_model_parameter_even_unset_options() {
         let names = field_names::<crate::physics::params::ModelParams>();

@@ -207,42 +207,48 @@ impl Sub<D> for f64 {
     }
 }
 
+/// Checks the SIMD pair of every operation against its rule written out lane by lane, bit for
+/// bit. Run natively by this module's tests and in the wasm test runs (node and Chromium) by
+/// `crate::bindings`, where the pair is wasm's v128.
+#[cfg(test)]
+pub(crate) fn check_gradient_pairs_bit_for_bit() {
+    // Values that span signs, magnitudes and a subnormal.
+    let values: [f64; 8] = [0.3, -0.7, 1.0, -2.5e-3, 7.25e5, 1e-310, 3.0e-9, -41.0];
+    for (i, &x) in values.iter().enumerate() {
+        for (j, &y) in values.iter().enumerate() {
+            let a = D { v: x.abs() + 0.1, d: [y, values[(i + j) % values.len()]] };
+            let b = D { v: y, d: [values[(i + 3) % values.len()], x] };
+            let k = values[(j + 5) % values.len()];
+            let got = [(a + b).d, (a - b).d, (a * b).d, (a / b).d, (-a).d, (a * k).d, a.sqrt().d];
+            for (g, want) in got.iter().zip(scalar_rules(a, b, k)) {
+                assert_eq!(g.map(f64::to_bits), want.map(f64::to_bits), "a {a:?} b {b:?} k {k}: {g:?} vs {want:?}");
+            }
+        }
+    }
+}
+
+/// The rules of every operation written out lane by lane, for the SIMD pair to match.
+#[cfg(test)]
+fn scalar_rules(a: D, b: D, k: f64) -> [[f64; 2]; 7] {
+    let q = a.v / b.v;
+    [
+        [a.d[0] + b.d[0], a.d[1] + b.d[1]],
+        [a.d[0] - b.d[0], a.d[1] - b.d[1]],
+        [a.d[0] * b.v + a.v * b.d[0], a.d[1] * b.v + a.v * b.d[1]],
+        [(a.d[0] - q * b.d[0]) / b.v, (a.d[1] - q * b.d[1]) / b.v],
+        [-a.d[0], -a.d[1]],
+        [a.d[0] * k, a.d[1] * k],
+        [0.5 / a.v.sqrt() * a.d[0], 0.5 / a.v.sqrt() * a.d[1]],
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use wasm_bindgen_test::wasm_bindgen_test;
 
-    /// The rules of every operation written out lane by lane, for the SIMD pair to match.
-    fn scalar_rules(a: D, b: D, k: f64) -> [[f64; 2]; 7] {
-        let q = a.v / b.v;
-        [
-            [a.d[0] + b.d[0], a.d[1] + b.d[1]],
-            [a.d[0] - b.d[0], a.d[1] - b.d[1]],
-            [a.d[0] * b.v + a.v * b.d[0], a.d[1] * b.v + a.v * b.d[1]],
-            [(a.d[0] - q * b.d[0]) / b.v, (a.d[1] - q * b.d[1]) / b.v],
-            [-a.d[0], -a.d[1]],
-            [a.d[0] * k, a.d[1] * k],
-            [0.5 / a.v.sqrt() * a.d[0], 0.5 / a.v.sqrt() * a.d[1]],
-        ]
-    }
-
-    #[wasm_bindgen_test(unsupported = test)]
+    #[test]
     fn gradient_pairs_are_the_scalar_rules_bit_for_bit() {
-        // The pair is a `wide` vector on every target (SSE2 natively, v128 in wasm with
-        // simd128): checked here against the rules written out lane by lane, over values that
-        // span signs, magnitudes and a subnormal.
-        let values: [f64; 8] = [0.3, -0.7, 1.0, -2.5e-3, 7.25e5, 1e-310, 3.0e-9, -41.0];
-        for (i, &x) in values.iter().enumerate() {
-            for (j, &y) in values.iter().enumerate() {
-                let a = D { v: x.abs() + 0.1, d: [y, values[(i + j) % values.len()]] };
-                let b = D { v: y, d: [values[(i + 3) % values.len()], x] };
-                let k = values[(j + 5) % values.len()];
-                let got = [(a + b).d, (a - b).d, (a * b).d, (a / b).d, (-a).d, (a * k).d, a.sqrt().d];
-                for (g, want) in got.iter().zip(scalar_rules(a, b, k)) {
-                    assert_eq!(g.map(f64::to_bits), want.map(f64::to_bits), "a {a:?} b {b:?} k {k}: {g:?} vs {want:?}");
-                }
-            }
-        }
+        super::check_gradient_pairs_bit_for_bit();
     }
 
     #[test]

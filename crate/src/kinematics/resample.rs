@@ -15,6 +15,7 @@
 //! kernel does not pull them inward.
 
 use crate::error::{Error, Result};
+use std::ops::{Add, Mul};
 use wide::f64x2;
 
 /// Sub-intervals per spline segment when tabulating arc length; with 3-point
@@ -34,14 +35,15 @@ pub struct Spline {
     cubic: Vec<[f64; 4]>,
 }
 
-/// The value of cubic `[y, b, c, d]` at t.
-fn value([y, b, c, d]: [f64; 4], t: f64) -> f64 {
+/// The value of cubic `[y, b, c, d]` at t: one series (`f64`) or the x and y lanes of a
+/// midline's two (`f64x2`, [`Segment`]).
+fn value<T: Copy + Add<Output = T> + Mul<Output = T>>([y, b, c, d]: [T; 4], t: T) -> T {
     y + t * (b + t * (c + t * d))
 }
 
-/// The first derivative of cubic `[y, b, c, d]` at t.
-fn slope([_, b, c, d]: [f64; 4], t: f64) -> f64 {
-    b + t * (2.0 * c + 3.0 * t * d)
+/// The first derivative of cubic `[y, b, c, d]` at t, for `f64` or `f64x2` as [`value`].
+fn slope<T: Copy + Add<Output = T> + Mul<Output = T> + From<f64>>([_, b, c, d]: [T; 4], t: T) -> T {
+    b + t * (T::from(2.0) * c + T::from(3.0) * t * d)
 }
 
 /// The tridiagonal system in the second derivatives m_1..m_{n−1} of the splines through one
@@ -240,19 +242,15 @@ impl Segment {
         Segment { u, xy: [0, 1, 2, 3].map(|k| f64x2::from_array([x[k], y[k]])) }
     }
 
-    /// (x, y) at u: [`value`] in both lanes.
+    /// (x, y) at u.
     fn point(&self, u: f64) -> [f64; 2] {
-        let [y, b, c, d] = self.xy;
-        let t = f64x2::splat(u - self.u);
-        (y + t * (b + t * (c + t * d))).to_array()
+        value(self.xy, f64x2::splat(u - self.u)).to_array()
     }
 
-    /// |(x', y')| at u: [`slope`] in both lanes; plain sqrt, not hypot (5x slower):
-    /// overflowing input is caught as NonFinite after the resampling.
+    /// |(x', y')| at u; plain sqrt, not hypot (5x slower): overflowing input is caught as
+    /// NonFinite after the resampling.
     fn speed(&self, u: f64) -> f64 {
-        let [_, b, c, d] = self.xy;
-        let t = f64x2::splat(u - self.u);
-        let [dx, dy] = (b + t * (f64x2::splat(2.0) * c + f64x2::splat(3.0) * t * d)).to_array();
+        let [dx, dy] = slope(self.xy, f64x2::splat(u - self.u)).to_array();
         (dx * dx + dy * dy).sqrt()
     }
 }

@@ -38,16 +38,23 @@ test('--vary grid=15:21:2 varies an integer parameter: the band ends are the run
   assert.equal(r.band.rft.bl.min, r.band.rft.bl.max);
 });
 
-test('predict --decompose gives the five entries; for a viscous law the ansatz term vanishes', () => {
+test('predict --decompose gives every estimate as a vector; for a viscous law the ansatz term vanishes', () => {
   const r = json('predict', ...WORM, '--decompose');
-  const keys = ['linear_curl', 'linear_total', 'exp_map', 'body_velocity_integral', 'rft'];
-  assert.deepEqual(Object.keys(r.decomposition), keys);
-  for (const k of keys) for (const c of ['dx', 'dy', 'dtheta', 'bl']) assert.ok(finite(r.decomposition[k][c]), `${k}.${c}`);
+  const keys = ['linear_curl', 'linear_total', 'exp_map', 'directional', 'next_order', 'body_velocity_integral', 'rft', 'rft_start_mean'];
+  for (const k of keys) for (const c of ['dx', 'dy', 'dtheta', 'bl', 'direction', 'vector_error', 'length_error']) assert.ok(finite(r.decomposition[k][c]), `${k}.${c}`);
+  assert.equal(r.decomposition.reference, 'rft_start_mean');
   assert.equal(r.error_budget.ansatz_residual, 0);
   assert.equal(r.contact.mean, 1);
   assert.equal(r.track_angle, null);
   // The decomposition's rft is the prediction's rft (same swimmer, gait and steps).
   assert.equal(r.decomposition.rft.bl, r.rft.bl);
+  // A linear law's directional field is its connection: the directional line integral is the
+  // Stokes pair of the curl, equal up to the O(h²) grid error (< 0.1 % at 51 nodes, so < 1 % at 21).
+  const d = r.decomposition;
+  assert.ok(Math.abs(d.directional.dx - d.linear_curl.dx) < 1e-2 * d.linear_curl.bl, `${d.directional.dx} vs ${d.linear_curl.dx}`);
+  assert.equal(d.cost.directions, 2);
+  // The circle's family height function integrates to the directional line integral.
+  assert.ok(Math.abs(d.family.curl.dx - d.family.line.dx) < 1e-2 * d.family.line.bl, JSON.stringify(d.family));
 });
 
 test('curve --vary gives a band per point of the curve', () => {

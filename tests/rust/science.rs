@@ -133,3 +133,130 @@ fn sidewinder_preset_puts_a_third_of_the_body_on_the_ground_on_average() {
     let f = mean_contact_fraction(&printed, &Circle::new(8.2, 0.0).unwrap(), 360).unwrap();
     assert!((f.min - 0.334).abs() < 0.01 && (f.mean - 0.49).abs() < 0.01, "{f:?}");
 }
+
+fn directional(m: &SampledModel, k: usize) -> geophase::physics::DirectionalField {
+    geophase::physics::DirectionalField::sample(&m.swimmer, *m.grid(), k, geophase::physics::Representation::LocalCubic).unwrap()
+}
+
+#[test]
+fn for_a_viscous_law_the_directional_connection_is_the_linear_one() {
+    // A linear law's directional field stores ξ(α, e₁), ξ(α, e₂) from the same continuation
+    // solves as the connection's exact columns, and both are interpolated by the same bicubic:
+    // ξ(α, α̇) = A(α) α̇ at any shape and velocity, to rounding (1e-10 of |ξ|).
+    let model = ModelParams { drag_ratio: Some(1.8), waves: Some(1.2), ..Default::default() };
+    let m = sampled(model, 5.0, 21);
+    let f = directional(&m, 8);
+    assert_eq!(f.directions(), 2);
+    for (k, alpha) in [[0.3, -4.1], [2.2, 2.9], [-5.5, 0.7], [0.0, 0.0]].into_iter().enumerate() {
+        let a = m.connection().at(alpha);
+        for v in [[1.0, 0.0], [0.3, -0.8], [-2.0, 1.5]] {
+            let lin = [0, 1, 2].map(|r| a[r][0] * v[0] + a[r][1] * v[1]);
+            let dir = f.at(alpha, v);
+            let scale = lin.iter().fold(1e-300f64, |s, x| s.max(x.abs()));
+            assert!((0..3).all(|r| (lin[r] - dir[r]).abs() <= 1e-10 * scale), "{k}: {lin:?} {dir:?}");
+        }
+    }
+}
+
+#[test]
+fn for_an_odd_law_reversing_the_gait_reverses_the_directional_prediction() {
+    // ξ(α, −α̇) = −ξ(α, α̇) for a rate-independent law, and the field stores direction k + K/2
+    // as the negative of k, so the reversed circle (same shapes, opposite velocities) gives
+    // exactly the opposite line integral, to rounding. The true body-velocity integral of the
+    // reversed gait agrees with it within the representation error (a few %).
+    let model = ModelParams { preset: Some("sandfish".into()), ..Default::default() };
+    let m = sampled(model, 4.3, 31);
+    let f = directional(&m, 16);
+    let gait = Circle::new(4.3, 0.5).unwrap();
+    let fwd = geophase::geometry::directional_integral(&m, &f, &gait, 200).unwrap();
+    let back = geophase::geometry::directional_integral(&m, &f, &gait.reversed(), 200).unwrap();
+    let scale = fwd[0].hypot(fwd[1]);
+    assert!((0..3).all(|r| (fwd[r] + back[r]).abs() < 1e-9 * scale), "{fwd:?} {back:?}");
+    let mut st = SolverStats::default();
+    let bvi = body_velocity_integral(&m, &gait.reversed(), 200, &mut st).unwrap();
+    assert!((bvi[0] - back[0]).hypot(bvi[1] - back[1]) < 0.05 * scale, "{bvi:?} {back:?}");
+}
+
+#[test]
+fn the_family_height_function_integrates_to_the_directional_line_integral() {
+    // Stokes for B = ξ̂(α, V̂)V̂ᵀ + ξ̂(α, N̂)N̂ᵀ: ∬ curl B = ∮ B·dα = ∮ ξ dt on every circle of the
+    // family, so the two sides differ only by discretisation: curl B from central differences
+    // of B on the grid, ∮ ξ dt through ξ̂ interpolated in α and in the direction. B turns with
+    // the direction around the family's centre (a node), where curl B ~ 1/r: the differences
+    // there err by O(1) on O(h²) of area, at worst a first-order error. So the gap must shrink
+    // at least about as h when the grid is refined (1.6× from 41 to 81 nodes over the same
+    // range; measured 3.5–4.2×, second order) and be small on the finer grid (< 1.5 %; measured
+    // 0.1–0.7 %).
+    let model = ModelParams { preset: Some("sandfish".into()), ..Default::default() };
+    let gaps = |m: usize| {
+        let s = sampled(model.clone(), 5.0, m);
+        let f = directional(&s, 16);
+        let mut out = Vec::new();
+        for (centre, radii) in [(0.0, [2.0, 4.5]), (1.0, [1.5, 3.5])] {
+            let h = geophase::geometry::family_height(&f, [centre, 0.0]).unwrap();
+            for rho in radii {
+                let gait = Circle::new(rho + centre, centre).unwrap();
+                let area = h.integrate(&gait).unwrap();
+                let line = geophase::geometry::directional_integral(&s, &f, &gait, 400).unwrap();
+                let scale = line[0].hypot(line[1]).max(line[2].abs());
+                let gap = (0..3).map(|r| (area[r] - line[r]).abs()).fold(0.0, f64::max) / scale;
+                eprintln!("grid {m}, c = {centre}, ρ = {rho}: area {area:?} line {line:?} gap {:.2}%", 100.0 * gap);
+                out.push(gap);
+            }
+        }
+        out
+    };
+    let (coarse, fine) = (gaps(41), gaps(81));
+    for (c, f) in coarse.iter().zip(&fine) {
+        assert!(*f < 0.015 && (c / f > 1.6 || *c < 2e-3), "gap {c} on 41 nodes, {f} on 81");
+    }
+}
+
+#[test]
+fn sandfish_directional_prediction_recovers_the_body_velocity_integral_and_rft() {
+    // The bar: the directional line integral within 2 % (as a vector) of the
+    // body-velocity integral with the true ξ, and within 3 % of direct RFT in length, where the
+    // linear connection is 22 % short (README table). Grid 41, the default K, local cubic.
+    let model = ModelParams { preset: Some("sandfish".into()), ..Default::default() };
+    let m = sampled(model, 4.3, 41);
+    let gait = Circle::new(4.3, 0.0).unwrap();
+    let mut st = SolverStats::default();
+    let d = decompose(&m, &gait, 200, &mut st).unwrap();
+    let bvi = d.body_velocity_integral;
+    let apart = (d.directional.dx - bvi.dx).hypot(d.directional.dy - bvi.dy);
+    eprintln!("sandfish: {d:?}");
+    assert!(apart < 0.02 * bvi.bl, "{:?} vs {bvi:?}", d.directional);
+    assert!(rel(d.directional.bl, d.rft_start_mean.bl) < 0.03, "{:?} vs {:?}", d.directional, d.rft_start_mean);
+    assert!(d.linear_curl.vector_error > 0.1, "the linear connection is well short: {:?}", d.linear_curl);
+    let fam = d.family.expect("a circle has a family");
+    assert!((fam.curl.dx - fam.line.dx).abs() < 0.02 * fam.line.bl, "{fam:?}");
+    assert!(d.cost.ratio > 0.0 && d.track.is_none());
+}
+
+#[test]
+fn the_measured_track_angle_is_a_property_of_the_motion_in_the_world() {
+    // φ is measured on the body in the world, so turning and shifting the whole picture (the
+    // initial placement of the body) leaves it unchanged, to rounding.
+    let gait = Circle::new(8.2, 0.0).unwrap();
+    let s = ModelParams { preset: Some("sidewinder".into()), ..Default::default() }.build().unwrap();
+    let mut st = SolverStats::default();
+    let traj = geophase::physics::simulate(&s, &gait, 200, &mut st).unwrap();
+    let body = geophase::geometry::world_body(&s, &gait, &traj.poses, 3).unwrap();
+    let t = geophase::geometry::measure_track(&body);
+    let (sn, cs) = 1.1f64.sin_cos();
+    let moved = geophase::geometry::WorldBody {
+        positions: body.positions.iter().map(|p| p.iter().map(|q| [cs * q[0] - sn * q[1] + 3.0, sn * q[0] + cs * q[1] - 1.0]).collect()).collect(),
+        ..body.clone()
+    };
+    let u = geophase::geometry::measure_track(&moved);
+    let com = |b: &geophase::geometry::WorldBody, k: usize| {
+        let w: f64 = b.weights.iter().sum();
+        [0, 1].map(|c| b.positions[k].iter().zip(&b.weights).map(|(p, w)| w * p[c]).sum::<f64>() / w)
+    };
+    let (a, b) = (com(&body, 0), com(&body, 200));
+    eprintln!("sidewinder track from contact patches: {t:?}; centre of mass per cycle {:.4} BL", (b[0] - a[0]).hypot(b[1] - a[1]));
+    assert!(t.tracks >= 2 && t.static_points > 0, "{t:?}");
+    assert!((0.0..=90.0).contains(&t.angle));
+    assert!((t.angle - u.angle).abs() < 1e-9 && t.tracks == u.tracks && t.static_points == u.static_points, "{t:?} {u:?}");
+    assert!(((u.track_axis - t.track_axis - 1.1f64.to_degrees()).rem_euclid(180.0)).min((t.track_axis + 1.1f64.to_degrees() - u.track_axis).rem_euclid(180.0)) < 1e-6);
+}

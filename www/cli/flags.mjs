@@ -115,7 +115,7 @@ export const FLAGS = {
   density: f('include_density', T.boolean, '', 'add the (w1, w2) probability density'),
   'density-grid': f('density_grid', T.count, 'm', 'density grid size (default 40)'),
   covariance: f('include_covariance', T.boolean, '', 'add the covariance matrix of kappa lambda_s'),
-  decompose: f('decompose', T.boolean, '', 'error decomposition: linear_curl, linear_total, exp_map, body_velocity_integral, rft'),
+  decompose: f('decompose', T.boolean, '', 'error decomposition: linear_curl, linear_total, exp_map, directional, next_order, body_velocity_integral, rft (with direction and vector error)'),
   vary: { ...f('vary', T.string, 'NAME=lo:hi[:k]', 'uncertainty band over a parameter, k values (default 3); repeatable'), repeatable: true },
   units: f('units', T.boolean, '', "also give the displacement per cycle in the preset animal's length unit (mm or cm, Tables S1/S2)"),
   out: f('out', T.string, 'DIR', 'output directory (reproduce: default docs/reproduction)'),

@@ -51,11 +51,33 @@ export function writeReport(results, presets, paper, out) {
   , '');
 
   L.push('## Where the error comes from (`predict --decompose`)', '');
-  L.push('linear_curl = ∬dA, linear_total = ∬DA, exp_map = e^{∬dA}, bvi = ∮ξ(α, α̇)dt with the true nonlinear ξ, rft = direct RFT (bl, BL/cycle).', '');
+  L.push('linear_curl = ∬dA, linear_total = ∬DA, exp_map = e^{∬dA}, directional = ∮ξ dt with ξ from the sampled directional connection ξ(α, φ)',
+    '(no solves along the gait), next_order = exp(Ω₁ + Ω₂) of that ξ (second-order Magnus), bvi = ∮ξ(α, α̇)dt with the true nonlinear ξ,',
+    'rft = direct RFT from the start phase t = 0, rft mean = direct RFT averaged over the start phase of the cycle (the reference of every error',
+    'here: the integrals do not depend on the start, a net pose does). Lengths in BL/cycle, directions atan2(dy, dx) from the body axis.', '');
   const all = [...results.fig5.map((r) => ({ name: r.name, d: r.decompose })), ...results.sidewinding.systems.map((s) => ({ name: `${s.name} ${s.label}`.trim(), d: s.decompose }))];
-  L.push(table(['system', 'linear_curl', 'linear_total', 'exp_map', 'bvi', 'rft', 'mean residual', 'dominant'], all.map(({ name, d }) => {
+  const vec = (e) => `${num(e.bl)} at ${num(e.direction, 1)}°`;
+  L.push(table(['system', 'linear_curl', 'linear_total', 'exp_map', 'directional', 'next_order', 'bvi', 'rft', 'rft mean', 'start spread', 'mean residual', 'dominant'], all.map(({ name, d }) => {
     const e = d.decomposition;
-    return [name, num(e.linear_curl.bl), num(e.linear_total.bl), num(e.exp_map.bl), num(e.body_velocity_integral.bl), num(e.rft.bl), pct(d.error_budget.ansatz_residual), d.error_budget.dominant];
+    return [name, vec(e.linear_curl), num(e.linear_total.bl), num(e.exp_map.bl), vec(e.directional), vec(e.next_order), vec(e.body_velocity_integral), vec(e.rft), vec(e.rft_start_mean), num(e.rft_start_spread), pct(d.error_budget.ansatz_residual), d.error_budget.dominant];
+  })), '');
+  L.push('The same estimates as vectors against direct RFT (start mean): |Δ(dx, dy)| / bl_RFT, and the directional field against the body-velocity',
+    'integral it approximates; cost = the directional field\'s solves per the linear connection\'s (K directions, local cubic in the direction).', '');
+  L.push(table(['system', 'linear_curl', 'directional', 'next_order', 'bvi', 'rft (t = 0)', 'directional vs bvi', 'family ∬curl B vs ∮', 'K', 'cost', 'field error (gait mean)'], all.map(({ name, d }) => {
+    const e = d.decomposition;
+    const b = e.body_velocity_integral;
+    const dvb = Math.hypot(e.directional.dx - b.dx, e.directional.dy - b.dy) / b.bl;
+    const fam = e.family ? Math.hypot(e.family.curl.dx - e.family.line.dx, e.family.curl.dy - e.family.line.dy) / e.family.line.bl : null;
+    return [name, pct(e.linear_curl.vector_error), pct(e.directional.vector_error), pct(e.next_order.vector_error), pct(b.vector_error), pct(e.rft.vector_error), pct(dvb), pct(fam), String(e.cost.directions), `${num(e.cost.ratio, 2)}×`, pct(e.cost.mean_error)];
+  })), '');
+
+  L.push('## Beyond the linearity ansatz: the directional connection', '');
+  L.push('BL per cycle at the angle of (dx, dy) from the body axis; the vector error of each against direct RFT (start mean) in brackets.', '');
+  const why = all.filter(({ name }) => name === 'sandfish' || name.startsWith('sidewinder b = 7') || name === 'sidewinder-smooth-board' || (name.startsWith('sidewinder ') && name.includes('34%')));
+  const cell = (e) => `${num(e.bl)} at ${num(e.direction, 1)}° (${pct(e.vector_error)})`;
+  L.push(table(['preset', 'linear curl (GM)', 'directional', 'next order', 'body-velocity integral', 'direct RFT (start mean)', 'directional field cost'], why.map(({ name, d }) => {
+    const e = d.decomposition;
+    return [name, cell(e.linear_curl), cell(e.directional), cell(e.next_order), cell(e.body_velocity_integral), `${num(e.rft_start_mean.bl)} at ${num(e.rft_start_mean.direction, 1)}°`, `${num(e.cost.ratio, 2)}× (${e.cost.directional_solves} / ${e.cost.linear_solves} solves, K = ${e.cost.directions})`];
   })), '');
 
   L.push('## Sidewinding contact fraction (SI "Changing substrate contact")', '');
@@ -67,16 +89,16 @@ export function writeReport(results, presets, paper, out) {
   })), '');
 
   L.push('## Track angle φ (Table S2)', '');
-  L.push('φ = atan(|dy|/|dx|) of the net displacement in the mean body frame (the tracks run along the body axis).', '');
-  L.push(table(['system', 'paper', 'geometric', 'rel.', 'direct RFT', 'rel.'], results.sidewinding.systems.map((s) => {
+  L.push('measured = as the paper measures it (SI "Sidewinding track angles"), from direct RFT: body nodes on the ground (c ≥ 0.5) moving slower',
+    'than a tenth of the body\'s mean node speed are static; each run of neighbouring static nodes followed through time is a track, fitted with',
+    'a line (total least squares); the angle between the tracks\' mean axis and the line fitted to the centre of mass over three cycles is φ.',
+    'The headings are atan(|dy|/|dx|) of each prediction against the mean body axis (what earlier versions reported).', '');
+  L.push(table(['system', 'paper', 'measured (contact patches)', 'rel.', 'tracks', 'heading: geometric', 'heading: directional', 'heading: direct RFT'], results.sidewinding.systems.map((s) => {
     const t = s.decompose.track_angle;
+    const tr = s.decompose.decomposition.track;
     const ref = s.track_angle?.mean ?? null;
-    return [`${s.name} ${s.label}`.trim(), ref === null ? '—' : `${num(ref, 1)}° ± ${num(s.track_angle.sd, 1)}°`, `${num(t?.geometric, 1)}°`, rel(t?.geometric, ref), `${num(t?.rft, 1)}°`, rel(t?.rft, ref)];
+    return [`${s.name} ${s.label}`.trim(), ref === null ? '—' : `${num(ref, 1)}° ± ${num(s.track_angle.sd, 1)}°`, `${num(t?.measured, 1)}°`, rel(t?.measured, ref), String(tr?.tracks ?? '—'), `${num(t?.geometric, 1)}°`, `${num(t?.directional, 1)}°`, `${num(t?.rft, 1)}°`];
   })), '');
-
-  L.push('The track angle is the weakest comparison here: the paper fits lines to the static contact patches and to the centre-of-mass path,',
-    'we take the heading of the net displacement against the mean body axis, which depends on the body frame. With b = 0.5 direct RFT lands',
-    'inside the sand sd; with the calibrated contact, and on the boards, the model moves more sideways than the animals.', '');
 
   L.push('## Rotation per cycle (Figs. 6E, 10E)', '');
   const deg = (r) => (r * 180) / Math.PI;

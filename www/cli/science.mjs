@@ -1,6 +1,8 @@
 // Science options of predict, sweep and curve (bindings/science.rs):
 //   --decompose            predict gains decomposition {linear_curl, linear_total, exp_map,
-//                          body_velocity_integral, rft}, error_budget, contact and track_angle;
+//                          directional, next_order, body_velocity_integral, rft, rft_start_mean
+//                          (each dx, dy, dtheta, bl, direction, vector_error, length_error),
+//                          cost, family, track}, error_budget, contact and track_angle;
 //   --vary NAME=lo:hi[:k]  (repeatable) the result gains band {parameters, values, geometric,
 //                          rft}, each of bl, dx and dtheta as {min, median, max}; sweep: per point,
 //                          curve: band.points [{x, band}] of the first series.

@@ -36,13 +36,16 @@ struct DecomposeOut {
 }
 
 /// `decompose({..predict params})` → `{amplitude, offset, frame, decomposition: {linear_curl,
-/// linear_total, exp_map, body_velocity_integral, rft} (each {dx, dy, dtheta, bl}),
-/// error_budget: {ansatz, noncommutativity, ansatz_residual, dominant, summary}, contact:
-/// {mean, min, max}, track_angle: {geometric, rft} (degrees, sidewinding only)}`.
+/// linear_total, exp_map, directional, next_order, body_velocity_integral, rft, rft_start_mean}
+/// (each {dx, dy, dtheta, bl, direction, vector_error, length_error}), rft_start_spread,
+/// reference, cost, family, track}, error_budget: {ansatz, noncommutativity, ansatz_residual,
+/// dominant, summary, ...}, contact: {mean, min, max}, track_angle: {geometric, directional, rft,
+/// measured} (degrees, sidewinding only)}`.
 #[wasm_bindgen]
 pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
     let p = predict_params(to_json(params)?)?;
     let gait = Circle::new(p.amplitude, p.offset).map_err(js_error)?;
+    crate::geometry::decomposition::decompose_work(&p).and_then(|w| w.check(p.options.force)).map_err(js_error)?;
     let model = p.sample_grid().and_then(|grid| p.options.sample_on(&p.model, grid)).map_err(js_error)?;
     let mut stats = model.stats;
     let d = decompose_core(&model, &gait, p.options.steps, &mut stats).map_err(js_error)?;
@@ -53,7 +56,10 @@ pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
         offset: gait.offset(),
         frame: model.frame,
         error_budget: d.budget(mean_residual(&model, &gait, GAIT_SAMPLES)),
-        track_angle: sidewinding.then(|| TrackAngles::of(&d.linear_curl, &d.rft)),
+        track_angle: sidewinding.then(|| {
+            let measured = d.track.map_or(f64::NAN, |t| t.angle);
+            TrackAngles::of(&d.linear_curl.displacement(), &d.directional.displacement(), &d.rft_start_mean.displacement(), measured)
+        }),
         decomposition: d,
         contact,
     })

@@ -34,7 +34,8 @@ fn checked(command: &str, json: serde_json::Value) -> Result<Work, JsError> {
             let p = height_params(json)?;
             p.grid().and_then(|grid| Work::of_model(&p.model, &grid))
         }
-        "predict" | "decompose" => predict_params(json)?.work(),
+        "predict" => predict_params(json)?.work(),
+        "decompose" => crate::geometry::decomposition::decompose_work(&predict_params(json)?),
         "sweep" => sweep_params(json)?.curve_params().and_then(|c| c.work()),
         "curve" => curve_params(json)?.work(),
         "gait_integral" => {

@@ -1,7 +1,7 @@
 //! Error decomposition of the geometric prediction for one gait: where the gap to direct RFT
 //! comes from.
 //!
-//! Five estimates of the net displacement per cycle, side by side (BL and rad per cycle, in the
+//! Seven estimates of the net displacement per cycle, side by side (BL and rad per cycle, in the
 //! model's frame, `mpc` included):
 //! - `linear_curl`: Δ ≈ ∬_γ dA (main text Eq. "Δ ≈ ∬ ∇×A dα", the classic prediction);
 //! - `linear_total`: the same with DA = dA + [A₁, A₂] (Hatton & Choset 2015);
@@ -10,7 +10,20 @@
 //!   force balance along the gait, integrated component-wise in the body frame (no group
 //!   composition): the linear approximation of main text Eq. "Δ ≈ ∫ A α̇ dt" without the
 //!   linearity ansatz ξ = A α̇;
-//! - `rft`: direct RFT, ġ = g ξ over one cycle ([`crate::physics::simulate`]).
+//! - `directional`: the same integral with ξ from the sampled directional connection
+//!   ([`crate::physics::directional`]: interpolated in α and in the direction of α̇, no solves
+//!   along the gait), the geometric prediction without the linearity ansatz;
+//! - `next_order`: exp(Ω₁ + Ω₂) of the directional ξ, the second-order Magnus estimate of what
+//!   composition on SE(2) adds ([`crate::geometry::magnus`]);
+//! - `rft`: direct RFT, ġ = g ξ over one cycle ([`crate::physics::simulate`]), from the start
+//!   phase t = 0 (as `predict`), and `rft_start_mean`, the same cycle seen from every start phase
+//!   of its steps and averaged (the integrals are start-independent, a net pose is not).
+//!
+//! **Vectors.** Every estimate carries its direction, atan2(dy, dx) from the body axis in
+//! degrees, and its errors against the reference named in [`Decomposition::reference`]
+//! (`rft_start_mean`): `vector_error` = |(dx, dy) − (dx, dy)_ref| / bl_ref and `length_error` =
+//! bl / bl_ref − 1. A length can agree while the direction is off by tens of degrees
+//! (sidewinding), which only the vector error shows.
 //!
 //! So `linear_curl − body_velocity_integral` is the linearity-ansatz error (zero for linear laws
 //! up to the O(h²) grid error) and `body_velocity_integral − rft` the non-commutativity error
@@ -26,32 +39,127 @@
 use crate::error::Result;
 use crate::geometry::gait::{phases, Gait};
 use crate::geometry::height::exp_corrected;
-use crate::geometry::predict::Displacement;
+use crate::geometry::family::family_height;
+use crate::geometry::magnus::{magnus, start_average};
+use crate::geometry::patches::{measure as measure_track, world_body, MeasuredTrack, CYCLES};
+use crate::geometry::budget::Work;
+use crate::geometry::predict::{Displacement, PredictParams};
 use crate::geometry::sampled::SampledModel;
+use crate::physics::directional::{DirectionalField, Representation, DEFAULT_DIRECTIONS};
+use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
 use serde::Serialize;
 
-/// The five estimates of one gait's net displacement per cycle.
+/// One estimate of the net displacement per cycle, with its direction and its errors against
+/// the decomposition's reference.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Estimate {
+    /// Forward (BL).
+    pub dx: f64,
+    /// Lateral (BL).
+    pub dy: f64,
+    /// Rotation (rad).
+    pub dtheta: f64,
+    /// √(dx² + dy²) (BL).
+    pub bl: f64,
+    /// atan2(dy, dx) in degrees, from the body frame's x axis.
+    pub direction: f64,
+    /// |(dx, dy) − reference| / bl of the reference.
+    pub vector_error: f64,
+    /// bl / bl of the reference − 1.
+    pub length_error: f64,
+}
+
+impl Estimate {
+    fn new(d: [f64; 3], reference: [f64; 3]) -> Self {
+        let Displacement { dx, dy, dtheta, bl } = Displacement::from(d);
+        let ref_bl = reference[0].hypot(reference[1]);
+        let rel = |x: f64| if ref_bl > 0.0 { x / ref_bl } else { f64::NAN };
+        Estimate {
+            dx,
+            dy,
+            dtheta,
+            bl,
+            direction: dy.atan2(dx).to_degrees(),
+            vector_error: rel((dx - reference[0]).hypot(dy - reference[1])),
+            length_error: rel(bl - ref_bl),
+        }
+    }
+
+    /// The displacement without the comparison.
+    pub fn displacement(&self) -> Displacement {
+        Displacement { dx: self.dx, dy: self.dy, dtheta: self.dtheta, bl: self.bl }
+    }
+}
+
+/// What the directional field cost against the linear connection's sampling.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DirectionalCost {
+    /// Solved directions per node K (2 for a linear law).
+    pub directions: usize,
+    /// Representation between them.
+    pub representation: Representation,
+    /// Solves of the linear connection's sampling (its probes included).
+    pub linear_solves: u64,
+    /// Solves of the directional field.
+    pub directional_solves: u64,
+    /// directional / linear solves.
+    pub ratio: f64,
+    /// Mean representation-error estimate of the field along the gait
+    /// ([`DirectionalField::error`]).
+    pub mean_error: f64,
+}
+
+/// The estimates of one gait's net displacement per cycle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Decomposition {
     /// ∬ dA.
-    pub linear_curl: Displacement,
+    pub linear_curl: Estimate,
     /// ∬ DA.
-    pub linear_total: Displacement,
+    pub linear_total: Estimate,
     /// e^{∬ dA}.
-    pub exp_map: Displacement,
+    pub exp_map: Estimate,
+    /// ∮ ξ dt with ξ from the directional connection.
+    pub directional: Estimate,
+    /// exp(Ω₁ + Ω₂) of the directional ξ, averaged over start phases.
+    pub next_order: Estimate,
     /// ∮ ξ(α, α̇) dt with the nonlinear ξ.
-    pub body_velocity_integral: Displacement,
-    /// Direct RFT.
-    pub rft: Displacement,
+    pub body_velocity_integral: Estimate,
+    /// Direct RFT from the start phase t = 0.
+    pub rft: Estimate,
+    /// Direct RFT averaged over the start phases.
+    pub rft_start_mean: Estimate,
+    /// The largest distance (BL) of one start phase's net displacement from `rft_start_mean`.
+    pub rft_start_spread: f64,
+    /// The estimate every error is measured against: `rft_start_mean`.
+    pub reference: &'static str,
+    /// The directional field's cost.
+    pub cost: DirectionalCost,
+    /// For a circular gait (and not in mpc): its family's height function checked against the
+    /// directional line integral ([`crate::geometry::family`]).
+    pub family: Option<FamilyCheck>,
+    /// With a contact model (sidewinding): the track angle measured from direct RFT's static
+    /// contact patches ([`crate::geometry::patches`]).
+    pub track: Option<MeasuredTrack>,
 }
 
-/// The two error sources in BL per cycle and which one dominates.
+/// ∬ curl B of the gait's family of circles against the directional line integral ∮ B·dα.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FamilyCheck {
+    /// The family's centre c.
+    pub centre: [f64; 2],
+    /// ∬ curl B over the gait.
+    pub curl: Displacement,
+    /// ∮ ξ dt of the directional field along the gait (= `directional`).
+    pub line: Displacement,
+}
+
+/// The error sources in BL per cycle and which one dominates.
 ///
 /// `ansatz` and `noncommutativity` are differences of `bl`; the `_vector` norms
 /// |(dx, dy) − (dx', dy')| also count errors in direction, which `bl` hides (for sidewinding
 /// the body-velocity integral and RFT can agree in `bl` but not in heading). `dominant` is
-/// decided on the vector norms.
+/// decided on the vector norms. RFT here is the start-phase mean.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ErrorBudget {
     /// bl(linear_curl) − bl(body_velocity_integral): the linearity ansatz.
@@ -62,6 +170,12 @@ pub struct ErrorBudget {
     pub ansatz_vector: f64,
     /// |body_velocity_integral − rft| in the plane (BL).
     pub noncommutativity_vector: f64,
+    /// |directional − body_velocity_integral| in the plane (BL): what the directional field's
+    /// representation leaves of the ansatz error.
+    pub directional_vector: f64,
+    /// |next_order − rft| in the plane (BL): what the second-order Magnus estimate leaves of
+    /// non-commutativity.
+    pub next_order_vector: f64,
     /// Mean regression residual of the connection along the gait (0 for linear laws).
     pub ansatz_residual: f64,
     /// `ansatz` or `noncommutativity`, whichever is larger in magnitude.
@@ -73,61 +187,174 @@ pub struct ErrorBudget {
 impl Decomposition {
     /// The error budget; `ansatz_residual` comes from [`mean_residual`].
     pub fn budget(&self, ansatz_residual: f64) -> ErrorBudget {
+        let rft = &self.rft_start_mean;
         let ansatz = self.linear_curl.bl - self.body_velocity_integral.bl;
-        let noncommutativity = self.body_velocity_integral.bl - self.rft.bl;
-        let apart = |a: &Displacement, b: &Displacement| (a.dx - b.dx).hypot(a.dy - b.dy);
+        let noncommutativity = self.body_velocity_integral.bl - rft.bl;
+        let apart = |a: &Estimate, b: &Estimate| (a.dx - b.dx).hypot(a.dy - b.dy);
         let ansatz_vector = apart(&self.linear_curl, &self.body_velocity_integral);
-        let noncommutativity_vector = apart(&self.body_velocity_integral, &self.rft);
+        let noncommutativity_vector = apart(&self.body_velocity_integral, rft);
+        let directional_vector = apart(&self.directional, &self.body_velocity_integral);
+        let next_order_vector = apart(&self.next_order, rft);
         let dominant = if ansatz_vector >= noncommutativity_vector { "ansatz" } else { "noncommutativity" };
-        let pct = |d: f64| if self.rft.bl > 0.0 { 100.0 * d / self.rft.bl } else { 0.0 };
+        let pct = |d: f64| if rft.bl > 0.0 { 100.0 * d / rft.bl } else { 0.0 };
         let summary = format!(
-            "the linearity ansatz moves the prediction by {ansatz:+.3} BL in length ({:+.1}% of RFT; {ansatz_vector:.3} BL as a vector; mean residual {:.1}%), non-commutativity by {noncommutativity:+.3} BL ({:+.1}%; {noncommutativity_vector:.3} BL as a vector): {} dominates",
+            "against direct RFT averaged over the start phase: the linearity ansatz moves the prediction by {ansatz:+.3} BL in length ({:+.1}% of RFT; {ansatz_vector:.3} BL as a vector; mean residual {:.1}%), non-commutativity by {noncommutativity:+.3} BL ({:+.1}%; {noncommutativity_vector:.3} BL as a vector): {} dominates; the directional connection is {directional_vector:.3} BL from the body-velocity integral and its next-order estimate {next_order_vector:.3} BL from RFT",
             pct(ansatz),
             100.0 * ansatz_residual,
             pct(noncommutativity),
             if dominant == "ansatz" { "the ansatz" } else { "non-commutativity" },
         );
-        ErrorBudget { ansatz, noncommutativity, ansatz_vector, noncommutativity_vector, ansatz_residual, dominant, summary }
+        ErrorBudget { ansatz, noncommutativity, ansatz_vector, noncommutativity_vector, directional_vector, next_order_vector, ansatz_residual, dominant, summary }
     }
 }
 
-/// The five estimates for `gait` on a sampled model (`steps` RK steps and quadrature phases).
+/// The estimates for `gait` on a sampled model (`steps` RK steps and quadrature phases), with
+/// the directional field sampled here ([`DEFAULT_DIRECTIONS`], local cubic).
 pub fn decompose(model: &SampledModel, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<Decomposition> {
+    let field = DirectionalField::sample(&model.swimmer, *model.grid(), DEFAULT_DIRECTIONS, Representation::LocalCubic)?;
+    stats.merge(field.stats);
+    decompose_with(model, &field, gait, steps, stats)
+}
+
+/// [`decompose`] with a directional field already sampled on the model's grid.
+pub fn decompose_with(model: &SampledModel, field: &DirectionalField, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<Decomposition> {
     let curl = model.height(false).integrate(gait)?;
     let total = model.height(true).integrate(gait)?;
-    let bvi = body_velocity_integral(model, gait, steps, stats)?;
-    let rft = model.rft(gait, steps, stats)?;
+    let h = gait.period() / crate::physics::simulate::require_steps(steps)? as f64;
+    let bvi = sum(&frame_velocities(model, gait, steps, &mut |a, v| model.swimmer.body_velocity(a, v, stats))?, h);
+    let dir_xi = directional_velocities(model, field, gait, steps)?;
+    let trajectory = simulate(&model.swimmer, gait, steps, stats)?;
+    let offset = |k: usize| model.mpc.as_ref().map_or([0.0; 3], |m| m.beta_at(gait.shape(k as f64 * h)));
+    let rft = crate::se2::conjugate(offset(0), trajectory.net);
+    let (mean, spread) = start_average(&trajectory.poses, trajectory.net, &offset);
+    let e = |d: [f64; 3]| Estimate::new(d, mean);
+    let samples = phases(gait, steps);
+    let mean_error = samples.iter().map(|&t| field.error.at(gait.shape(t))).sum::<f64>() / steps as f64;
+    let linear_solves = model.stats.solves;
+    let directional = sum(&dir_xi, h);
+    let family = match (&model.mpc, circle_centre(gait, &samples)) {
+        (None, Some(centre)) => {
+            let curl = family_height(field, centre)?.integrate(gait)?;
+            Some(FamilyCheck { centre, curl: curl.into(), line: directional.into() })
+        }
+        _ => None,
+    };
+    let track = match model.swimmer.contact_model() {
+        Some(_) => Some(measure_track(&world_body(&model.swimmer, gait, &trajectory.poses, CYCLES)?)),
+        None => None,
+    };
     Ok(Decomposition {
-        linear_curl: curl.into(),
-        linear_total: total.into(),
-        exp_map: exp_corrected(curl).into(),
-        body_velocity_integral: bvi.into(),
-        rft: rft.into(),
+        linear_curl: e(curl),
+        linear_total: e(total),
+        exp_map: e(exp_corrected(curl)),
+        directional: e(directional),
+        next_order: e(magnus(&dir_xi, h)),
+        body_velocity_integral: e(bvi),
+        rft: e(rft),
+        rft_start_mean: e(mean),
+        rft_start_spread: spread,
+        reference: "rft_start_mean",
+        cost: DirectionalCost {
+            directions: field.directions(),
+            representation: field.representation(),
+            linear_solves,
+            directional_solves: field.stats.solves,
+            ratio: if linear_solves > 0 { field.stats.solves as f64 / linear_solves as f64 } else { f64::NAN },
+            mean_error,
+        },
+        family,
+        track,
     })
+}
+
+/// The centre of `gait` when it is a circle (every sampled shape at one distance from the mean
+/// shape, to 10⁻⁹ relative), else `None`.
+fn circle_centre(gait: &dyn Gait, samples: &[f64]) -> Option<[f64; 2]> {
+    let n = samples.len() as f64;
+    let pts: Vec<[f64; 2]> = samples.iter().map(|&t| gait.shape(t)).collect();
+    let c = [pts.iter().map(|p| p[0]).sum::<f64>() / n, pts.iter().map(|p| p[1]).sum::<f64>() / n];
+    let r: Vec<f64> = pts.iter().map(|p| (p[0] - c[0]).hypot(p[1] - c[1])).collect();
+    let (lo, hi) = r.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    (hi > 0.0 && hi - lo <= 1e-9 * hi).then_some(c)
+}
+
+/// The work of a decomposition ([`crate::geometry::budget`]): the prediction's and the
+/// directional field's, grid² × K × segments with K = [`DEFAULT_DIRECTIONS`] (2 for a linear
+/// law).
+pub fn decompose_work(p: &PredictParams) -> Result<Work> {
+    let swimmer = p.model.build()?;
+    let grid = p.sample_grid()?;
+    let k = if swimmer.law().is_linear() { 2 } else { DEFAULT_DIRECTIONS };
+    let (m, n) = (grid.m() as u64, swimmer.basis().segments());
+    let directional = Work { grids: 1, grid: grid.m(), directions: k, segments: n, estimate: (m * m).saturating_mul(k as u64).saturating_mul(n as u64) };
+    Ok(p.work()?.plus(directional))
 }
 
 /// ∮ ξ(α(t), α̇(t)) dt in the model's frame, by the periodic trapezoid rule over `steps` phases.
 pub fn body_velocity_integral(model: &SampledModel, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<[f64; 3]> {
     crate::physics::simulate::require_steps(steps)?;
-    let h = gait.period() / steps as f64;
-    let grads = model.mpc.as_ref().map(|m| m.beta.each_ref().map(|b| [b.derivative(0), b.derivative(1)]));
-    let mut sum = [0.0; 3];
-    for t in phases(gait, steps) {
-        let (alpha, alpha_dot) = (gait.shape(t), gait.shape_velocity(t));
-        let xi = model.swimmer.body_velocity(alpha, alpha_dot, stats)?;
-        let xi = match (&model.mpc, &grads) {
-            (Some(m), Some(g)) => {
-                let beta = m.beta_at(alpha);
-                let rate = g.each_ref().map(|d| d[0].at(alpha) * alpha_dot[0] + d[1].at(alpha) * alpha_dot[1]);
-                to_offset_frame(xi, beta, rate)
-            }
-            _ => xi,
-        };
-        for (s, x) in sum.iter_mut().zip(xi) {
-            *s += h * x;
+    let xi = frame_velocities(model, gait, steps, &mut |a, v| model.swimmer.body_velocity(a, v, stats))?;
+    Ok(sum(&xi, gait.period() / steps as f64))
+}
+
+/// ∮ ξ dt with ξ from the directional field (no solves), in the model's frame; refused where the
+/// gait reads a node where the field's solves failed.
+pub fn directional_integral(model: &SampledModel, field: &DirectionalField, gait: &dyn Gait, steps: usize) -> Result<[f64; 3]> {
+    crate::physics::simulate::require_steps(steps)?;
+    Ok(sum(&directional_velocities(model, field, gait, steps)?, gait.period() / steps as f64))
+}
+
+fn directional_velocities(model: &SampledModel, field: &DirectionalField, gait: &dyn Gait, steps: usize) -> Result<Vec<[f64; 3]>> {
+    let mut check = |a: [f64; 2], v: [f64; 2]| {
+        if !field.grid().contains(a) {
+            return Err(crate::Error::OutOfGrid(format!("point ({:.4}, {:.4}) of the gait is outside the directional field's grid; enlarge `range`", a[0], a[1])));
+        }
+        let xi = field.at(a, v);
+        match xi.iter().all(|x| x.is_finite()) {
+            true => Ok(xi),
+            false => Err(crate::Error::param(
+                "gait",
+                format!("the gait reads grid nodes near ({:.2}, {:.2}) where the directional field's force balance failed", a[0], a[1]),
+            )),
+        }
+    };
+    frame_velocities(model, gait, steps, &mut check)
+}
+
+fn sum(xi: &[[f64; 3]], h: f64) -> [f64; 3] {
+    let mut s = [0.0; 3];
+    for x in xi {
+        for r in 0..3 {
+            s[r] += h * x[r];
         }
     }
-    Ok(sum)
+    s
+}
+
+/// ξ(α(t), α̇(t)) at `steps` equally spaced phases, from `xi_of` in the posture frame, moved to
+/// the model's frame.
+fn frame_velocities(
+    model: &SampledModel,
+    gait: &dyn Gait,
+    steps: usize,
+    xi_of: &mut dyn FnMut([f64; 2], [f64; 2]) -> Result<[f64; 3]>,
+) -> Result<Vec<[f64; 3]>> {
+    let grads = model.mpc.as_ref().map(|m| m.beta.each_ref().map(|b| [b.derivative(0), b.derivative(1)]));
+    phases(gait, steps)
+        .into_iter()
+        .map(|t| {
+            let (alpha, alpha_dot) = (gait.shape(t), gait.shape_velocity(t));
+            let xi = xi_of(alpha, alpha_dot)?;
+            Ok(match (&model.mpc, &grads) {
+                (Some(m), Some(g)) => {
+                    let beta = m.beta_at(alpha);
+                    let rate = g.each_ref().map(|d| d[0].at(alpha) * alpha_dot[0] + d[1].at(alpha) * alpha_dot[1]);
+                    to_offset_frame(xi, beta, rate)
+                }
+                _ => xi,
+            })
+        })
+        .collect()
 }
 
 /// ξ' = Ad_{β⁻¹} ξ + β⁻¹β̇ for a frame offset by β moving at β̇ (the gauge change of

@@ -2,11 +2,12 @@
 //! 29.7° and 28.6° on the smooth and roughened oak boards).
 //!
 //! The paper measures φ as the angle between the straight tracks left by the static contact
-//! patches and the line of centre-of-mass motion (SI "Sidewinding track angles"). The patches
-//! lie on the zero-curvature straights of the wave, which run along the body's mean axis, so
-//! here φ is the angle between the net displacement per cycle (dx, dy) and the x axis of the
-//! model's body frame (the mean orientation in the `mean` frame), folded to [0°, 90°] because a
-//! track is a line, not a direction: φ = atan(|dy| / |dx|).
+//! patches and the line of centre-of-mass motion (SI "Sidewinding track angles"); that
+//! measurement, from direct RFT, is [`crate::geometry::patches`]. What this module gives besides
+//! it is the heading of a net displacement (dx, dy) against the x axis of the model's body frame
+//! (the mean orientation in the `mean` frame), folded to [0°, 90°] because a track is a line,
+//! not a direction: φ = atan(|dy| / |dx|). The two agree only if the tracks run along the mean
+//! body axis.
 //!
 //! Without slip each cycle lays one wave of track, so Δ = λ_s cos φ (Fig. 8D); with λ_s = 1/n
 //! BL, [`no_slip_displacement`] gives that reference in BL per cycle.
@@ -33,19 +34,25 @@ pub fn no_slip_displacement(waves: f64, phi_deg: f64) -> Result<f64> {
     Ok(phi_deg.to_radians().cos() / require_positive("waves", waves)?)
 }
 
-/// Track angles of one gait's geometric and direct-RFT displacements.
+/// Track angles of one gait: the headings of its geometric, directional and direct-RFT
+/// displacements against the body axis, and the angle measured from direct RFT's static
+/// contact patches as the paper measures it ([`crate::geometry::patches`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TrackAngles {
-    /// From the height-function prediction (degrees).
+    /// Heading of the height-function prediction (degrees).
     pub geometric: f64,
-    /// From direct RFT (degrees).
+    /// Heading of the directional connection's prediction (degrees).
+    pub directional: f64,
+    /// Heading of direct RFT (degrees).
     pub rft: f64,
+    /// Measured from direct RFT's static contact patches (degrees; NaN without static patches).
+    pub measured: f64,
 }
 
 impl TrackAngles {
-    /// φ of both estimates.
-    pub fn of(geometric: &Displacement, rft: &Displacement) -> Self {
-        TrackAngles { geometric: track_angle(geometric), rft: track_angle(rft) }
+    /// φ of the three estimates and the measured one.
+    pub fn of(geometric: &Displacement, directional: &Displacement, rft: &Displacement, measured: f64) -> Self {
+        TrackAngles { geometric: track_angle(geometric), directional: track_angle(directional), rft: track_angle(rft), measured }
     }
 }
 

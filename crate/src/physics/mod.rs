@@ -15,6 +15,7 @@
 //!    laws, and sampled on a grid;
 //!    `branches` sweeps the grid by continuation, masks failed nodes and finds ambiguous ones;
 //!    `mirror`: A(−α) = −diag(1, −1, −1) A(α) without handedness, so grids solve half their rows;
+//!    `directional`: ξ(α, φ) over the whole circle of shape-velocity directions, beyond A;
 //! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on stage 3).
 //!
 //! Units: lengths in body lengths (BL), angles in rad, velocities per unit time of the gait.
@@ -23,6 +24,7 @@ pub(crate) mod body;
 pub(crate) mod branches;
 pub(crate) mod connection;
 pub(crate) mod contact;
+pub(crate) mod directional;
 pub mod mirror;
 pub(crate) mod model;
 pub(crate) mod params;
@@ -36,6 +38,7 @@ pub use body::{posture, Frame, Posture, ShapeBasis};
 pub use branches::{cold_probes, Flood, Probe};
 pub use connection::{local_connection, ConnectionField, LocalConnection, SampleReport};
 pub use contact::SidewindingContact;
+pub use directional::{DirectionalField, Representation, DEFAULT_DIRECTIONS};
 pub use model::Swimmer;
 pub use params::ModelParams;
 pub use presets::{preset, presets, Preset};

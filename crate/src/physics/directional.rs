@@ -1,0 +1,286 @@
+//! The directional connection ξ(α, φ): the body velocity at shape α for the unit shape velocity
+//! of direction φ, over the whole circle of directions, sampled on a grid.
+//!
+//! The linear connection ([`crate::physics::connection`]) keeps only the least-squares linear
+//! part of ξ(α, ·). Rate-independent laws (granular, Coulomb, sidewinding) are homogeneous of
+//! degree one and odd in α̇, ξ(α, cα̇) = c ξ(α, α̇) for c > 0 and ξ(α, −α̇) = −ξ(α, α̇)
+//! (SI "Geometric formulation"; the speed normalisation of [`crate::physics::solve`]), but not
+//! linear: ξ(α, α̇) = |α̇| ξ̂(α, φ) with ξ̂ a function on the circle of directions
+//! φ = atan2(α̇₂, α̇₁). Here ξ̂ is solved at K directions φ_k = 2πk/K (K even: the odd law gives
+//! φ_{k+K/2} without a solve, so K/2 solves per node) and represented between them by
+//! [`Representation`]: piecewise linear or the local cubic (4-point Lagrange) through the four
+//! nearest directions. Between nodes every ξ̂(·, φ_k) is the bicubic Catmull–Rom interpolant of
+//! [`ScalarField`]. A linear law (viscous) is stored exactly as its two columns ξ(α, e₁),
+//! ξ(α, e₂) and evaluated as ξ = α̇₁ ξ(α, e₁) + α̇₂ ξ(α, e₂): the directional connection is then
+//! the linear one.
+//!
+//! The representation and K come from the measured errors of `examples/directional.rs` (the
+//! line integral along each preset's gait against the body-velocity integral with the true ξ,
+//! table in `docs/REPRODUCTION.md`); [`DEFAULT_DIRECTIONS`] is the choice.
+//!
+//! **Error map.** Without further solves, [`DirectionalField::error`] estimates the
+//! representation's error at every node as the relative error of the representation built from
+//! the even-numbered half of the directions at the odd-numbered ones,
+//! √(Σ_odd |ξ_k − ξ̂_{K/2}(φ_k)|² / Σ_odd |ξ_k|²): the error of K/2 directions, an upper bound of
+//! that of K where ξ̂ is smooth in φ (a cubic's error falls 16-fold when K doubles; at a kink in
+//! φ only 2–4-fold). It sits beside the linearity residual of the linear fit. 0 for linear laws.
+//!
+//! Mirror symmetry ([`crate::physics::mirror`]): without handedness ξ(−α, −α̇) = M ξ(α, α̇),
+//! M = diag(1, −1, −1), so ξ̂(−α, φ) = M ξ̂(α, φ + π) and only the rows from the centre up are
+//! solved. Units: ξ in BL and rad per unit of shape change; layout of the fields row-major
+//! (i·m + j, i the w₁ index).
+
+use crate::error::{require_range, Error, Result};
+use crate::geometry::grid::{Grid, ScalarField};
+use crate::physics::branches;
+use crate::physics::mirror;
+use crate::physics::model::Swimmer;
+use crate::physics::solve::SolverStats;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// Directions K per node chosen from the measured errors (module doc).
+pub const DEFAULT_DIRECTIONS: usize = 24;
+/// Accepted K: even (the odd law's half) and at least 8 (four for the cubic and its half).
+pub const DIRECTIONS: (usize, usize) = (8, 360);
+
+/// How ξ̂(α, φ) is represented between the solved directions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Representation {
+    /// Linear between the two neighbouring directions.
+    PiecewiseLinear,
+    /// The 4-point Lagrange cubic through directions k − 1, …, k + 2 (periodic).
+    #[default]
+    LocalCubic,
+}
+
+impl Representation {
+    /// Indices (mod K, offsets from k₀ = ⌊φK/2π⌋) and weights of the directions that give ξ̂
+    /// at local coordinate t ∈ [0, 1) of cell k₀.
+    fn weights(self, t: f64) -> [(isize, f64); 4] {
+        match self {
+            Representation::PiecewiseLinear => [(0, 1.0 - t), (1, t), (-1, 0.0), (2, 0.0)],
+            Representation::LocalCubic => [
+                (-1, -t * (t - 1.0) * (t - 2.0) / 6.0),
+                (0, (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0),
+                (1, -(t + 1.0) * t * (t - 2.0) / 2.0),
+                (2, (t + 1.0) * t * (t - 1.0) / 6.0),
+            ],
+        }
+    }
+}
+
+/// ξ̂(α, φ_k) on a grid for every direction k (or ξ(α, e₁), ξ(α, e₂) for a linear law).
+#[derive(Debug, Clone)]
+pub struct DirectionalField {
+    linear: bool,
+    representation: Representation,
+    /// `xi[k][r]`: direction k, row r (x, y, θ).
+    xi: Vec<[ScalarField; 3]>,
+    /// The representation error estimate at every node (module doc).
+    pub error: ScalarField,
+    /// Row-major indices of the nodes where a direction failed to converge (NaN in the field).
+    pub failed: Vec<usize>,
+    /// Solves of this sampling.
+    pub stats: SolverStats,
+}
+
+/// The unit shape velocity of direction k of K.
+fn direction(k: usize, count: usize) -> [f64; 2] {
+    let phi = TAU * k as f64 / count as f64;
+    [phi.cos(), phi.sin()]
+}
+
+impl DirectionalField {
+    /// Samples ξ̂ at `k` directions (ignored for a linear law, exact with two) on `grid`, each
+    /// row by continuation from its centre ([`branches`]).
+    pub fn sample(swimmer: &Swimmer, grid: Grid, k: usize, representation: Representation) -> Result<Self> {
+        let linear = swimmer.law().is_linear();
+        let count = if linear { 2 } else { require_range("directions", k, DIRECTIONS.0, DIRECTIONS.1)? };
+        if !linear && !count.is_multiple_of(2) {
+            return Err(Error::param("directions", format!("must be even (odd laws give direction k + K/2 from k), got {count}")));
+        }
+        let dirs: Vec<[f64; 2]> = if linear { vec![[1.0, 0.0], [0.0, 1.0]] } else { (0..count).map(|d| direction(d, count)).collect() };
+        let m = grid.m();
+        let axis = grid.axis();
+        let symmetric = swimmer.law().is_mirror_symmetric() && swimmer.contact_model().is_none();
+        let rows = if symmetric { m / 2..m } else { 0..m };
+        let mut stats = SolverStats::default();
+        // values[n][k][r]
+        let mut values = vec![vec![[f64::NAN; 3]; count]; m * m];
+        for i in rows.clone() {
+            let row = branches::sweep_row(swimmer, &axis, axis[i], &dirs, &mut stats)?;
+            for (j, node) in row.into_iter().enumerate() {
+                if node.converged {
+                    values[i * m + j].copy_from_slice(&node.xis);
+                }
+            }
+        }
+        for n in 0..rows.start * m {
+            let source = &values[mirror::mirror_node(m, n)];
+            let image: Vec<[f64; 3]> = (0..count)
+                .map(|d| {
+                    // Linear: ξ(−α, e) = −M ξ(α, e); nonlinear: ξ̂(−α, φ) = M ξ̂(α, φ + π).
+                    let (x, sign) = if linear { (source[d], -1.0) } else { (source[(d + count / 2) % count], 1.0) };
+                    [sign * x[0], -sign * x[1], -sign * x[2]]
+                })
+                .collect();
+            values[n] = image;
+        }
+        let failed = (0..m * m).filter(|&n| values[n].iter().flatten().any(|v| v.is_nan())).collect();
+        let xi = (0..count)
+            .map(|d| {
+                let field = |r: usize| ScalarField::new(grid, values.iter().map(|v| v[d][r]).collect());
+                Ok([field(0)?, field(1)?, field(2)?])
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let error = ScalarField::new(grid, values.iter().map(|v| if linear { 0.0 } else { halving_error(representation, v) }).collect())?;
+        Ok(DirectionalField { linear, representation, xi, error, failed, stats })
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &Grid {
+        self.error.grid()
+    }
+
+    /// Solved directions per node (2 for a linear law).
+    pub fn directions(&self) -> usize {
+        self.xi.len()
+    }
+
+    /// The same samples with another representation between directions.
+    pub fn with_representation(mut self, representation: Representation) -> Self {
+        self.representation = representation;
+        let count = self.xi.len();
+        if !self.linear {
+            let nodes = self.error.values().len();
+            let values = (0..nodes).map(|n| {
+                let xis: Vec<[f64; 3]> = (0..count).map(|d| self.xi[d].each_ref().map(|f| f.values()[n])).collect();
+                halving_error(representation, &xis)
+            });
+            self.error = ScalarField::new(*self.grid(), values.collect()).unwrap_or(self.error);
+        }
+        self
+    }
+
+    /// The representation between directions.
+    pub fn representation(&self) -> Representation {
+        self.representation
+    }
+
+    /// ξ(α, α̇) from the sampled field (no solve): NaN where it reads a failed node.
+    pub fn at(&self, alpha: [f64; 2], alpha_dot: [f64; 2]) -> [f64; 3] {
+        let s = self.grid().stencil(alpha);
+        let node = |d: usize| self.xi[d].each_ref().map(|f| f.at_stencil(&s));
+        if self.linear {
+            let (a, b) = (node(0), node(1));
+            return [0, 1, 2].map(|r| a[r] * alpha_dot[0] + b[r] * alpha_dot[1]);
+        }
+        let speed = alpha_dot[0].hypot(alpha_dot[1]);
+        if speed == 0.0 {
+            return [0.0; 3];
+        }
+        let count = self.xi.len();
+        let u = alpha_dot[1].atan2(alpha_dot[0]).rem_euclid(TAU) / TAU * count as f64;
+        let k0 = (u.floor() as usize).min(count - 1);
+        let mut out = [0.0; 3];
+        for (offset, w) in self.representation.weights(u - k0 as f64) {
+            if w == 0.0 {
+                continue;
+            }
+            let x = node((k0 as isize + offset).rem_euclid(count as isize) as usize);
+            for r in 0..3 {
+                out[r] += speed * w * x[r];
+            }
+        }
+        out
+    }
+
+    /// The least-squares linear part A = (2/K) Σ ξ̂_k α̇_kᵀ at a node (the columns for a linear
+    /// law): rows x, y, θ, columns w₁, w₂.
+    pub fn linear_part(&self, node: usize) -> [[f64; 2]; 3] {
+        let count = self.xi.len();
+        if self.linear {
+            return [0, 1, 2].map(|r| [self.xi[0][r].values()[node], self.xi[1][r].values()[node]]);
+        }
+        let mut a = [[0.0; 2]; 3];
+        for (d, x) in self.xi.iter().enumerate() {
+            let e = direction(d, count);
+            for r in 0..3 {
+                for c in 0..2 {
+                    a[r][c] += 2.0 / count as f64 * x[r].values()[node] * e[c];
+                }
+            }
+        }
+        a
+    }
+}
+
+/// The relative error of the representation from the even directions at the odd ones.
+fn halving_error(representation: Representation, xis: &[[f64; 3]]) -> f64 {
+    let half = xis.len() / 2;
+    let (mut err, mut norm) = (0.0, 0.0);
+    for k in (1..xis.len()).step_by(2) {
+        // Direction k sits halfway between even directions k − 1 and k + 1: t = ½ in the half
+        // set's cell (k − 1)/2.
+        let k0 = (k - 1) / 2;
+        let mut est = [0.0; 3];
+        for (offset, w) in representation.weights(0.5) {
+            let x = xis[2 * ((k0 as isize + offset).rem_euclid(half as isize) as usize)];
+            for r in 0..3 {
+                est[r] += w * x[r];
+            }
+        }
+        for r in 0..3 {
+            err += (xis[k][r] - est[r]).powi(2);
+            norm += xis[k][r].powi(2);
+        }
+    }
+    if norm > 0.0 {
+        (err / norm).sqrt()
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::params::ModelParams;
+    use crate::physics::substrate::Substrate;
+
+    #[test]
+    fn cubic_weights_reproduce_cubics_and_linear_weights_lines() {
+        for t in [0.0, 0.25, 0.5, 0.9] {
+            let f = |x: f64| 1.0 - 2.0 * x + 0.5 * x * x - 0.3 * x * x * x;
+            let c: f64 = Representation::LocalCubic.weights(t).iter().map(|&(o, w)| w * f(o as f64)).sum();
+            assert!((c - f(t)).abs() < 1e-14, "{t}");
+            let l: f64 = Representation::PiecewiseLinear.weights(t).iter().map(|&(o, w)| w * (3.0 - o as f64)).sum();
+            assert!((l - (3.0 - t)).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn sampled_directions_are_reproduced_and_speed_scales_linearly() {
+        // At a node and a solved direction the field returns the solve itself, and by degree-one
+        // homogeneity twice the shape velocity gives twice ξ.
+        let s = ModelParams { substrate: Some(Substrate::GranularSubsurface), ..Default::default() }.build().unwrap();
+        let grid = Grid::symmetric(4.0, 5).unwrap();
+        let f = DirectionalField::sample(&s, grid, 8, Representation::LocalCubic).unwrap();
+        let alpha = [2.0, -2.0];
+        let mut st = SolverStats::default();
+        for k in [0usize, 3, 6] {
+            let e = direction(k, 8);
+            let direct = s.body_velocity(alpha, e, &mut st).unwrap();
+            let field = f.at(alpha, [2.0 * e[0], 2.0 * e[1]]);
+            for r in 0..3 {
+                // Both converged to a force residual of 1e-10 of the force scale.
+                assert!((field[r] - 2.0 * direct[r]).abs() < 1e-8 * direct.iter().fold(0.0f64, |a, v| a.max(v.abs())), "{k}: {field:?} {direct:?}");
+            }
+        }
+        assert!(f.failed.is_empty());
+        assert_eq!(f.at(alpha, [0.0, 0.0]), [0.0; 3]);
+        assert!(DirectionalField::sample(&s, grid, 9, Representation::LocalCubic).is_err(), "odd K");
+    }
+}

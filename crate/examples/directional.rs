@@ -41,7 +41,8 @@ fn main() {
             let mut cells = Vec::new();
             for rep in reps {
                 field = field.with_representation(rep);
-                cells.push(directional_integral(&model, &field, &gait, 200).map(err).map_or("masked".into(), |e| format!("{e:.1}%")));
+                let masked = format!("masked ({} of {} nodes)", field.failed.len(), m * m);
+                cells.push(directional_integral(&model, &field, &gait, 200).map(err).map_or(masked, |e| format!("{e:.1}%")));
             }
             row.push(format!("{} ({ratio:.1})", cells.join(" / ")));
         }

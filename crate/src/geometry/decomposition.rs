@@ -108,6 +108,10 @@ pub struct DirectionalCost {
     /// Mean representation-error estimate of the field along the gait
     /// ([`DirectionalField::error`]).
     pub mean_error: f64,
+    /// Directions that failed to converge and were filled in φ ([`DirectionalField::filled`]).
+    pub filled: usize,
+    /// Nodes masked in the directional field.
+    pub masked_nodes: usize,
 }
 
 /// The estimates of one gait's net displacement per cycle.
@@ -261,6 +265,8 @@ pub fn decompose_with(model: &SampledModel, field: &DirectionalField, gait: &dyn
             directional_solves: field.stats.solves,
             ratio: if linear_solves > 0 { field.stats.solves as f64 / linear_solves as f64 } else { f64::NAN },
             mean_error,
+            filled: field.filled,
+            masked_nodes: field.failed.len(),
         },
         family,
         track,

@@ -16,7 +16,23 @@
 //!
 //! The representation and K come from the measured errors of `examples/directional.rs` (the
 //! line integral along each preset's gait against the body-velocity integral with the true ξ,
-//! table in `docs/REPRODUCTION.md`); [`DEFAULT_DIRECTIONS`] is the choice.
+//! vector error in % at a 31-node grid, piecewise linear / local cubic; solves against the
+//! linear connection's sampling in brackets; the same at 51 nodes within 0.1 points):
+//!
+//! | preset | linear fit | K = 8 | K = 16 | K = 24 | K = 32 | K = 40 |
+//! |---|---|---|---|---|---|---|
+//! | sandfish | 21.8 | 18.0 / 13.7 (0.9×) | 6.9 / 4.0 (1.9×) | 3.5 / 1.3 (2.8×) | 2.1 / 0.6 (3.8×) | |
+//! | shovelnose-subsurface | 7.5 | 12.6 / 8.9 | 6.7 / 5.4 | 3.7 / 2.6 | 2.2 / 0.9 | |
+//! | shovelnose-surface | 4.3 | 8.0 / 5.0 | 5.2 / 4.7 | 3.5 / 2.9 | 2.5 / 1.9 | 1.8 / 1.3 (4.7×) |
+//! | sidewinder-smooth-board | 6.7 | 9.3 / 4.4 | 4.0 / 3.1 | 2.8 / 2.6 | 2.2 / 2.0 | 1.7 / 1.6 (4.7×) |
+//! | sidewinder-rough-board | 7.5 | 9.2 / 4.3 | 4.0 / 3.3 | 2.9 / 2.8 | 2.3 / 2.1 | |
+//! | sidewinder (b = 7.23) | 77.4 | 37.0 / 31.4 | 18.0 / 13.4 | | 8.4 / 5.9 (3.8×) | 6.1 / 4.1 (4.8×) |
+//!
+//! The local cubic is better than piecewise linear everywhere; the laws with static contact
+//! (surface, boards, sidewinding) converge slowly in K, as for a ξ̂ with kinks in φ (a
+//! segment's velocity passing through zero). [`DEFAULT_DIRECTIONS`] is the choice; it costs
+//! 4.7× the linear connection's solves per node, above the 3× aimed at (K = 24 is 2.8× and
+//! leaves up to 2.9 %).
 //!
 //! **Error map.** Without further solves, [`DirectionalField::error`] estimates the
 //! representation's error at every node as the relative error of the representation built from
@@ -24,6 +40,12 @@
 //! √(Σ_odd |ξ_k − ξ̂_{K/2}(φ_k)|² / Σ_odd |ξ_k|²): the error of K/2 directions, an upper bound of
 //! that of K where ξ̂ is smooth in φ (a cubic's error falls 16-fold when K doubles; at a kink in
 //! φ only 2–4-fold). It sits beside the linearity residual of the linear fit. 0 for linear laws.
+//!
+//! **Failed solves.** A node where some direction does not converge in the row's continuation
+//! is solved again direction by direction; directions that still fail are filled by linear
+//! interpolation in φ from the converged ones, counted in [`DirectionalField::filled`]; a node
+//! with more than a quarter of its directions failed is masked (NaN), and a gait that reads it
+//! is refused.
 //!
 //! Mirror symmetry ([`crate::physics::mirror`]): without handedness ξ(−α, −α̇) = M ξ(α, α̇),
 //! M = diag(1, −1, −1), so ξ̂(−α, φ) = M ξ̂(α, φ + π) and only the rows from the centre up are
@@ -35,12 +57,14 @@ use crate::geometry::grid::{Grid, ScalarField};
 use crate::physics::branches;
 use crate::physics::mirror;
 use crate::physics::model::Swimmer;
-use crate::physics::solve::SolverStats;
+use crate::physics::solve::{solve, SolverStats};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
-/// Directions K per node chosen from the measured errors (module doc).
-pub const DEFAULT_DIRECTIONS: usize = 24;
+/// Directions K per node chosen from the measured errors (module doc): the smallest K of those
+/// measured that brings the line integral within 2 % of the body-velocity integral for every
+/// preset but the sidewinder (b = 7.23; 4 % there).
+pub const DEFAULT_DIRECTIONS: usize = 40;
 /// Accepted K: even (the odd law's half) and at least 8 (four for the cubic and its half).
 pub const DIRECTIONS: (usize, usize) = (8, 360);
 
@@ -80,8 +104,11 @@ pub struct DirectionalField {
     xi: Vec<[ScalarField; 3]>,
     /// The representation error estimate at every node (module doc).
     pub error: ScalarField,
-    /// Row-major indices of the nodes where a direction failed to converge (NaN in the field).
+    /// Row-major indices of the nodes where the force balance failed in too many directions to
+    /// fill (NaN in the field, see [`repair`]).
     pub failed: Vec<usize>,
+    /// Directions (over all nodes) that failed to converge and were filled in φ ([`repair`]).
+    pub filled: usize,
     /// Solves of this sampling.
     pub stats: SolverStats,
 }
@@ -109,11 +136,19 @@ impl DirectionalField {
         let mut stats = SolverStats::default();
         // values[n][k][r]
         let mut values = vec![vec![[f64::NAN; 3]; count]; m * m];
+        let mut filled = 0;
         for i in rows.clone() {
             let row = branches::sweep_row(swimmer, &axis, axis[i], &dirs, &mut stats)?;
-            for (j, node) in row.into_iter().enumerate() {
+            for (j, node) in row.iter().enumerate() {
                 if node.converged {
                     values[i * m + j].copy_from_slice(&node.xis);
+                    continue;
+                }
+                let near = (0..m).filter(|&k| row[k].converged).min_by_key(|&k| k.abs_diff(j));
+                let guesses = near.map_or(&[][..], |k| row[k].xis.as_slice());
+                if let Some((xis, n)) = repair(swimmer, [axis[i], axis[j]], &dirs, guesses, &mut stats)? {
+                    values[i * m + j] = xis;
+                    filled += n;
                 }
             }
         }
@@ -136,7 +171,7 @@ impl DirectionalField {
             })
             .collect::<Result<Vec<_>>>()?;
         let error = ScalarField::new(grid, values.iter().map(|v| if linear { 0.0 } else { halving_error(representation, v) }).collect())?;
-        Ok(DirectionalField { linear, representation, xi, error, failed, stats })
+        Ok(DirectionalField { linear, representation, xi, error, failed, filled, stats })
     }
 
     /// The grid.
@@ -215,6 +250,46 @@ impl DirectionalField {
         }
         a
     }
+}
+
+/// A node where some direction failed in the row's continuation: every direction solved
+/// again on its own (Newton from the nearest converged node of the row, then from the viscous
+/// start and by ε-continuation inside [`solve`]); directions that still fail are filled by
+/// linear interpolation in φ between the nearest converged ones on either side, as the linear
+/// fit would have smoothed them over. `None` (the node stays masked) when more than a quarter of
+/// the directions fail. Returns the directions and how many were filled.
+fn repair(swimmer: &Swimmer, alpha: [f64; 2], dirs: &[[f64; 2]], guesses: &[[f64; 3]], stats: &mut SolverStats) -> Result<Option<(Vec<[f64; 3]>, usize)>> {
+    let law = swimmer.law();
+    let posture = swimmer.posture(alpha)?;
+    let ctx = swimmer.contact(alpha, &posture)?;
+    let k = dirs.len();
+    let half = if law.is_odd() { k / 2 } else { k };
+    let mut xis = vec![[f64::NAN; 3]; k];
+    for d in 0..half {
+        let start: Vec<[f64; 3]> = guesses.get(d).copied().into_iter().collect();
+        let s = solve(law, &posture, &ctx, dirs[d], &start, stats)?;
+        if s.converged {
+            xis[d] = s.xi;
+            if half < k {
+                xis[d + half] = s.xi.map(|v| -v);
+            }
+        }
+    }
+    let ok: Vec<usize> = (0..k).filter(|&d| !xis[d][0].is_nan()).collect();
+    if 4 * ok.len() < 3 * k {
+        return Ok(None);
+    }
+    let mut filled = 0;
+    let snapshot = xis.clone();
+    for d in (0..k).filter(|d| !ok.contains(d)) {
+        let before = (1..k).map(|a| (d + k - a) % k).find(|e| ok.contains(e)).unwrap_or(d);
+        let after = (1..k).map(|b| (d + b) % k).find(|e| ok.contains(e)).unwrap_or(d);
+        let (a, b) = ((d + k - before) % k, (after + k - d) % k);
+        let t = a as f64 / (a + b) as f64;
+        xis[d] = [0, 1, 2].map(|r| (1.0 - t) * snapshot[before][r] + t * snapshot[after][r]);
+        filled += 1;
+    }
+    Ok(Some((xis, filled)))
 }
 
 /// The relative error of the representation from the even directions at the odd ones.

@@ -100,9 +100,12 @@ test('work knows every command that samples a grid, and refuses as the command w
   assert.equal(estimate('connection', { substrate: 'granular-surface', w1: 1, w2: 2 }), 8 * 100);
   assert.equal(estimate('height', { ...law, range: 8 }), grid);
   for (const [command, params] of [
-    ['predict', { amplitude: 5 }], ['decompose', { amplitude: 5 }], ['sweep', { amplitudes: [2, 4, 6] }],
+    ['predict', { amplitude: 5 }], ['sweep', { amplitudes: [2, 4, 6] }],
     ['curve', { kind: 'amplitude' }], ['gait_integral', { gait: 'circle:4' }], ['optimize', { objective: 'x' }],
   ]) assert.equal(estimate(command, { ...law, ...params }), grid, command);
+  // decompose also samples the directional connection on the same grid, K = 40 directions
+  // (crate/src/physics/directional.rs DEFAULT_DIRECTIONS): 8 + 40 directions per node.
+  assert.equal(estimate('decompose', { ...law, amplitude: 5 }), 21 * 21 * (8 + 40) * 100);
   // Series and bands add their grids: two drag ratios of a viscous curve, three runs of a band.
   const curve = g.work('curve', { grid: 21, kind: 'amplitude', drag_ratios: [1.5, 2] });
   assert.deepEqual([curve.grids, curve.estimate], [2, 2 * 21 * 21 * 2 * 100]);

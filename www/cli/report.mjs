@@ -80,6 +80,18 @@ export function writeReport(results, presets, paper, out) {
     return [name, cell(e.linear_curl), cell(e.directional), cell(e.next_order), cell(e.body_velocity_integral), `${num(e.rft_start_mean.bl)} at ${num(e.rft_start_mean.direction, 1)}°`, `${num(e.cost.ratio, 2)}× (${e.cost.directional_solves} / ${e.cost.linear_solves} solves, K = ${e.cost.directions})`];
   })), '');
 
+  const sw = why.find(({ name }) => name.startsWith('sidewinder b = 7'));
+  if (sw) {
+    const e = sw.d.decomposition;
+    L.push(`Two findings. First, direct RFT's net displacement depends on where in the cycle it starts (it is expressed in the body frame at the start):`,
+      `for the sidewinder it points at ${num(e.rft.direction, 1)}° from t = 0 but at ${num(e.rft_start_mean.direction, 1)}° averaged over the start phase (one start is up to`,
+      `${num(e.rft_start_spread)} BL from the mean), while the integrals do not depend on the start; against the start mean the body-velocity integral is`,
+      `${pct(e.body_velocity_integral.vector_error)} off as a vector, so most of the direction gap between it and RFT at t = 0 was the start phase, not`,
+      'non-commutativity. Second, the directional connection recovers what the linear fit loses wherever the fit is poor (sandfish, the sidewinder);',
+      'on the sidewinder it stays a few % from the body-velocity integral at K = 40, the laws with static contact converging slowly in K',
+      '(crate/src/physics/directional.rs has the measured table of K and representation).', '');
+  }
+
   L.push('## Sidewinding contact fraction (SI "Changing substrate contact")', '');
   L.push(`The paper: a = 15, b = 0.5 "so that approximately ${pct(paper.contact_fraction)} of the animal's body is on the ground".`,
     `For a ≫ 1, c ≈ 1 where sin(·) < −b/a, a fraction ½ − asin(b/a)/π of each wave, so the mean ${pct(paper.contact_fraction)} needs b = a sin(π(½ − 0.34)) = ${num(results.sidewinding.calibrated_b, 2)}; b = 0.5 gives ${pct(paper.contact_fraction)} only as the cycle's minimum.`, '');
@@ -99,6 +111,9 @@ export function writeReport(results, presets, paper, out) {
     const ref = s.track_angle?.mean ?? null;
     return [`${s.name} ${s.label}`.trim(), ref === null ? '—' : `${num(ref, 1)}° ± ${num(s.track_angle.sd, 1)}°`, `${num(t?.measured, 1)}°`, rel(t?.measured, ref), String(tr?.tracks ?? '—'), `${num(t?.geometric, 1)}°`, `${num(t?.directional, 1)}°`, `${num(t?.rft, 1)}°`];
   })), '');
+  L.push('Measured from the contact patches the calibrated sidewinder and both boards land inside the animals\' sd; the headings do not, because the',
+    'tracks do not run along the mean body axis. With b = 0.5 as printed no node on the ground moves slower than a tenth of the mean node speed',
+    '(the body slips), so there is no track to measure ("—"). The 10 % threshold is a stated choice, not fitted; its sensitivity was not scanned.', '');
 
   L.push('## Rotation per cycle (Figs. 6E, 10E)', '');
   const deg = (r) => (r * 180) / Math.PI;

@@ -140,10 +140,10 @@ pub struct Decomposition {
     /// The directional field's cost.
     pub cost: DirectionalCost,
     /// For a circular gait (and not in mpc): its family's height function checked against the
-    /// directional line integral ([`crate::geometry::family`]).
+    /// directional line integral (`crate::geometry::family`).
     pub family: Option<FamilyCheck>,
     /// With a contact model (sidewinding): the track angle measured from direct RFT's static
-    /// contact patches ([`crate::geometry::patches`]).
+    /// contact patches (`crate::geometry::patches`).
     pub track: Option<MeasuredTrack>,
 }
 
@@ -284,7 +284,7 @@ fn circle_centre(gait: &dyn Gait, samples: &[f64]) -> Option<[f64; 2]> {
     (hi > 0.0 && hi - lo <= 1e-9 * hi).then_some(c)
 }
 
-/// The work of a decomposition ([`crate::geometry::budget`]): the prediction's and the
+/// The work of a decomposition (`crate::geometry::budget`): the prediction's and the
 /// directional field's, grid² × K × segments with K = [`DEFAULT_DIRECTIONS`] (2 for a linear
 /// law).
 pub fn decompose_work(p: &PredictParams) -> Result<Work> {

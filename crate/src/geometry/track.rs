@@ -36,7 +36,7 @@ pub fn no_slip_displacement(waves: f64, phi_deg: f64) -> Result<f64> {
 
 /// Track angles of one gait: the headings of its geometric, directional and direct-RFT
 /// displacements against the body axis, and the angle measured from direct RFT's static
-/// contact patches as the paper measures it ([`crate::geometry::patches`]).
+/// contact patches as the paper measures it (`crate::geometry::patches`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TrackAngles {
     /// Heading of the height-function prediction (degrees).

@@ -105,9 +105,9 @@ pub struct DirectionalField {
     /// The representation error estimate at every node (module doc).
     pub error: ScalarField,
     /// Row-major indices of the nodes where the force balance failed in too many directions to
-    /// fill (NaN in the field, see [`repair`]).
+    /// fill (NaN in the field; module doc, "Failed solves").
     pub failed: Vec<usize>,
-    /// Directions (over all nodes) that failed to converge and were filled in φ ([`repair`]).
+    /// Directions (over all nodes) that failed to converge and were filled in φ.
     pub filled: usize,
     /// Solves of this sampling.
     pub stats: SolverStats,
@@ -121,7 +121,7 @@ fn direction(k: usize, count: usize) -> [f64; 2] {
 
 impl DirectionalField {
     /// Samples ξ̂ at `k` directions (ignored for a linear law, exact with two) on `grid`, each
-    /// row by continuation from its centre ([`branches`]).
+    /// row by continuation from its centre (`branches`).
     pub fn sample(swimmer: &Swimmer, grid: Grid, k: usize, representation: Representation) -> Result<Self> {
         let linear = swimmer.law().is_linear();
         let count = if linear { 2 } else { require_range("directions", k, DIRECTIONS.0, DIRECTIONS.1)? };

@@ -47,9 +47,17 @@ pub fn family_connection(field: &DirectionalField, centre: [f64; 2]) -> Result<C
             }
         }
     }
-    let fields: Vec<ScalarField> = values.into_iter().map(|v| ScalarField::new(grid, v)).collect::<Result<_>>()?;
-    let [xw1, xw2, yw1, yw2, tw1, tw2]: [ScalarField; 6] = fields.try_into().map_err(|_| Error::Internal("family connection entry count".into()))?;
-    Ok(ConnectionField { entries: [[xw1, xw2], [yw1, yw2], [tw1, tw2]], residual: field.error.clone() })
+    let fields: Vec<ScalarField> = values
+        .into_iter()
+        .map(|v| ScalarField::new(grid, v))
+        .collect::<Result<_>>()?;
+    let [xw1, xw2, yw1, yw2, tw1, tw2]: [ScalarField; 6] = fields
+        .try_into()
+        .map_err(|_| Error::Internal("family connection entry count".into()))?;
+    Ok(ConnectionField {
+        entries: [[xw1, xw2], [yw1, yw2], [tw1, tw2]],
+        residual: field.error.clone(),
+    })
 }
 
 /// curl B: the height function of the family of circles about `centre`.
@@ -69,7 +77,12 @@ mod tests {
     #[test]
     fn for_a_linear_law_the_family_connection_is_the_connection() {
         // B = A(V̂V̂ᵀ + N̂N̂ᵀ) = A at every node but the centre, where it is A by definition.
-        let s = ModelParams { drag_ratio: Some(2.0), ..Default::default() }.build().unwrap();
+        let s = ModelParams {
+            drag_ratio: Some(2.0),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         let grid = Grid::symmetric(5.0, 9).unwrap();
         let field = DirectionalField::sample(&s, grid, 8, Representation::LocalCubic).unwrap();
         let b = family_connection(&field, [1.25, 0.0]).unwrap();
@@ -78,7 +91,11 @@ mod tests {
             for r in 0..3 {
                 for c in 0..2 {
                     let v = b.entries[r][c].values()[n];
-                    assert!((v - a[r][c]).abs() < 1e-14 * a[r][c].abs().max(1e-3), "{n} {r} {c}: {v} {}", a[r][c]);
+                    assert!(
+                        (v - a[r][c]).abs() < 1e-14 * a[r][c].abs().max(1e-3),
+                        "{n} {r} {c}: {v} {}",
+                        a[r][c]
+                    );
                 }
             }
         }

@@ -62,16 +62,30 @@ pub fn magnus_from(xi: &[[f64; 3]], h: f64, start: usize) -> [f64; 3] {
 /// trajectory's steps, the last, = `net`, excluded as the repeat of the first), each frame offset
 /// by `offset(k)` (the mpc gauge β(α(t_k)), zero otherwise): the mean and the largest distance in
 /// the plane of one start from that mean.
-pub fn start_average(poses: &[[f64; 3]], net: [f64; 3], offset: &dyn Fn(usize) -> [f64; 3]) -> ([f64; 3], f64) {
+pub fn start_average(
+    poses: &[[f64; 3]],
+    net: [f64; 3],
+    offset: &dyn Fn(usize) -> [f64; 3],
+) -> ([f64; 3], f64) {
     let starts = poses.len().saturating_sub(1).max(1);
-    let each: Vec<[f64; 3]> = (0..starts).map(|k| conjugate(offset(k), conjugate(poses.get(k).copied().unwrap_or([0.0; 3]), net))).collect();
+    let each: Vec<[f64; 3]> = (0..starts)
+        .map(|k| {
+            conjugate(
+                offset(k),
+                conjugate(poses.get(k).copied().unwrap_or([0.0; 3]), net),
+            )
+        })
+        .collect();
     let mut mean = [0.0; 3];
     for e in &each {
         for r in 0..3 {
             mean[r] += e[r] / starts as f64;
         }
     }
-    let spread = each.iter().map(|e| (e[0] - mean[0]).hypot(e[1] - mean[1])).fold(0.0, f64::max);
+    let spread = each
+        .iter()
+        .map(|e| (e[0] - mean[0]).hypot(e[1] - mean[1]))
+        .fold(0.0, f64::max);
     (mean, spread)
 }
 
@@ -98,22 +112,43 @@ mod tests {
         let (a, b) = ([1e-2, 0.0, 0.0], [0.0, 0.0, 1e-2]);
         let n = 2000;
         let h = 1.0 / n as f64;
-        let xi: Vec<[f64; 3]> = (0..n).map(|k| if k < n / 2 { a.map(|v| 2.0 * v) } else { b.map(|v| 2.0 * v) }).collect();
+        let xi: Vec<[f64; 3]> = (0..n)
+            .map(|k| {
+                if k < n / 2 {
+                    a.map(|v| 2.0 * v)
+                } else {
+                    b.map(|v| 2.0 * v)
+                }
+            })
+            .collect();
         let direct = compose(exp(a), exp(b));
         let est = magnus_from(&xi, h, 0);
         let first = exp([a[0] + b[0], a[1] + b[1], a[2] + b[2]]);
-        assert!((direct[1] - first[1]).abs() > 4e-5, "the bracket matters here: {direct:?} {first:?}");
-        assert!((0..3).all(|r| (est[r] - direct[r]).abs() < 2e-6), "{est:?} {direct:?}");
+        assert!(
+            (direct[1] - first[1]).abs() > 4e-5,
+            "the bracket matters here: {direct:?} {first:?}"
+        );
+        assert!(
+            (0..3).all(|r| (est[r] - direct[r]).abs() < 2e-6),
+            "{est:?} {direct:?}"
+        );
         // Averaged over start phases against the exact trajectory seen from every start.
         let poses: Vec<[f64; 3]> = (0..=n)
             .map(|k| {
                 let t = k as f64 * h;
-                if k <= n / 2 { exp(a.map(|v| 2.0 * t * v)) } else { compose(exp(a), exp(b.map(|v| 2.0 * (t - 0.5) * v))) }
+                if k <= n / 2 {
+                    exp(a.map(|v| 2.0 * t * v))
+                } else {
+                    compose(exp(a), exp(b.map(|v| 2.0 * (t - 0.5) * v)))
+                }
             })
             .collect();
         let (mean, _) = start_average(&poses, direct, &|_| [0.0; 3]);
         let avg = magnus(&xi, h);
-        assert!((0..3).all(|r| (avg[r] - mean[r]).abs() < 2e-6), "{avg:?} {mean:?}");
+        assert!(
+            (0..3).all(|r| (avg[r] - mean[r]).abs() < 2e-6),
+            "{avg:?} {mean:?}"
+        );
     }
 
     #[test]
@@ -122,8 +157,23 @@ mod tests {
         let (mean, spread) = start_average(&poses, [1.0, 0.0, 0.0], &|_| [0.0; 3]);
         assert!((mean[0] - 1.0).abs() < 1e-15 && mean[1].abs() < 1e-15 && spread < 1e-15);
         // A body turned by 90° at some starts sees the same world translation sideways.
-        let turned: Vec<[f64; 3]> = (0..=4).map(|k| [0.0, 0.0, if k % 2 == 1 { std::f64::consts::FRAC_PI_2 } else { 0.0 }]).collect();
+        let turned: Vec<[f64; 3]> = (0..=4)
+            .map(|k| {
+                [
+                    0.0,
+                    0.0,
+                    if k % 2 == 1 {
+                        std::f64::consts::FRAC_PI_2
+                    } else {
+                        0.0
+                    },
+                ]
+            })
+            .collect();
         let (m, s) = start_average(&turned, [1.0, 0.0, 0.0], &|_| [0.0; 3]);
-        assert!((m[0] - 0.5).abs() < 1e-12 && (m[1] + 0.5).abs() < 1e-12 && s > 0.7, "{m:?} {s}");
+        assert!(
+            (m[0] - 0.5).abs() < 1e-12 && (m[1] + 0.5).abs() < 1e-12 && s > 0.7,
+            "{m:?} {s}"
+        );
     }
 }

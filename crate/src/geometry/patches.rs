@@ -63,15 +63,28 @@ pub struct MeasuredTrack {
 
 /// The body of `swimmer` along `gait` in the world, from the trajectory `poses` of one cycle
 /// (steps + 1 poses of the posture frame, the first the identity), repeated over `cycles`.
-pub fn world_body(swimmer: &Swimmer, gait: &dyn Gait, poses: &[[f64; 3]], cycles: usize) -> Result<WorldBody> {
-    let steps = poses.len().checked_sub(1).filter(|&s| s > 0).ok_or_else(|| Error::param("poses", "need at least two poses"))?;
+pub fn world_body(
+    swimmer: &Swimmer,
+    gait: &dyn Gait,
+    poses: &[[f64; 3]],
+    cycles: usize,
+) -> Result<WorldBody> {
+    let steps = poses
+        .len()
+        .checked_sub(1)
+        .filter(|&s| s > 0)
+        .ok_or_else(|| Error::param("poses", "need at least two poses"))?;
     let h = gait.period() / steps as f64;
     let net = poses[steps];
     let mut shapes = Vec::with_capacity(steps);
     for k in 0..steps {
         let alpha = gait.shape(k as f64 * h);
         let posture = swimmer.posture(alpha)?;
-        let contact: Vec<f64> = swimmer.contact(alpha, &posture)?.iter().map(|c| c.contact).collect();
+        let contact: Vec<f64> = swimmer
+            .contact(alpha, &posture)?
+            .iter()
+            .map(|c| c.contact)
+            .collect();
         shapes.push((posture, contact));
     }
     let weights = shapes[0].0.weights.clone();
@@ -81,12 +94,23 @@ pub fn world_body(swimmer: &Swimmer, gait: &dyn Gait, poses: &[[f64; 3]], cycles
         for (k, (posture, c)) in shapes.iter().enumerate() {
             let g = compose(start, poses[k]);
             let (s, co) = g[2].sin_cos();
-            positions.push(posture.pos.iter().map(|p| [g[0] + co * p[0] - s * p[1], g[1] + s * p[0] + co * p[1]]).collect());
+            positions.push(
+                posture
+                    .pos
+                    .iter()
+                    .map(|p| [g[0] + co * p[0] - s * p[1], g[1] + s * p[0] + co * p[1]])
+                    .collect(),
+            );
             contact.push(c.clone());
         }
         start = compose(start, net);
     }
-    Ok(WorldBody { h, positions, contact, weights })
+    Ok(WorldBody {
+        h,
+        positions,
+        contact,
+        weights,
+    })
 }
 
 /// Principal axis (radians, modulo π) of a point set, and the point count.
@@ -95,7 +119,10 @@ fn axis(points: &[[f64; 2]]) -> Option<f64> {
         return None;
     }
     let n = points.len() as f64;
-    let (mx, my) = (points.iter().map(|p| p[0]).sum::<f64>() / n, points.iter().map(|p| p[1]).sum::<f64>() / n);
+    let (mx, my) = (
+        points.iter().map(|p| p[0]).sum::<f64>() / n,
+        points.iter().map(|p| p[1]).sum::<f64>() / n,
+    );
     let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
     for p in points {
         let (dx, dy) = (p[0] - mx, p[1] - my);
@@ -122,7 +149,15 @@ pub fn measure(body: &WorldBody) -> MeasuredTrack {
         (q[0] - p[0]).hypot(q[1] - p[1]) / ((b - a).max(1) as f64 * body.h)
     };
     let nodes = body.weights.len();
-    let mean_speed = (0..steps).map(|k| (0..nodes).map(|i| body.weights[i] * speed(k, i)).sum::<f64>() / total).sum::<f64>() / steps.max(1) as f64;
+    let mean_speed = (0..steps)
+        .map(|k| {
+            (0..nodes)
+                .map(|i| body.weights[i] * speed(k, i))
+                .sum::<f64>()
+                / total
+        })
+        .sum::<f64>()
+        / steps.max(1) as f64;
     let threshold = STATIC_FRACTION * mean_speed;
     // Tracks: points, and the node range of their patch at the previous step.
     let mut tracks: Vec<(Vec<[f64; 2]>, Option<(usize, usize)>)> = Vec::new();
@@ -143,7 +178,9 @@ pub fn measure(body: &WorldBody) -> MeasuredTrack {
         let previous: Vec<Option<(usize, usize)>> = tracks.iter_mut().map(|t| t.1.take()).collect();
         for (lo, hi) in patches {
             let points = (lo..=hi).map(|i| body.positions[k][i]);
-            let joined = previous.iter().position(|p| p.is_some_and(|(a, b)| lo <= b + 1 && a <= hi + 1));
+            let joined = previous
+                .iter()
+                .position(|p| p.is_some_and(|(a, b)| lo <= b + 1 && a <= hi + 1));
             match joined.filter(|&t| tracks[t].1.is_none()) {
                 Some(t) => {
                     tracks[t].0.extend(points);
@@ -167,16 +204,34 @@ pub fn measure(body: &WorldBody) -> MeasuredTrack {
         .positions
         .iter()
         .map(|p| {
-            let x = p.iter().zip(&body.weights).map(|(q, w)| w * q[0]).sum::<f64>() / total;
-            let y = p.iter().zip(&body.weights).map(|(q, w)| w * q[1]).sum::<f64>() / total;
+            let x = p
+                .iter()
+                .zip(&body.weights)
+                .map(|(q, w)| w * q[0])
+                .sum::<f64>()
+                / total;
+            let y = p
+                .iter()
+                .zip(&body.weights)
+                .map(|(q, w)| w * q[1])
+                .sum::<f64>()
+                / total;
             [x, y]
         })
         .collect();
     let com_axis = axis(&com).unwrap_or(f64::NAN);
-    let track_axis = if fitted > 0 { 0.5 * s.atan2(c) } else { f64::NAN };
+    let track_axis = if fitted > 0 {
+        0.5 * s.atan2(c)
+    } else {
+        f64::NAN
+    };
     let deg = |a: f64| a.to_degrees().rem_euclid(180.0);
     MeasuredTrack {
-        angle: if fitted > 0 { between(track_axis, com_axis) } else { f64::NAN },
+        angle: if fitted > 0 {
+            between(track_axis, com_axis)
+        } else {
+            f64::NAN
+        },
         track_axis: deg(track_axis),
         com_axis: deg(com_axis),
         tracks: fitted,
@@ -196,9 +251,19 @@ mod tests {
         let d = 1.0 / (n - 1) as f64;
         let e = [psi.cos(), psi.sin()];
         let positions = (0..steps)
-            .map(|k| (0..n).map(|i| (i + k / every) as f64 * d).map(|u| [u * e[0], u * e[1]]).collect())
+            .map(|k| {
+                (0..n)
+                    .map(|i| (i + k / every) as f64 * d)
+                    .map(|u| [u * e[0], u * e[1]])
+                    .collect()
+            })
             .collect();
-        WorldBody { h: 0.1, positions, contact: vec![vec![1.0; n]; steps], weights: vec![d; n] }
+        WorldBody {
+            h: 0.1,
+            positions,
+            contact: vec![vec![1.0; n]; steps],
+            weights: vec![d; n],
+        }
     }
 
     #[test]
@@ -207,7 +272,10 @@ mod tests {
             let t = measure(&stepping(21, psi, 10, 200));
             assert!(t.angle.abs() < 1e-9, "{psi}: {t:?}");
             assert!(t.tracks >= 1 && t.static_points > 0);
-            assert!((t.track_axis - psi.to_degrees().rem_euclid(180.0)).abs() < 1e-6, "{t:?}");
+            assert!(
+                (t.track_axis - psi.to_degrees().rem_euclid(180.0)).abs() < 1e-6,
+                "{t:?}"
+            );
         }
     }
 
@@ -216,7 +284,9 @@ mod tests {
         assert!((between(0.0, 38f64.to_radians()) - 38.0).abs() < 1e-12);
         assert!((between(0.0, (180.0f64 - 30.0).to_radians()) - 30.0).abs() < 1e-12);
         assert!((between(1.0, 1.0 + std::f64::consts::FRAC_PI_2) - 90.0).abs() < 1e-12);
-        let pts: Vec<[f64; 2]> = (0..10).map(|k| [k as f64 * 0.5f64.cos(), k as f64 * 0.5f64.sin()]).collect();
+        let pts: Vec<[f64; 2]> = (0..10)
+            .map(|k| [k as f64 * 0.5f64.cos(), k as f64 * 0.5f64.sin()])
+            .collect();
         assert!((axis(&pts).unwrap() - 0.5).abs() < 1e-12);
     }
 
@@ -224,8 +294,19 @@ mod tests {
     fn a_body_always_moving_has_no_static_patches() {
         // Every node moves at the same speed: none is below a tenth of the mean.
         let n = 11;
-        let positions = (0..50).map(|k| (0..n).map(|i| [i as f64 * 0.1 + 0.01 * k as f64, 0.0]).collect()).collect();
-        let t = measure(&WorldBody { h: 0.1, positions, contact: vec![vec![1.0; n]; 50], weights: vec![0.1; n] });
+        let positions = (0..50)
+            .map(|k| {
+                (0..n)
+                    .map(|i| [i as f64 * 0.1 + 0.01 * k as f64, 0.0])
+                    .collect()
+            })
+            .collect();
+        let t = measure(&WorldBody {
+            h: 0.1,
+            positions,
+            contact: vec![vec![1.0; n]; 50],
+            weights: vec![0.1; n],
+        });
         assert_eq!((t.tracks, t.static_points), (0, 0));
         assert!(t.angle.is_nan());
     }

@@ -122,13 +122,29 @@ fn direction(k: usize, count: usize) -> [f64; 2] {
 impl DirectionalField {
     /// Samples ξ̂ at `k` directions (ignored for a linear law, exact with two) on `grid`, each
     /// row by continuation from its centre (`branches`).
-    pub fn sample(swimmer: &Swimmer, grid: Grid, k: usize, representation: Representation) -> Result<Self> {
+    pub fn sample(
+        swimmer: &Swimmer,
+        grid: Grid,
+        k: usize,
+        representation: Representation,
+    ) -> Result<Self> {
         let linear = swimmer.law().is_linear();
-        let count = if linear { 2 } else { require_range("directions", k, DIRECTIONS.0, DIRECTIONS.1)? };
+        let count = if linear {
+            2
+        } else {
+            require_range("directions", k, DIRECTIONS.0, DIRECTIONS.1)?
+        };
         if !linear && !count.is_multiple_of(2) {
-            return Err(Error::param("directions", format!("must be even (odd laws give direction k + K/2 from k), got {count}")));
+            return Err(Error::param(
+                "directions",
+                format!("must be even (odd laws give direction k + K/2 from k), got {count}"),
+            ));
         }
-        let dirs: Vec<[f64; 2]> = if linear { vec![[1.0, 0.0], [0.0, 1.0]] } else { (0..count).map(|d| direction(d, count)).collect() };
+        let dirs: Vec<[f64; 2]> = if linear {
+            vec![[1.0, 0.0], [0.0, 1.0]]
+        } else {
+            (0..count).map(|d| direction(d, count)).collect()
+        };
         let m = grid.m();
         let axis = grid.axis();
         let symmetric = swimmer.law().is_mirror_symmetric() && swimmer.contact_model().is_none();
@@ -144,9 +160,13 @@ impl DirectionalField {
                     values[i * m + j].copy_from_slice(&node.xis);
                     continue;
                 }
-                let near = (0..m).filter(|&k| row[k].converged).min_by_key(|&k| k.abs_diff(j));
+                let near = (0..m)
+                    .filter(|&k| row[k].converged)
+                    .min_by_key(|&k| k.abs_diff(j));
                 let guesses = near.map_or(&[][..], |k| row[k].xis.as_slice());
-                if let Some((xis, n)) = repair(swimmer, [axis[i], axis[j]], &dirs, guesses, &mut stats)? {
+                if let Some((xis, n)) =
+                    repair(swimmer, [axis[i], axis[j]], &dirs, guesses, &mut stats)?
+                {
                     values[i * m + j] = xis;
                     filled += n;
                 }
@@ -157,21 +177,48 @@ impl DirectionalField {
             let image: Vec<[f64; 3]> = (0..count)
                 .map(|d| {
                     // Linear: ξ(−α, e) = −M ξ(α, e); nonlinear: ξ̂(−α, φ) = M ξ̂(α, φ + π).
-                    let (x, sign) = if linear { (source[d], -1.0) } else { (source[(d + count / 2) % count], 1.0) };
+                    let (x, sign) = if linear {
+                        (source[d], -1.0)
+                    } else {
+                        (source[(d + count / 2) % count], 1.0)
+                    };
                     [sign * x[0], -sign * x[1], -sign * x[2]]
                 })
                 .collect();
             values[n] = image;
         }
-        let failed = (0..m * m).filter(|&n| values[n].iter().flatten().any(|v| v.is_nan())).collect();
+        let failed = (0..m * m)
+            .filter(|&n| values[n].iter().flatten().any(|v| v.is_nan()))
+            .collect();
         let xi = (0..count)
             .map(|d| {
-                let field = |r: usize| ScalarField::new(grid, values.iter().map(|v| v[d][r]).collect());
+                let field =
+                    |r: usize| ScalarField::new(grid, values.iter().map(|v| v[d][r]).collect());
                 Ok([field(0)?, field(1)?, field(2)?])
             })
             .collect::<Result<Vec<_>>>()?;
-        let error = ScalarField::new(grid, values.iter().map(|v| if linear { 0.0 } else { halving_error(representation, v) }).collect())?;
-        Ok(DirectionalField { linear, representation, xi, error, failed, filled, stats })
+        let error = ScalarField::new(
+            grid,
+            values
+                .iter()
+                .map(|v| {
+                    if linear {
+                        0.0
+                    } else {
+                        halving_error(representation, v)
+                    }
+                })
+                .collect(),
+        )?;
+        Ok(DirectionalField {
+            linear,
+            representation,
+            xi,
+            error,
+            failed,
+            filled,
+            stats,
+        })
     }
 
     /// The grid.
@@ -191,7 +238,9 @@ impl DirectionalField {
         if !self.linear {
             let nodes = self.error.values().len();
             let values = (0..nodes).map(|n| {
-                let xis: Vec<[f64; 3]> = (0..count).map(|d| self.xi[d].each_ref().map(|f| f.values()[n])).collect();
+                let xis: Vec<[f64; 3]> = (0..count)
+                    .map(|d| self.xi[d].each_ref().map(|f| f.values()[n]))
+                    .collect();
                 halving_error(representation, &xis)
             });
             self.error = ScalarField::new(*self.grid(), values.collect()).unwrap_or(self.error);
@@ -258,7 +307,13 @@ impl DirectionalField {
 /// linear interpolation in φ between the nearest converged ones on either side, as the linear
 /// fit would have smoothed them over. `None` (the node stays masked) when more than a quarter of
 /// the directions fail. Returns the directions and how many were filled.
-fn repair(swimmer: &Swimmer, alpha: [f64; 2], dirs: &[[f64; 2]], guesses: &[[f64; 3]], stats: &mut SolverStats) -> Result<Option<(Vec<[f64; 3]>, usize)>> {
+fn repair(
+    swimmer: &Swimmer,
+    alpha: [f64; 2],
+    dirs: &[[f64; 2]],
+    guesses: &[[f64; 3]],
+    stats: &mut SolverStats,
+) -> Result<Option<(Vec<[f64; 3]>, usize)>> {
     let law = swimmer.law();
     let posture = swimmer.posture(alpha)?;
     let ctx = swimmer.contact(alpha, &posture)?;
@@ -282,8 +337,14 @@ fn repair(swimmer: &Swimmer, alpha: [f64; 2], dirs: &[[f64; 2]], guesses: &[[f64
     let mut filled = 0;
     let snapshot = xis.clone();
     for d in (0..k).filter(|d| !ok.contains(d)) {
-        let before = (1..k).map(|a| (d + k - a) % k).find(|e| ok.contains(e)).unwrap_or(d);
-        let after = (1..k).map(|b| (d + b) % k).find(|e| ok.contains(e)).unwrap_or(d);
+        let before = (1..k)
+            .map(|a| (d + k - a) % k)
+            .find(|e| ok.contains(e))
+            .unwrap_or(d);
+        let after = (1..k)
+            .map(|b| (d + b) % k)
+            .find(|e| ok.contains(e))
+            .unwrap_or(d);
         let (a, b) = ((d + k - before) % k, (after + k - d) % k);
         let t = a as f64 / (a + b) as f64;
         xis[d] = [0, 1, 2].map(|r| (1.0 - t) * snapshot[before][r] + t * snapshot[after][r]);
@@ -329,9 +390,17 @@ mod tests {
     fn cubic_weights_reproduce_cubics_and_linear_weights_lines() {
         for t in [0.0, 0.25, 0.5, 0.9] {
             let f = |x: f64| 1.0 - 2.0 * x + 0.5 * x * x - 0.3 * x * x * x;
-            let c: f64 = Representation::LocalCubic.weights(t).iter().map(|&(o, w)| w * f(o as f64)).sum();
+            let c: f64 = Representation::LocalCubic
+                .weights(t)
+                .iter()
+                .map(|&(o, w)| w * f(o as f64))
+                .sum();
             assert!((c - f(t)).abs() < 1e-14, "{t}");
-            let l: f64 = Representation::PiecewiseLinear.weights(t).iter().map(|&(o, w)| w * (3.0 - o as f64)).sum();
+            let l: f64 = Representation::PiecewiseLinear
+                .weights(t)
+                .iter()
+                .map(|&(o, w)| w * (3.0 - o as f64))
+                .sum();
             assert!((l - (3.0 - t)).abs() < 1e-14);
         }
     }
@@ -340,7 +409,12 @@ mod tests {
     fn sampled_directions_are_reproduced_and_speed_scales_linearly() {
         // At a node and a solved direction the field returns the solve itself, and by degree-one
         // homogeneity twice the shape velocity gives twice ξ.
-        let s = ModelParams { substrate: Some(Substrate::GranularSubsurface), ..Default::default() }.build().unwrap();
+        let s = ModelParams {
+            substrate: Some(Substrate::GranularSubsurface),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         let grid = Grid::symmetric(4.0, 5).unwrap();
         let f = DirectionalField::sample(&s, grid, 8, Representation::LocalCubic).unwrap();
         let alpha = [2.0, -2.0];
@@ -351,11 +425,18 @@ mod tests {
             let field = f.at(alpha, [2.0 * e[0], 2.0 * e[1]]);
             for r in 0..3 {
                 // Both converged to a force residual of 1e-10 of the force scale.
-                assert!((field[r] - 2.0 * direct[r]).abs() < 1e-8 * direct.iter().fold(0.0f64, |a, v| a.max(v.abs())), "{k}: {field:?} {direct:?}");
+                assert!(
+                    (field[r] - 2.0 * direct[r]).abs()
+                        < 1e-8 * direct.iter().fold(0.0f64, |a, v| a.max(v.abs())),
+                    "{k}: {field:?} {direct:?}"
+                );
             }
         }
         assert!(f.failed.is_empty());
         assert_eq!(f.at(alpha, [0.0, 0.0]), [0.0; 3]);
-        assert!(DirectionalField::sample(&s, grid, 9, Representation::LocalCubic).is_err(), "odd K");
+        assert!(
+            DirectionalField::sample(&s, grid, 9, Representation::LocalCubic).is_err(),
+            "odd K"
+        );
     }
 }

@@ -352,3 +352,62 @@ fn a_sidewinding_balance_the_fixed_continuation_lost_converges_on_the_same_branc
         }
     }
 }
+
+#[test]
+fn coulomb_and_granular_surface_do_not_depend_on_their_force_scale() {
+    // Coulomb friction is homogeneous of degree 1 in the weight W, so the balance R(ξ) = 0 and
+    // ξ do not depend on it (Hu et al. 2009; coulomb.rs). Granular surface forces are
+    // homogeneous in (depth², weight) jointly: depth × 10⁻ᵏ with weight × 10⁻²ᵏ leaves the
+    // wall/belly ratio and ξ unchanged. Both over the catalogue's weight range down to 10⁻³⁰⁰.
+    // Tolerance: the solves converge to a relative residual of 10⁻¹⁰ (TOLERANCE) from starts
+    // that differ only in rounding, so A and the direct RFT displacement agree to ~10⁻⁹.
+    let coulomb = |w: f64| ModelParams { substrate: Some(Substrate::Coulomb), weight: Some(w), ..Default::default() };
+    let surface = |k: i32| ModelParams {
+        substrate: Some(Substrate::GranularSurface),
+        depth: Some(0.8 * 10f64.powi(-k)),
+        weight: Some(0.016 * 10f64.powi(-2 * k)),
+        ..Default::default()
+    };
+    let cases: Vec<(String, ModelParams)> = [0, 50, 100, 150, 200, 250, 300]
+        .map(|e| (format!("coulomb weight 1e-{e}"), coulomb(10f64.powi(-e))))
+        .into_iter()
+        .chain([0, 40, 80, 120, 150].map(|k| (format!("granular-surface k = {k}"), surface(k))))
+        .collect();
+    let gait = Circle::new(6.0, 0.0).unwrap();
+    let mut reference: Option<(&str, [[f64; 2]; 3], [f64; 3])> = None;
+    for (name, p) in &cases {
+        let s = p.build().unwrap();
+        let mut st = SolverStats::default();
+        let a = local_connection(&s, [3.0, -2.0], &mut st).unwrap().a;
+        let net = simulate(&s, &gait, 100, &mut st).unwrap().net;
+        assert_eq!(st.failures, 0, "{name}: {st:?}");
+        let law = if name.starts_with("coulomb") { "coulomb" } else { "surface" };
+        match reference {
+            Some((l, a0, n0)) if l == law => {
+                let da = a.iter().flatten().zip(a0.iter().flatten()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+                let scale = a0.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+                assert!(da <= 1e-8 * scale, "{name}: A {a:?} against {a0:?}");
+                let dn = norm([net[0] - n0[0], net[1] - n0[1], net[2] - n0[2]]);
+                assert!(dn <= 1e-8 * norm(n0), "{name}: net {net:?} against {n0:?}");
+            }
+            _ => reference = Some((law, a, net)),
+        }
+    }
+}
+
+#[test]
+fn a_law_without_force_is_refused_naming_its_scale() {
+    // depth 1e-300 cm: (depth / 0.8)² underflows to 0, and with weight 0 nothing is left to
+    // balance; the refusal names depth. Zero Coulomb weight names weight (not `mu`).
+    let d = ModelParams::default;
+    let cases = [
+        (ModelParams { substrate: Some(Substrate::GranularSurface), depth: Some(1e-300), weight: Some(0.0), ..d() }, "depth"),
+        (ModelParams { substrate: Some(Substrate::Coulomb), weight: Some(0.0), ..d() }, "weight"),
+        (ModelParams { substrate: Some(Substrate::Coulomb), weight: Some(1e-320), ..d() }, "weight"),
+        (ModelParams { substrate: Some(Substrate::GranularSubsurface), depth: Some(1e-320), ..d() }, "depth"),
+    ];
+    for (p, name) in cases {
+        let err = p.build().unwrap_err();
+        assert!(err.is_input_error() && err.to_string().contains(name), "{name}: {err}");
+    }
+}

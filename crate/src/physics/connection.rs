@@ -108,7 +108,8 @@ fn fit(linear: bool, dirs: &[[f64; 2]], xis: &[[f64; 3]]) -> LocalConnection {
     LocalConnection { a, residual }
 }
 
-/// Computes A(α) (a failed solve contributes its viscous fallback, counted in `stats`).
+/// Computes A(α). Where a solve failed (counted in `stats`), A and the residual are NaN: a
+/// viscous fallback is never passed off as the law's connection.
 pub fn local_connection(
     swimmer: &Swimmer,
     alpha: [f64; 2],
@@ -116,6 +117,9 @@ pub fn local_connection(
 ) -> Result<LocalConnection> {
     let dirs = directions(swimmer);
     let node = solve_node(swimmer, alpha, &dirs, &[], stats)?;
+    if !node.converged {
+        return Ok(LocalConnection { a: [[f64::NAN; 2]; 3], residual: f64::NAN });
+    }
     Ok(fit(swimmer.law().is_linear(), &dirs, &node.xis))
 }
 

@@ -11,7 +11,12 @@
 //! Newton with the analytic Jacobian ∫ Bᵀ (∂f/∂v) B ds and a backtracking line search on |R|²,
 //! started from the viscous (drag ratio 1.5) solution as the paper does with fsolve. Converged
 //! means |R| ≤ [`TOLERANCE`] · ∫ |f| ds (10⁻¹⁰: far below fsolve's default 10⁻⁶, and reached in
-//! ~5 iterations for most solves). When the line search finds no descent along the Newton step,
+//! ~5 iterations for most solves), with ∫ |f| ds > 0: a balance with no force at all does not
+//! determine ξ and is a failure. Forces are summed in the law's own unit
+//! ([`ForceLaw::force_unit`], e.g. W μ for Coulomb friction), so the test is relative to the
+//! forces the law can produce and a law scaled by a weight of 10⁻³⁰⁰ is solved like one at unit
+//! weight (in absolute units its squared residuals would underflow to 0 and any start would
+//! read as converged). When the line search finds no descent along the Newton step,
 //! Levenberg–Marquardt steps are tried; if Newton still fails, it is retried by continuation in
 //! the regularisation of rate-independent laws (see `solve/newton.rs`). On failure the viscous
 //! solution is returned and [`SolverStats::failures`] counts it (the paper's fallback, "10
@@ -105,6 +110,8 @@ struct Problem<'a> {
     u: Vec<[f64; 2]>,
     /// 1/U for rate-independent laws (U the RMS shape-change speed), else 1.
     inv_speed: f64,
+    /// 1 / [`ForceLaw::force_unit`]: forces are summed in the law's own unit.
+    inv_unit: f64,
     evaluations: std::cell::Cell<u64>,
 }
 
@@ -112,17 +119,19 @@ impl<'a> Problem<'a> {
     fn new(law: &'a dyn ForceLaw, posture: &'a Posture, ctx: &'a [NodeContext], alpha_dot: [f64; 2]) -> Self {
         let u = shape_velocity(posture, alpha_dot);
         let inv_speed = velocity_scale(law, posture, &u).map_or(1.0, |v| 1.0 / v);
-        Problem { law, posture, ctx, u, inv_speed, evaluations: std::cell::Cell::new(0) }
+        Problem { law, posture, ctx, u, inv_speed, inv_unit: 1.0 / law.force_unit(), evaluations: std::cell::Cell::new(0) }
     }
 
     /// The same body and motion under another law (the viscous start).
     fn with_law<'b>(&'b self, law: &'b dyn ForceLaw) -> Problem<'b> {
         let inv_speed = velocity_scale(law, self.posture, &self.u).map_or(1.0, |v| 1.0 / v);
-        Problem { law, posture: self.posture, ctx: self.ctx, u: self.u.clone(), inv_speed, evaluations: std::cell::Cell::new(0) }
+        let inv_unit = 1.0 / law.force_unit();
+        Problem { law, posture: self.posture, ctx: self.ctx, u: self.u.clone(), inv_speed, inv_unit, evaluations: std::cell::Cell::new(0) }
     }
 
-    /// Residual R(ξ) and force scale ∫|f| ds at velocity gain `gain`; ∂f/∂v of every node
-    /// (already times the node weight and the velocity factor) goes to `slopes`.
+    /// Residual R(ξ) and force scale ∫|f| ds at velocity gain `gain`, both in units of the law's
+    /// [`ForceLaw::force_unit`]; ∂f/∂v of every node (already times the node weight, the
+    /// velocity factor and 1/unit) goes to `slopes`.
     fn residual(&self, xi: &Vector3<f64>, gain: f64, slopes: &mut Slopes) -> (Vector3<f64>, f64) {
         self.evaluations.set(self.evaluations.get() + 1);
         let p = self.posture;
@@ -134,13 +143,15 @@ impl<'a> Problem<'a> {
             let v = [xi[0] - xi[2] * ry + self.u[k][0], xi[1] + xi[2] * rx + self.u[k][1]];
             let sf = self.law.force([v[0] * inv, v[1] * inv], p.tangent[k], self.ctx[k]);
             let w = p.weights[k];
-            let (fx, fy) = (w * sf.f[0], w * sf.f[1]);
+            let f = [sf.f[0] * self.inv_unit, sf.f[1] * self.inv_unit];
+            let (fx, fy) = (w * f[0], w * f[1]);
             r0 += fx;
             r1 += fy;
             r2 += rx * fy - ry * fx;
-            // |f| is bounded by the law's coefficients, so the plain root cannot overflow.
-            scale += w * (sf.f[0] * sf.f[0] + sf.f[1] * sf.f[1]).sqrt();
-            let g = w * inv;
+            // In the law's unit |f| is O(1) at most, so the plain root neither overflows nor
+            // underflows where the force matters.
+            scale += w * (f[0] * f[0] + f[1] * f[1]).sqrt();
+            let g = w * inv * self.inv_unit;
             let d = sf.dfdv;
             slopes.push([[g * d[0][0], g * d[0][1]], [g * d[1][0], g * d[1][1]]]);
         }
@@ -271,7 +282,8 @@ fn solve_problem(problem: &Problem, starts: &[[f64; 3]], rejected: &mut u64) -> 
     }
 }
 
-/// The net force and torque left at `xi` (for residual checks).
+/// The net force and torque left at `xi` and the force scale ∫|f| ds, both in units of the
+/// law's [`ForceLaw::force_unit`] (for residual checks).
 pub fn residual(
     law: &dyn ForceLaw,
     posture: &Posture,

@@ -16,7 +16,7 @@
 //! shape-change speed): friction then grows smoothly from 0 over |v| ≲ ε instead of jumping, so
 //! the Newton Jacobian is finite; for |v| ≫ ε the law is Coulomb's to O(ε²).
 
-use super::{direction, opposing, require_regularization, smooth_sign, ForceLaw, NodeContext, SegmentForce};
+use super::{direction, opposing, require_force_unit, require_regularization, smooth_sign, ForceLaw, NodeContext, SegmentForce};
 use crate::error::{require_non_negative, Error, Result};
 
 /// Hu et al. 2009 anisotropic Coulomb friction.
@@ -40,10 +40,21 @@ impl Coulomb {
             weight: require_non_negative("weight", weight)?,
             eps: require_regularization(eps)?,
         };
-        if law.weight == 0.0 || (law.mu_forward == 0.0 && law.mu_backward == 0.0) || law.mu_transverse == 0.0 {
-            return Err(Error::param("mu", "Coulomb friction needs weight > 0, mu_transverse > 0 and mu_forward or mu_backward > 0 (else the balance has no unique solution)"));
+        if law.weight == 0.0 {
+            return Err(Error::param("weight", "must be > 0 for Coulomb friction, got 0 (without a normal load there is no friction, and the balance has no unique solution)"));
         }
+        if law.mu_transverse == 0.0 {
+            return Err(Error::param("mu_transverse", "must be > 0 for Coulomb friction, got 0 (nothing resists sideways sliding, and the balance has no unique solution)"));
+        }
+        if law.mu_forward == 0.0 && law.mu_backward == 0.0 {
+            return Err(Error::param("mu_forward", "mu_forward or mu_backward must be > 0 for Coulomb friction, both are 0 (nothing resists sliding along the body)"));
+        }
+        require_force_unit("weight", law.force_unit(), &format!("weight {weight} times friction {}", law.mu_max()))?;
         Ok(law)
+    }
+
+    fn mu_max(&self) -> f64 {
+        self.mu_forward.max(self.mu_backward).max(self.mu_transverse)
     }
 }
 
@@ -72,6 +83,11 @@ impl ForceLaw for Coulomb {
 
     fn force_parameter(&self) -> Option<&'static str> {
         Some("weight")
+    }
+
+    /// The largest sliding friction, W μ_max.
+    fn force_unit(&self) -> f64 {
+        self.weight * self.mu_max()
     }
 }
 

@@ -22,7 +22,7 @@
 //! Newton's Jacobian is continuous.
 
 use super::dual::D;
-use super::{direction, opposing, require_regularization, smooth_abs, ForceLaw, NodeContext, SegmentForce};
+use super::{direction, opposing, require_force_unit, require_regularization, smooth_abs, ForceLaw, NodeContext, SegmentForce};
 use crate::error::{require_finite, require_positive, Error, Result};
 
 /// Depth (cm) at which the default coefficients were measured.
@@ -51,14 +51,16 @@ impl GranularSubsurface {
             return Err(Error::param("c_l", format!("c_f + c_l must be >= 0 (drag must oppose motion), got {}", c_f + c_l)));
         }
         let depth = require_positive("depth", depth)?;
-        Ok(GranularSubsurface {
+        let law = GranularSubsurface {
             c_s,
             c_f,
             c_l,
             gamma,
             depth_factor: depth / REFERENCE_DEPTH,
             eps: require_regularization(eps)?,
-        })
+        };
+        require_force_unit("depth", law.force_unit(), &format!("forces scale as depth / {REFERENCE_DEPTH} cm, {:e} at depth {depth} cm", law.depth_factor))?;
+        Ok(law)
     }
 }
 
@@ -89,6 +91,11 @@ impl ForceLaw for GranularSubsurface {
 
     fn force_parameter(&self) -> Option<&'static str> {
         Some("depth")
+    }
+
+    /// The larger of the drag across (C_S) and along (C_F + |C_L|) the body, times depth / 7.6 cm.
+    fn force_unit(&self) -> f64 {
+        self.depth_factor * self.c_s.max(self.c_f + self.c_l.abs())
     }
 }
 

@@ -32,7 +32,7 @@
 //! ψ = 0 and π/2 over a width ε so that Newton's Jacobian is continuous.
 
 use super::dual::D;
-use super::{direction, opposing, require_regularization, smooth_abs, smooth_sign, ForceLaw, NodeContext, SegmentForce};
+use super::{direction, opposing, require_force_unit, require_regularization, smooth_abs, smooth_sign, ForceLaw, NodeContext, SegmentForce};
 use crate::error::{require_non_negative, require_positive, Result};
 
 /// Depth (cm) of the fitted plate measurements.
@@ -62,14 +62,24 @@ impl GranularSurface {
     /// `mu_backward`, weight per unit length `weight` and regularisation `eps`.
     pub fn new(depth: f64, mu_skin: f64, mu_forward: f64, mu_backward: f64, weight: f64, eps: f64) -> Result<Self> {
         let d = require_positive("depth", depth)? / REFERENCE_DEPTH;
-        Ok(GranularSurface {
+        let law = GranularSurface {
             depth_factor: d * d,
             skin_factor: require_non_negative("mu_skin", mu_skin)? / REFERENCE_SKIN_FRICTION,
             mu_forward: require_non_negative("mu_forward", mu_forward)?,
             mu_backward: require_non_negative("mu_backward", mu_backward)?,
             weight: require_non_negative("weight", weight)?,
             eps: require_regularization(eps)?,
-        })
+        };
+        // Wall forces scale as (depth / 0.8 cm)², which underflows below depth ≈ 1e-154 cm; with
+        // no belly force left either, nothing balances the body.
+        let why = format!("wall forces scale as (depth / {REFERENCE_DEPTH} cm)², {:e} at depth {depth} cm, and the belly force is weight {weight} times friction {}", law.depth_factor, law.belly_mu());
+        let name = if law.weight * law.belly_mu() == 0.0 { "depth" } else { "weight" };
+        require_force_unit(name, law.force_unit(), &why)?;
+        Ok(law)
+    }
+
+    fn belly_mu(&self) -> f64 {
+        self.mu_forward.max(self.mu_backward)
     }
 
     /// The fitted tangential force f_t(ψ) (unscaled). The second harmonic comes from the
@@ -114,6 +124,12 @@ impl ForceLaw for GranularSurface {
 
     fn force_parameter(&self) -> Option<&'static str> {
         Some("depth")
+    }
+
+    /// The larger of the wall force at ψ = π/2 (A (1 + C/√(tan²γ₀ + 1)) ≈ 0.18 at 0.8 cm,
+    /// times (depth / 0.8 cm)²) and the belly friction W μ.
+    fn force_unit(&self) -> f64 {
+        (self.depth_factor * A * (1.0 + C)).max(self.weight * self.belly_mu())
     }
 }
 

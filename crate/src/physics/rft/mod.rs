@@ -99,6 +99,25 @@ pub trait ForceLaw: std::fmt::Debug + Send + Sync {
     fn force_parameter(&self) -> Option<&'static str> {
         None
     }
+
+    /// A magnitude of the force per unit length the law produces at full contact and load
+    /// (within a factor of ~10; a normal f64 > 0). The solver measures forces in this unit, so
+    /// that a law scaled by a tiny weight or depth is solved as accurately as at unit scale (ξ of
+    /// a law homogeneous in its scale does not depend on it) instead of its squared residuals
+    /// underflowing to zero.
+    fn force_unit(&self) -> f64 {
+        1.0
+    }
+}
+
+/// Refuses a law whose forces are not representable: `unit` (its [`ForceLaw::force_unit`])
+/// must be a normal f64, else the force balance is degenerate in double precision.
+pub(crate) fn require_force_unit(name: &str, unit: f64, why: &str) -> Result<f64> {
+    if unit.is_normal() && unit > 0.0 {
+        Ok(unit)
+    } else {
+        Err(Error::param(name, format!("the law produces no force in double precision ({why}): the force balance has no unique solution")))
+    }
 }
 
 /// Splits `v` into its tangential and normal components (v·t, v·n) with n = J t.

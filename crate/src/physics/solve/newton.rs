@@ -79,7 +79,8 @@ impl Problem<'_> {
         let (mut slopes, mut trial_slopes) = (Vec::with_capacity(n), Vec::with_capacity(n));
         let mut xi = start;
         let (mut r, mut scale) = self.residual(&xi, gain, &mut slopes);
-        let done = |r: &Vector3<f64>, scale: f64| r.norm() <= tol * scale.max(f64::MIN_POSITIVE);
+        // No force at all (scale 0) leaves ξ undetermined: that is never convergence.
+        let done = |r: &Vector3<f64>, scale: f64| scale > 0.0 && r.norm() <= tol * scale;
         // The line search starts at twice the last accepted step (at most the full one): where
         // the model is valid only within the regularisation layer, the halvings that found
         // that step would otherwise be repeated at every iteration.

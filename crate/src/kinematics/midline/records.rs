@@ -75,8 +75,11 @@ pub(super) struct Records<S> {
     out: usize,
     /// Field ends of a plain line, within the line.
     cuts: Vec<usize>,
-    /// Current line: 1 + the `\n` bytes consumed so far.
+    /// Current line: 1 + the line ends consumed so far (`\r\n`, `\n` or a lone `\r`, as
+    /// csv_core reads them).
     line: usize,
+    /// Whether the last byte consumed was `\r` (a `\n` right after it ends no other line).
+    after_cr: bool,
     /// Line of the record being read; `None` between records.
     start: Option<usize>,
     fields: Option<usize>,
@@ -95,6 +98,7 @@ impl<S: Rows> Records<S> {
             out: 0,
             cuts: Vec::new(),
             line: 1,
+            after_cr: false,
             start: None,
             fields: None,
             file: file.to_string(),
@@ -126,16 +130,16 @@ impl<S: Rows> Records<S> {
                 // csv_core skips line ends between records; skip them here, so that the
                 // record's line is that of its first byte.
                 let skip = input.iter().take_while(|b| matches!(b, b'\r' | b'\n')).count();
-                self.line += newlines(&input[..skip]);
+                self.count_lines(&input[..skip]);
                 input = &input[skip..];
                 if input.is_empty() && !eof {
                     return Ok(());
                 }
                 if self.plain_lines && self.fields.is_some() {
                     if let Some(len) = self.plain(input) {
-                        // The line end is consumed; one that is `\n` ends this line.
+                        // The line and its line end are consumed.
                         let line = self.line;
-                        self.line += usize::from(input[len] == b'\n');
+                        self.count_lines(&input[..=len]);
                         let record = Record { data: &input[..len], ends: &self.cuts, gap: 1 };
                         Self::check_width(&self.file, &mut self.fields, line, &record)?;
                         self.sink.row(line, &record)?;
@@ -147,7 +151,8 @@ impl<S: Rows> Records<S> {
             }
             let rec = &mut self.record;
             let (res, nin, nout, nend) = self.core.read_record(input, &mut rec.data[self.out..], &mut rec.ends[rec.len..]);
-            self.line += newlines(&input[..nin]);
+            self.count_lines(&input[..nin]);
+            let rec = &mut self.record;
             input = &input[nin..];
             self.out += nout;
             rec.len += nend;
@@ -186,6 +191,15 @@ impl<S: Rows> Records<S> {
         None
     }
 
+    /// Advances the line over `bytes`: CR, LF and CRLF each end one line, also when a CRLF is
+    /// split between two chunks.
+    fn count_lines(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.line += usize::from(b == b'\r' || (b == b'\n' && !self.after_cr));
+            self.after_cr = b == b'\r';
+        }
+    }
+
     /// Refuses a record whose field count differs from the first record's.
     fn check_width(file: &str, fields: &mut Option<usize>, line: usize, record: &Record) -> Result<()> {
         let expected = *fields.get_or_insert(record.len());
@@ -197,9 +211,7 @@ impl<S: Rows> Records<S> {
     }
 }
 
-fn newlines(bytes: &[u8]) -> usize {
-    bytes.iter().filter(|&&b| b == b'\n').count()
-}
+
 
 #[cfg(test)]
 mod tests {
@@ -230,6 +242,21 @@ mod tests {
             r.push(chunk).map_err(|e| e.to_string())?;
         }
         r.finish().map(|c| c.0).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn cr_lf_crlf_and_mixed_line_ends_each_end_one_line() {
+        // Old Mac (CR), Unix (LF), Windows (CRLF) and a mix, also with a CRLF split between
+        // chunks and a blank CR line: the records are on lines 1..=5 of what an editor shows.
+        let texts: [&[u8]; 4] = [b"a,b\r1,2\r3,4\r\r5,6\r7,8", b"a,b\n1,2\n3,4\n\n5,6\n7,8\n", b"a,b\r\n1,2\r\n3,4\r\n\r\n5,6\r\n7,8\r\n", b"a,b\r1,2\n3,4\r\n\r5,6\n7,8"];
+        for text in texts {
+            for plain in [true, false] {
+                for size in 1..=text.len() {
+                    let lines: Vec<usize> = records(text, size, plain).unwrap().iter().map(|r| r.0).collect();
+                    assert_eq!(lines, [1, 2, 3, 5, 6], "{:?} in chunks of {size}", String::from_utf8_lossy(text));
+                }
+            }
+        }
     }
 
     #[test]

@@ -48,6 +48,12 @@ fn malformed_csv() {
     assert!(e.contains("no data rows"), "{e}");
     let e = err("f.csv", "frame,point,x,y\n,0,1,2\n");
     assert!(e.starts_with("f.csv:2:") && e.contains("field `frame` is empty"), "{e}");
+    // A second `x` column (case and padding ignored, as the lookup ignores them): both positions.
+    let e = err("g.csv", "frame,point,x,y, X \n0,0,1,2,3\n");
+    assert!(e.starts_with("g.csv:1:") && e.contains("columns 3 and 5 of the header are both named `X`"), "{e}");
+    // Line numbers under CR-only line ends: the bad row is on line 3.
+    let e = err("h.csv", "frame,point,x,y\r0,0,1,2\r0,1,abc,2\r");
+    assert!(e.starts_with("h.csv:3:"), "{e}");
 }
 
 #[test]

@@ -35,6 +35,13 @@ fn parse_err(file: &str, line: usize, message: String) -> Error {
 
 fn find_columns(file: &str, header: &[String], opts: &ReadOptions) -> Result<Columns> {
     let lower: Vec<String> = header.iter().map(|h| h.trim().to_ascii_lowercase()).collect();
+    // A repeated name would make "the column named x" depend on which copy is read.
+    for (j, h) in lower.iter().enumerate().filter(|(_, h)| !h.is_empty()) {
+        if let Some(i) = lower[..j].iter().position(|g| g == h) {
+            let name = header[j].trim();
+            return Err(parse_err(file, 1, format!("columns {} and {} of the header are both named `{name}`; rename one", i + 1, j + 1)));
+        }
+    }
     let named = |name: &str| lower.iter().position(|h| h == name);
     let pick = |over: &Option<String>, what: &str, auto: Option<usize>| -> Result<usize> {
         match over {

@@ -133,3 +133,25 @@ fn sidewinder_preset_puts_a_third_of_the_body_on_the_ground_on_average() {
     let f = mean_contact_fraction(&printed, &Circle::new(8.2, 0.0).unwrap(), 360).unwrap();
     assert!((f.min - 0.334).abs() < 0.01 && (f.mean - 0.49).abs() < 0.01, "{f:?}");
 }
+
+#[test]
+fn the_sidewinder_on_a_finer_grid_fills_its_few_masked_nodes_and_reports_the_share() {
+    // On 61 nodes the sidewinder preset's gait reads failed (masked) nodes over a small share of
+    // its area (0.6–1.6 % on 61–101 nodes); up to 2 % (geometry/fill.rs) they are filled from the
+    // sound nodes and the share is reported, so the grid convergence can be checked. Tolerance:
+    // the prediction changes by ~1 % between 51 and 61 nodes (bicubic interpolation error and
+    // the filled share), far below its 7 % gap to direct RFT.
+    let at = |grid: usize| {
+        predict(&PredictParams {
+            model: ModelParams { preset: Some("sidewinder".into()), ..Default::default() },
+            amplitude: 8.2,
+            options: AnalysisOptions { grid, ..Default::default() },
+            ..Default::default()
+        })
+        .unwrap()
+    };
+    let (coarse, fine) = (at(51), at(61));
+    assert!(fine.masked > 0.0 && fine.masked <= 0.02, "{}", fine.masked);
+    let rel = (fine.geometric.bl - coarse.geometric.bl).abs() / coarse.geometric.bl;
+    assert!(rel < 0.03, "{} against {}", fine.geometric.bl, coarse.geometric.bl);
+}

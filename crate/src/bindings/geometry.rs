@@ -83,8 +83,10 @@ pub fn analysis_options() -> Result<JsValue, JsError> {
         options: AnalysisOptions,
         range_margin: f64,
         work_limit: u64,
+        grid_nodes: (usize, usize),
     }
-    to_js(&Defaults { options: AnalysisOptions::default(), range_margin: RANGE_MARGIN, work_limit: WORK_LIMIT })
+    let grid_nodes = crate::geometry::grid::GRID_NODES;
+    to_js(&Defaults { options: AnalysisOptions::default(), range_margin: RANGE_MARGIN, work_limit: WORK_LIMIT, grid_nodes })
 }
 
 /// `sweep({..model, amplitudes, offset, sidewinding, grid, range, steps, bracket, mpc})` →

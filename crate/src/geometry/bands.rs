@@ -84,6 +84,14 @@ pub fn runs(base: &serde_json::Value, vary: &[Vary], allowed: &[String]) -> Resu
             return Err(Error::param("vary", format!("`{}` is varied twice", v.name)));
         }
     }
+    for v in vary.iter().filter(|v| INTEGER_PARAMS.contains(&v.name.as_str())) {
+        if let Some(x) = v.values().into_iter().find(|x| x.fract() != 0.0) {
+            return Err(Error::param(
+                "vary",
+                format!("`{}` takes whole numbers, but {}:{}:{} samples {x:.4}; choose k with (hi − lo)/(k − 1) whole", v.name, v.lo, v.hi, v.k),
+            ));
+        }
+    }
     let total: usize = vary.iter().map(|v| v.k).product();
     if total > MAX_RUNS {
         return Err(Error::param("vary", format!("{total} runs > {MAX_RUNS}; use fewer samples")));
@@ -104,6 +112,9 @@ pub fn runs(base: &serde_json::Value, vary: &[Vary], allowed: &[String]) -> Resu
     }
     Ok(out)
 }
+
+/// The parameters a band can vary that are counts.
+const INTEGER_PARAMS: [&str; 3] = ["grid", "segments", "directions"];
 
 /// A sampled value as JSON: whole numbers as integers, so that the integer parameters (`grid`,
 /// `segments`, `directions`) can be varied too (serde reads an integer as an f64, not an f64
@@ -230,8 +241,9 @@ mod tests {
         let r = runs(&serde_json::json!({}), &[Vary::parse("grid=5:7:2").unwrap()], &allowed).unwrap();
         let grids: Vec<Option<u64>> = r.iter().map(|(_, p)| p["grid"].as_u64()).collect();
         assert_eq!(grids, vec![Some(5), Some(7)]);
-        let half = runs(&serde_json::json!({}), &[Vary::parse("grid=5:6:3").unwrap()], &allowed).unwrap();
-        assert_eq!(half[1].1["grid"], 5.5);
+        // A count sampled between whole numbers is refused naming the band, not as "expected usize".
+        let half = runs(&serde_json::json!({}), &[Vary::parse("grid=5:6:3").unwrap()], &allowed).unwrap_err().to_string();
+        assert!(half.contains("`vary`") && half.contains("`grid` takes whole numbers"), "{half}");
     }
 
     #[test]

@@ -14,6 +14,7 @@
 //! series, so the geometric curve costs one sampling plus cheap boundary integrals. Units: BL
 //! and rad per cycle, in the model's frame (`mpc` included).
 
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::error::{require_finite, require_range, Error, Result};
 use crate::physics::simulate::require_steps;
 use crate::geometry::budget::Work;
@@ -94,8 +95,9 @@ pub struct CurvePoint {
     pub geometric: Displacement,
     /// Direct RFT (when requested; it needs no grid, so masked nodes do not withhold it).
     pub rft: Option<Displacement>,
-    /// Share of the gait's area on masked nodes ([`HeightFunction::masked_fraction`]): 0, or
-    /// the reason `geometric` is withheld.
+    /// Share of the gait's area on masked nodes ([`HeightFunction::masked_fraction`]): filled
+    /// from the sound nodes up to [`crate::geometry::fill::MAX_FILLED_SHARE`], beyond it the
+    /// reason `geometric` is withheld.
     pub masked: f64,
 }
 
@@ -154,11 +156,16 @@ impl CurveParams {
         let from = require_finite("from", self.from.unwrap_or(if offset_kind { 0.0 } else { 1.0 }))?;
         let to = require_finite("to", self.to.unwrap_or(if offset_kind { 4.0 } else { 12.0 }))?;
         let centre = require_finite("offset", self.offset)?;
-        if to <= from
-            || (!offset_kind && from <= centre.abs())
-            || (offset_kind && from.abs().max(to.abs()) >= self.amplitude)
-        {
-            return Err(Error::param("from", format!("bad range {from}..{to} for a `{:?}` curve", self.kind)));
+        let kind = format!("{:?}", self.kind).to_lowercase();
+        if to <= from {
+            return Err(Error::param("to", format!("{to} must be above `from` {from} for an {kind} curve")));
+        }
+        if !offset_kind && from <= centre.abs() {
+            return Err(Error::param("from", format!("{from} must exceed |`offset`| = {} (the gait radius is the amplitude minus |offset|)", centre.abs())));
+        }
+        if offset_kind && from.abs().max(to.abs()) >= self.amplitude {
+            let (name, x) = if from.abs() >= to.abs() { ("from", from) } else { ("to", to) };
+            return Err(Error::param(name, format!("offset {x} must be smaller in size than `amplitude` {}", self.amplitude)));
         }
         let xs = (0..self.points).map(|k| from + (to - from) * k as f64 / (self.points - 1) as f64).collect();
         Ok((from, to, xs))
@@ -185,9 +192,19 @@ impl CurveParams {
         if self.rft {
             require_steps(self.options.steps)?;
         }
-        let (_, to, _) = self.abscissae()?;
+        let (from, to, _) = self.abscissae()?;
         let (what, extent) = if self.kind == CurveKind::Offset { ("amplitude", self.amplitude) } else { ("to", to) };
-        self.options.grid_for(what, extent)
+        let grid = self.options.grid_for(what, extent)?;
+        let basis = self.model.build()?.basis().clone();
+        match self.kind {
+            CurveKind::Offset => {
+                for x in [from, to] {
+                    require_uncoiled(&basis, circle_shapes(self.amplitude, x), "amplitude", self.amplitude)?;
+                }
+            }
+            _ => require_uncoiled(&basis, circle_shapes(to, self.offset), "to", to)?,
+        }
+        Ok(grid)
     }
 }
 
@@ -206,8 +223,8 @@ pub fn curve_series(analysis: &SampledModel, params: &CurveParams, drag_ratio: O
     let mut points = Vec::with_capacity(xs.len());
     for &x in &xs {
         let g = gait(x)?;
-        let (geometric, masked) = match height.integrate_unmasked(&g)? {
-            Ok(d) => (d.into(), 0.0),
+        let (geometric, masked) = match height.integrate_filled(&g)? {
+            Ok((d, share)) => (d.into(), share),
             Err(share) => ([f64::NAN; 3].into(), share),
         };
         let rft = match params.rft {

@@ -27,12 +27,15 @@
 //! polynomial of degree ≤ 7 in the segment parameter) is integrated by 4-point Gauss–Legendre.
 //! Masked nodes (NaN, failed solves) are never integrated silently: a gait whose integral
 //! reads one is refused with the fraction of its area that is masked
-//! ([`HeightFunction::masked_fraction`]).
+//! ([`HeightFunction::masked_fraction`]) when that share is above
+//! [`crate::geometry::fill::MAX_FILLED_SHARE`], and below it integrated over the field filled
+//! from the sound nodes, with the share reported.
 //! [`exp_corrected`] is the SI's e^{ξ̄T}: the displacement reached by moving with the constant
 //! cycle-averaged body velocity ξ̄ = Δ_GM / T for one period.
 
 use crate::physics::connection::ConnectionField;
 use crate::error::{Error, Result};
+use crate::geometry::fill::{fill_masked, MAX_FILLED_SHARE};
 use crate::geometry::gait::{phases, Gait};
 use crate::geometry::grid::{Grid, ScalarField};
 use crate::se2::{bracket, exp};
@@ -89,15 +92,43 @@ impl HeightFunction {
     /// Δ_GM = ∬ dA over the region the gait encloses, signed by its orientation. Refuses a
     /// gait whose integral reads a masked node (see [`HeightFunction::masked_fraction`]).
     pub fn integrate(&self, gait: &dyn Gait) -> Result<[f64; 3]> {
-        self.integrate_unmasked(gait)?.map_err(|share| {
+        Ok(self.integrate_sound(gait)?.0)
+    }
+
+    /// [`HeightFunction::integrate`] and the masked share of the gait's area: up to
+    /// [`MAX_FILLED_SHARE`] the masked nodes are filled from the sound ones
+    /// ([`crate::geometry::fill`]), beyond it the gait is refused.
+    pub fn integrate_sound(&self, gait: &dyn Gait) -> Result<([f64; 3], f64)> {
+        self.integrate_filled(gait)?.map_err(|share| {
             Error::param(
                 "gait",
                 format!(
-                    "{} of the gait's area lies on grid nodes where the force balance failed (masked); move the gait or change the model",
-                    percent(share)
+                    "{} of the gait's area lies on grid nodes where the force balance failed (masked; at most {} is filled from the sound nodes); move the gait or change the model",
+                    percent(share),
+                    percent(MAX_FILLED_SHARE)
                 ),
             )
         })
+    }
+
+    /// The integral over the field with its masked nodes filled and the masked share, when that
+    /// share is at most [`MAX_FILLED_SHARE`]; else the share as `Err`.
+    pub fn integrate_filled(&self, gait: &dyn Gait) -> Result<std::result::Result<([f64; 3], f64), f64>> {
+        let share = self.masked_fraction(gait)?;
+        if share > MAX_FILLED_SHARE {
+            return Ok(Err(share));
+        }
+        let value = match share > 0.0 {
+            true => self.filled()?.integrate_unmasked(gait)?,
+            false => self.integrate_unmasked(gait)?,
+        };
+        Ok(value.map(|v| (v, share)))
+    }
+
+    /// Every component with its NaN nodes filled ([`fill_masked`]).
+    fn filled(&self) -> Result<HeightFunction> {
+        let [a, b, c] = &self.components;
+        Ok(HeightFunction { components: [fill_masked(a)?, fill_masked(b)?, fill_masked(c)?] })
     }
 
     /// [`HeightFunction::integrate`], with the masked share ([`HeightFunction::masked_fraction`])

@@ -28,6 +28,7 @@ pub(crate) mod curves;
 pub(crate) mod decomposition;
 pub(crate) mod gait;
 pub(crate) mod grid;
+pub(crate) mod fill;
 pub(crate) mod height;
 pub(crate) mod maps;
 pub(crate) mod minimum_perturbation;

@@ -26,6 +26,7 @@
 //! value, its fraction of the optimum, and its distance from the optimum (RMS over the phase,
 //! minimised over phase shifts, and Hausdorff), in units of w (κλ_s).
 
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::error::{require_positive, require_range, Error, Result};
 use crate::geometry::gait::{distances, phases, Circle, Fourier, Gait};
 use crate::geometry::grid::Grid;
@@ -102,7 +103,11 @@ impl OptimizeParams {
         require_range("iterations", self.iterations, 0, 100_000)?;
         require_steps(self.options.steps)?;
         let animal = Circle::new(self.amplitude, self.offset)?;
-        Ok((bound, animal, self.options.grid_with_margin("bound", bound, 1.05)?))
+        let grid = self.options.grid_with_margin("bound", bound, 1.05)?;
+        // The optimised gait may reach any shape within the bound.
+        let basis = self.model.build()?.basis().clone();
+        require_uncoiled(&basis, circle_shapes(bound, 0.0), "bound", bound)?;
+        Ok((bound, animal, grid))
     }
 }
 

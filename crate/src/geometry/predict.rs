@@ -27,6 +27,7 @@ use crate::geometry::sampled::{FlaggedNodes, SampledModel};
 use crate::physics::body::Frame;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::require_steps;
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::physics::solve::SolverStats;
 use serde::{Deserialize, Serialize};
 
@@ -98,8 +99,9 @@ pub struct Prediction {
     pub exp_map: Displacement,
     /// mpc solver record (mpc frame only).
     pub mpc: Option<MpcStats>,
-    /// Share of the gait's area on masked nodes: 0 (a single prediction refuses such a gait;
-    /// in a sweep `geometric` is then NaN, null in JSON).
+    /// Share of the gait's area on masked nodes, filled from the sound nodes up to
+    /// [`crate::geometry::fill::MAX_FILLED_SHARE`]; beyond it a single prediction refuses the
+    /// gait and a sweep's `geometric` is NaN (null in JSON).
     pub masked: f64,
     /// The grid's failed (masked) and ambiguous nodes as `[w1, w2]` (`masked_nodes`,
     /// `ambiguous_nodes`; absent from the points of a sweep, which share one grid).
@@ -120,7 +122,10 @@ impl PredictParams {
     pub fn sample_grid(&self) -> Result<Grid> {
         Circle::new(self.amplitude, self.offset)?;
         require_steps(self.options.steps)?;
-        self.options.grid_for("amplitude", self.amplitude)
+        let grid = self.options.grid_for("amplitude", self.amplitude)?;
+        let swimmer = self.model.build()?;
+        require_uncoiled(swimmer.basis(), circle_shapes(self.amplitude, self.offset), "amplitude", self.amplitude)?;
+        Ok(grid)
     }
 
     /// The work of sampling that grid ([`Work`]; no solve).
@@ -133,7 +138,7 @@ impl PredictParams {
 pub fn predict_on(analysis: &SampledModel, params: &PredictParams) -> Result<Prediction> {
     let gait = Circle::new(params.amplitude, params.offset)?;
     let o = &params.options;
-    let geometric = analysis.height(o.bracket).integrate(&gait)?;
+    let (geometric, masked) = analysis.height(o.bracket).integrate_sound(&gait)?;
     let mut stats = analysis.stats;
     let rft = analysis.rft(&gait, o.steps, &mut stats)?;
     Ok(Prediction {
@@ -146,7 +151,7 @@ pub fn predict_on(analysis: &SampledModel, params: &PredictParams) -> Result<Pre
         bracket: o.bracket,
         exp_map: exp_corrected(geometric).into(),
         mpc: analysis.mpc.as_ref().map(|m| m.stats),
-        masked: 0.0,
+        masked,
         flagged: Some(analysis.flagged()),
     })
 }

@@ -7,6 +7,7 @@
 //! with its masked share instead of refusing the whole sweep. Units as in predict:
 //! BL and rad per cycle in the model's frame.
 
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::error::{Error, Result};
 use crate::geometry::curves::{curve, CurveKind, CurveParams, Optimum};
 use crate::geometry::height::exp_corrected;
@@ -34,6 +35,9 @@ pub struct SweepParams {
     pub options: AnalysisOptions,
 }
 
+/// Most amplitudes of one sweep (the points of its curve).
+pub const MAX_AMPLITUDES: usize = 1000;
+
 impl SweepParams {
     /// The `amplitude` (or `sidewinding`) curve with direct RFT that the sweep is, once its
     /// amplitudes are checked.
@@ -43,10 +47,16 @@ impl SweepParams {
         let (Some(&from), Some(&to)) = (a.first(), a.last()) else {
             return Err(Error::param("amplitudes", "needs at least two amplitudes"));
         };
+        if n > MAX_AMPLITUDES {
+            return Err(Error::param("amplitudes", format!("at most {MAX_AMPLITUDES} values, got {n}")));
+        }
         let step = (to - from) / (n.max(2) - 1) as f64;
         if n < 2 || a.iter().enumerate().any(|(i, &x)| (x - (from + i as f64 * step)).abs() > 1e-9 * (1.0 + to.abs())) {
             return Err(Error::param("amplitudes", format!("needs at least two ascending, evenly spaced values, got {a:?}")));
         }
+        // The curve checks its largest gait too, but under the name `to`.
+        let basis = self.model.build()?.basis().clone();
+        require_uncoiled(&basis, circle_shapes(to, self.offset), "amplitudes", to)?;
         let kind = if self.sidewinding { CurveKind::Sidewinding } else { CurveKind::Amplitude };
         Ok(CurveParams {
             model: self.model.clone(),

@@ -21,6 +21,7 @@
 
 pub(crate) mod body;
 pub(crate) mod branches;
+pub mod coiling;
 pub(crate) mod connection;
 pub(crate) mod contact;
 pub mod mirror;

@@ -96,7 +96,7 @@ pub struct CurvePoint {
     /// Direct RFT (when requested; it needs no grid, so masked nodes do not withhold it).
     pub rft: Option<Displacement>,
     /// Share of the gait's area on masked nodes ([`HeightFunction::masked_fraction`]): filled
-    /// from the sound nodes up to [`crate::geometry::fill::MAX_FILLED_SHARE`], beyond it the
+    /// from the sound nodes up to [`crate::geometry::MAX_FILLED_SHARE`], beyond it the
     /// reason `geometric` is withheld.
     pub masked: f64,
 }

@@ -28,7 +28,7 @@
 //! Masked nodes (NaN, failed solves) are never integrated silently: a gait whose integral
 //! reads one is refused with the fraction of its area that is masked
 //! ([`HeightFunction::masked_fraction`]) when that share is above
-//! [`crate::geometry::fill::MAX_FILLED_SHARE`], and below it integrated over the field filled
+//! [`crate::geometry::MAX_FILLED_SHARE`], and below it integrated over the field filled
 //! from the sound nodes, with the share reported.
 //! [`exp_corrected`] is the SI's e^{ξ̄T}: the displacement reached by moving with the constant
 //! cycle-averaged body velocity ξ̄ = Δ_GM / T for one period.
@@ -96,8 +96,8 @@ impl HeightFunction {
     }
 
     /// [`HeightFunction::integrate`] and the masked share of the gait's area: up to
-    /// [`MAX_FILLED_SHARE`] the masked nodes are filled from the sound ones
-    /// ([`crate::geometry::fill`]), beyond it the gait is refused.
+    /// [`crate::geometry::MAX_FILLED_SHARE`] the masked nodes are filled from the sound ones
+    /// (`geometry/fill.rs`), beyond it the gait is refused.
     pub fn integrate_sound(&self, gait: &dyn Gait) -> Result<([f64; 3], f64)> {
         self.integrate_filled(gait)?.map_err(|share| {
             Error::param(
@@ -112,7 +112,7 @@ impl HeightFunction {
     }
 
     /// The integral over the field with its masked nodes filled and the masked share, when that
-    /// share is at most [`MAX_FILLED_SHARE`]; else the share as `Err`.
+    /// share is at most [`crate::geometry::MAX_FILLED_SHARE`]; else the share as `Err`.
     pub fn integrate_filled(&self, gait: &dyn Gait) -> Result<std::result::Result<([f64; 3], f64), f64>> {
         let share = self.masked_fraction(gait)?;
         if share > MAX_FILLED_SHARE {

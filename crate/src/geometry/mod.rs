@@ -40,6 +40,7 @@ pub(crate) mod sweep;
 pub(crate) mod track;
 
 pub use bands::{runs, Band, BandEntry, Spread, Vary};
+pub use fill::MAX_FILLED_SHARE;
 pub use budget::{Work, COSTLIEST_SECONDS_PER_UNIT, WORK_LIMIT};
 pub use curves::{curve, curve_series, Curve, CurveKind, CurvePoint, CurveSeries, CurveParams, Optimum};
 pub use decomposition::{body_velocity_integral, decompose, mean_residual, Decomposition, ErrorBudget};

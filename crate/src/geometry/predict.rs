@@ -100,7 +100,7 @@ pub struct Prediction {
     /// mpc solver record (mpc frame only).
     pub mpc: Option<MpcStats>,
     /// Share of the gait's area on masked nodes, filled from the sound nodes up to
-    /// [`crate::geometry::fill::MAX_FILLED_SHARE`]; beyond it a single prediction refuses the
+    /// [`crate::geometry::MAX_FILLED_SHARE`]; beyond it a single prediction refuses the
     /// gait and a sweep's `geometric` is NaN (null in JSON).
     pub masked: f64,
     /// The grid's failed (masked) and ambiguous nodes as `[w1, w2]` (`masked_nodes`,

@@ -80,7 +80,8 @@ test('a sweep whose large gaits reach failed nodes keeps them, withheld and coun
   // The bare sidewinding law on a 21-node grid of half-width 12 fails a few solves at w1 > 9
   // (4 nodes, measured; the connection residual is ~0.9 there: no linear connection fits).
   // The amplitudes whose circles reach them keep their direct RFT (no grid involved); their
-  // geometric value is null with its masked share.
+  // geometric value is integrated over the field filled from the sound nodes while the masked
+  // share is at most MAX_FILLED_SHARE (2 %, geometry/fill.rs), else null with its share.
   const s = json('sweep', '--substrate', 'sidewinding', '--grid', '21', '--range', '12', '--amplitudes', '1:11:1');
   assert.equal(s.length, 11);
   assert.ok(s[0].solver.failures > 0, 'this model does fail some solves');
@@ -88,11 +89,16 @@ test('a sweep whose large gaits reach failed nodes keeps them, withheld and coun
   assert.ok(masked.length > 0 && masked.length < s.length, `${masked.length} masked of ${s.length}`);
   for (const p of s) {
     assert.ok(Number.isFinite(p.rft.bl) && p.rft.bl > 0, `rft at ${p.amplitude}`);
-    if (p.masked > 0) assert.equal(p.geometric.dx, null, `withheld at ${p.amplitude}`);
+    if (p.masked > 0.02) assert.equal(p.geometric.dx, null, `withheld at ${p.amplitude}`);
     else assert.ok(Number.isFinite(p.geometric.dx), `geometric at ${p.amplitude}`);
   }
+  assert.ok(masked.some((p) => p.masked <= 0.02) && masked.some((p) => p.masked > 0.02), 'both a filled and a withheld gait');
   // Small circles stay away from the failed nodes.
   assert.equal(s[0].masked, 0);
+  const small = masked.find((p) => p.masked <= 0.02);
+  const filled = json('predict', '--substrate', 'sidewinding', '--grid', '21', '--range', '12', '--amplitude', String(small.amplitude));
+  assert.equal(filled.masked, small.masked);
+  assert.equal(filled.geometric.dx, small.geometric.dx);
   const big = masked.at(-1).amplitude;
   const line = fails(2, 'predict', '--substrate', 'sidewinding', '--grid', '21', '--range', '12', '--amplitude', String(big));
   assert.match(line, /\d % of the gait's area lies on grid nodes where the force balance failed/);

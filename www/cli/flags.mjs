@@ -76,7 +76,7 @@ export const FLAGS = {
   w1: f('w1', T.real, 'a', 'shape coordinate w1 (sin mode)'),
   w2: f('w2', T.real, 'b', 'shape coordinate w2 (cos mode)'),
   range: f('range', T.positive, 'R', 'grid half-width: w1, w2 in [-R, R]'),
-  grid: f('grid', T.count, 'm', 'grid points per axis'),
+  grid: f('grid', OPTIONS ? T.between(...OPTIONS.grid_nodes) : T.count, 'm', `grid points per axis${OPTIONS ? ` (${OPTIONS.grid_nodes.join('..')})` : ''}`),
   amplitude: f('amplitude', T.nonneg, 'r', 'gait radius r = kappa_m lambda_s'),
   amplitudes: f('amplitudes', T.range, 'a:b:step', 'gait radii a, a+step, ..., <= b'),
   offset: f('offset', T.real, 'xc', 'gait centre x_c on the w1 axis (default 0)'),
@@ -126,3 +126,16 @@ export const SUBSTRATE_FLAGS = [...new Set(Object.values(SUBSTRATES).flatMap((s)
 export const MODEL = ['substrate', 'preset', ...SUBSTRATE_FLAGS, 'waves', 'segments', 'frame', 'directions'];
 /** The parsed catalogue (null without a wasm build). */
 export { catalogue };
+
+/** A refusal of the bindings in the user's words: a parameter key the bindings name in
+ *  backquotes (`drag_ratio`, `points`) becomes the flag of `flags` (a command's flag list) that
+ *  sets it (--drag-ratio, --samples), where that flag is spelt otherwise. */
+export function inUserWords(message, flags) {
+  let out = message;
+  for (const flag of flags) {
+    const key = FLAGS[flag]?.key;
+    if (!key || key === flag || flags.includes(key)) continue;
+    out = out.split(`\`${key}\``).join(`--${flag}`);
+  }
+  return out;
+}

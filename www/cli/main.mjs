@@ -5,7 +5,7 @@
 // The parser is table driven: FLAGS describes every flag once, SUBSTRATES lists each
 // substrate with its own parameter flags, COMMANDS lists each command with its flags.
 // Adding a substrate or a flag is adding a row; existing rows never change.
-import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS, catalogueHelp } from './flags.mjs';
+import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS, catalogueHelp, inUserWords } from './flags.mjs';
 import { load } from './bindings.mjs';
 import { idOf } from '../catalogue.js';
 import { GEOMETRY } from './geometry.mjs';
@@ -144,6 +144,20 @@ export async function main(all, io) {
     return 0;
   }
   const g = load();
+  try {
+    return await solveAndPrint(g, cmd, opts, positional, threads, io);
+  } catch (e) {
+    // Only the bindings' refusals (plain Errors) are reworded; a bug keeps its message.
+    if (e instanceof Error && e.constructor === Error) e.message = inUserWords(e.message, cmd.flags);
+    throw e;
+  }
+}
+
+async function solveAndPrint(g, cmd, opts, positional, threads, io) {
+  // Every input check and work budget of the command (its `check`, which solves nothing) runs
+  // before its first solve, so a refusal never follows minutes of work (the command's own
+  // grid is refused by the bindings before they solve; its bands here, before the base).
+  cmd.check?.(g, opts, positional);
   const out = plain(threads > 1 ? await runPooled(cmd, g, opts, positional, threads) : cmd.run(g, opts, positional));
   io.stdout.write(JSON.stringify(out) + '\n');
   return 0;

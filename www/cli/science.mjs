@@ -41,10 +41,22 @@ function predictWith(g, run, p) {
   return addScience(g, flags, withPresetAmplitude(g, rest), plain(run(g, rest)));
 }
 
+/** Refuses a work estimate `w` (the bindings' `work`) beyond the limit unless `force`, as the
+ *  bindings would once they start; returns `w`. */
+export function refuseBeyond(w, force) {
+  if (w && w.within === false && !force) {
+    // The bindings' own wording (geometry/budget.rs), which they give once a run starts.
+    const limit = w.limit.toExponential(1).replace('+', '');
+    const seconds = Math.round((w.seconds * w.limit) / w.estimate);
+    throw new Error(`invalid parameter \`grid\`: ${w.summary}: beyond the limit of ${limit} units (up to ${seconds} s); reduce \`grid\` (or \`directions\`, \`segments\`), or set \`force: true\` (\`--force\` in the CLI) to run it anyway`);
+  }
+  return w;
+}
+
 /** The work of the science keys `flags` ask for on one predict-like `params` (see addScience). */
 function checkScience(g, { decompose, vary }, params) {
-  if (decompose) g.work('decompose', params);
-  if (vary) g.work('predict', params, vary);
+  if (decompose) refuseBeyond(g.work('decompose', params), params.force);
+  if (vary) refuseBeyond(g.work('predict', params, vary), params.force);
 }
 
 /** The model of each point of a sweep: its parameters at every amplitude. */
@@ -96,7 +108,7 @@ export function withScience(commands) {
     check(g, p) {
       const { vary, ...rest } = p;
       const w = curve.check(g, rest);
-      if (vary) g.work('curve', rest, vary);
+      if (vary) refuseBeyond(g.work('curve', rest, vary), rest.force);
       return w;
     },
   };

@@ -27,6 +27,8 @@ export const T = {
   nonneg: number((v) => v >= 0, '>= 0'),
   count: number((v) => whole(v, 1), `an integer in 1..${Number.MAX_SAFE_INTEGER}`),
   whole: number((v) => whole(v, 0), `an integer in 0..${Number.MAX_SAFE_INTEGER}`),
+  /** An integer in lo..=hi (a range the bindings give). */
+  between: (lo, hi) => number((v) => Number.isSafeInteger(v) && v >= lo && v <= hi, `an integer in ${lo}..${hi}`),
   boolean: Object.assign(() => true, { boolean: true }),
   string: (raw, flag) => {
     if (raw === '') throw new UsageError(`--${flag} needs a non-empty value`);

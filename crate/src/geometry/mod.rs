@@ -29,6 +29,7 @@ pub(crate) mod decomposition;
 pub(crate) mod family;
 pub(crate) mod gait;
 pub(crate) mod grid;
+pub(crate) mod fill;
 pub(crate) mod height;
 pub(crate) mod magnus;
 pub(crate) mod maps;
@@ -42,6 +43,7 @@ pub(crate) mod sweep;
 pub(crate) mod track;
 
 pub use bands::{runs, Band, BandEntry, Spread, Vary};
+pub use fill::MAX_FILLED_SHARE;
 pub use budget::{Work, COSTLIEST_SECONDS_PER_UNIT, WORK_LIMIT};
 pub use curves::{curve, curve_series, Curve, CurveKind, CurvePoint, CurveSeries, CurveParams, Optimum};
 pub use decomposition::{body_velocity_integral, decompose, decompose_with, decompose_work, directional_integral, mean_residual, Decomposition, DirectionalCost, ErrorBudget, Estimate};

@@ -22,6 +22,7 @@
 
 pub(crate) mod body;
 pub(crate) mod branches;
+pub mod coiling;
 pub(crate) mod connection;
 pub(crate) mod contact;
 pub(crate) mod directional;

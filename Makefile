@@ -1,6 +1,7 @@
 # geophase: the two README commands are `make serve` and `make test`.
-#   make setup   install what is missing (rust wasm target, wasm-bindgen-cli, wasm-pack,
-#                chromium + chromedriver, node devDependencies); skips what is there
+#   make setup   install what building and serving needs (rust wasm target, wasm-bindgen-cli,
+#                binaryen); skips what is there. The test tools (wasm-pack, chromium +
+#                chromedriver, playwright-core) come with `make test` (scripts/setup.sh test)
 #   make build   wasm for the web (www/pkg) and for node (www/pkg-node)
 #   make serve   setup + build + serve www/ on http://127.0.0.1:$(PORT)/
 #   make test    setup + build + every test (native, wasm in node and Chromium,
@@ -14,10 +15,10 @@ export PATH := $(HOME)/.cargo/bin:$(PATH)
 
 .PHONY: setup build serve test bench reproduce clean
 setup:
-	bash scripts/setup.sh
+	bash scripts/setup.sh serve
 
 build: setup
-	bash scripts/build.sh
+	@t0=$$SECONDS; bash scripts/build.sh && echo "[build] took $$((SECONDS - t0)) s"
 
 serve: build
 	PORT=$(PORT) node scripts/serve.mjs

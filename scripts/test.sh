@@ -7,7 +7,7 @@
 #   wasm-pack    wasm-pack test --headless --chrome crate
 #   cli      node --test tests/node/      (the node CLI, against www/pkg-node)
 #   e2e      node --test tests/e2e/       (playwright-core + Chromium, against www/)
-#   setup and build come first (scripts/setup.sh, scripts/build.sh); if either fails, stop.
+#   setup and build come first (scripts/setup.sh test, scripts/build.sh); if either fails, stop.
 set -uo pipefail
 
 TAG=test
@@ -20,7 +20,7 @@ STEP_TIMEOUT="${GEOPHASE_STEP_TIMEOUT:-1500}"   # seconds per step, so a hang ca
 STEPS="${GEOPHASE_TEST_STEPS:-setup build native wasm-node wasm-browser wasm-pack cli e2e}"
 export RUNNER=CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER
 
-run_setup()        { bash scripts/setup.sh; }
+run_setup()        { bash scripts/setup.sh test; }
 run_build()        { bash scripts/build.sh; }
 
 run_native()       { cargo test --workspace --no-fail-fast \

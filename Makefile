@@ -6,6 +6,8 @@
 #   make serve   setup + build + serve www/ on http://127.0.0.1:$(PORT)/
 #   make test    setup + build + every test (native, wasm in node and Chromium,
 #                wasm-pack, node CLI, playwright e2e), with a timing per step
+#   make dist    build + the hostable site in dist/ (www/ without the CLI's files), with .gz
+#                and .br precompressed copies (scripts/dist.mjs)
 #   make bench   time the CLI on the built-in example
 #   make reproduce  build + recompute the paper's figures into docs/reproduction and
 #                docs/REPRODUCTION.md (scripts/reproduce.sh)
@@ -13,7 +15,7 @@ SHELL := /bin/bash
 PORT ?= 8080
 export PATH := $(HOME)/.cargo/bin:$(PATH)
 
-.PHONY: setup build serve test bench reproduce clean
+.PHONY: setup build serve dist test bench reproduce clean
 setup:
 	bash scripts/setup.sh serve
 
@@ -22,6 +24,9 @@ build: setup
 
 serve: build
 	PORT=$(PORT) node scripts/serve.mjs
+
+dist: build
+	node scripts/dist.mjs
 
 # test.sh runs setup and build itself, as timed steps.
 test:
@@ -34,4 +39,4 @@ reproduce: build
 	bash scripts/reproduce.sh
 
 clean:
-	rm -rf www/pkg www/pkg-node tests/e2e/artifacts
+	rm -rf www/pkg www/pkg-node tests/e2e/artifacts dist

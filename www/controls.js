@@ -3,6 +3,8 @@
 // option. Reads them into the parameter objects of the bindings, and fills them from a preset
 // or a measured template.
 import { idOf, tooltip } from './catalogue.js';
+import { setZeroBelow } from './format.js';
+import { helpButton } from './help.js';
 
 const $ = (id) => document.getElementById(id);
 const BASE_ID = 'base-substrate';
@@ -10,13 +12,60 @@ const SIDEWINDING = 'sidewinding';
 /** The catalogue (makeCatalogue of the bindings' substrates()), set by initControls. */
 let cat;
 
-/** A number from an input, or an Error naming the field. */
+/** The engine's range of each input, by id ({min, max, min_exclusive, integer}): the
+ *  catalogue's parameters, the body's waves and the grid's nodes per axis (the same limits
+ *  the bindings check), so an input never accepts what the engine refuses. */
+const limits = new Map();
+
+const rangeText = (l) => `${l.min_exclusive ? '>' : '≥'} ${l.min}${l.max !== undefined ? ` and ≤ ${l.max}` : ''}`;
+
+/** Shows `message` beside input `el` (empty clears it); the field is marked invalid too. */
+function fieldError(el, message) {
+  el.setCustomValidity(message);
+  el.setAttribute('aria-invalid', message ? 'true' : 'false');
+  let note = el.parentElement.querySelector(':scope > .field-error');
+  if (!message) {
+    note?.remove();
+    return;
+  }
+  if (!note) {
+    note = document.createElement('span');
+    note.className = 'field-error';
+    note.id = `${el.id}-error`;
+    note.setAttribute('role', 'alert');
+    el.after(note);
+  }
+  note.textContent = message;
+}
+
+/** A number from an input within its range, or an Error naming the field (also shown beside it). */
 function num(id, label) {
   const el = $(id);
   if (!el) throw new Error(`internal error: no input #${id}`);
   const v = el.value.trim() === '' ? NaN : Number(el.value);
-  if (!Number.isFinite(v)) throw new Error(`${label}: enter a number (got "${el.value}")`);
+  const l = limits.get(id);
+  let message = '';
+  if (!Number.isFinite(v)) message = `enter a number (got "${el.value}")`;
+  else if (l?.integer && !Number.isInteger(v)) message = `enter a whole number (got ${v})`;
+  else if (l && (v < l.min || (l.min_exclusive && v <= l.min) || (l.max !== undefined && v > l.max))) {
+    message = `must be ${rangeText(l)} (got ${v})`;
+  }
+  fieldError(el, message);
+  if (message) throw Object.assign(new Error(`${label}: ${message}`), { field: id });
   return v;
+}
+
+/** The number in input `id` within its engine range (an Error naming `label` if not). */
+export const readNumber = (id, label) => num(id, label);
+
+/** Takes the limits of input `id` (and sets its min/max/step for the browser's own checks). */
+function limit(id, l) {
+  limits.set(id, l);
+  const el = $(id);
+  if (!el) return;
+  el.min = String(l.min);
+  if (l.max !== undefined) el.max = String(l.max);
+  el.step = l.integer ? '1' : 'any';
 }
 
 const substrateId = () => $('substrate').value;
@@ -31,6 +80,7 @@ function numberInput(param, value) {
   Object.assign(input, { id: param.id, type: 'number', value: String(value ?? param.default), step: 'any' });
   input.min = String(param.min);
   input.max = String(param.max);
+  limits.set(param.id, param);
   input.dataset.testid = param.id;
   input.dataset.key = param.key;
   label.append(input);
@@ -40,6 +90,7 @@ function numberInput(param, value) {
     unit.textContent = param.unit;
     label.append(' ', unit);
   }
+  label.append(...helpButton(tooltip(param)));
   return label;
 }
 
@@ -82,15 +133,16 @@ export function readModel() {
 export function readGait() {
   const amplitude = num('amplitude', 'amplitude');
   const offset = num('offset', 'offset');
-  if (amplitude <= 0) throw new Error(`amplitude: must be > 0 (got ${amplitude})`);
-  if (Math.abs(offset) >= amplitude) throw new Error(`offset: |offset| must be < amplitude (${amplitude}), got ${offset}`);
+  if (Math.abs(offset) >= amplitude) {
+    const message = `|offset| must be < amplitude (${amplitude}), got ${offset}`;
+    fieldError($('offset'), message);
+    throw Object.assign(new Error(`offset: ${message}`), { field: 'offset' });
+  }
   return { amplitude, offset };
 }
 
 export function readGrid() {
-  const g = num('grid', 'grid');
-  if (!Number.isInteger(g)) throw new Error(`grid: enter a whole number (got ${g})`);
-  return g;
+  return num('grid', 'grid');
 }
 
 /** Options of predict and the sweep that do not change the height function. */
@@ -164,6 +216,7 @@ export function setPresets(presets) {
  */
 export function initControls({ catalogue, onModel, onGait, onOptions, onPreset, onComponent }) {
   cat = catalogue;
+  setZeroBelow(cat.raw.tolerance);
   const select = $('substrate');
   for (const s of cat.substrates) {
     const o = new Option(s.label, s.name);
@@ -174,6 +227,10 @@ export function initControls({ catalogue, onModel, onGait, onOptions, onPreset, 
   const waves = cat.body.find((p) => p.key === 'waves');
   $('waves').value = String(waves.default);
   $('waves').title = tooltip(waves);
+  limit('waves', waves);
+  limit('grid', { ...cat.raw.grid, integer: true });
+  limit('amplitude', { min: 0, min_exclusive: true });
+  $('grid').title += `; ${cat.raw.grid.min} to ${cat.raw.grid.max} (the engine's limits)`;
   renderSubstrateParams();
   setGridDefault();
 

@@ -14,6 +14,8 @@
 // width, height} in CSS px, w1/w2 [min, max]); the heatmap image is kept so that each move
 // only repaints the overlay.
 const HIT_PX = 12;
+/** A finger covers more than a mouse pointer: a 44 px target (the usual minimum for touch). */
+const HIT_PX_TOUCH = 22;
 const SAMPLES = 160;
 
 const rot = (phi, [x, y]) => [Math.cos(phi) * x - Math.sin(phi) * y, Math.sin(phi) * x + Math.cos(phi) * y];
@@ -155,7 +157,7 @@ export class GaitHandles {
     const px = this.at(e);
     const hit = Object.entries(handlesOf(this.gait))
       .map(([name, w]) => [name, Math.hypot(...this.toPx(w).map((v, i) => v - px[i]))])
-      .filter(([, d]) => d <= HIT_PX)
+      .filter(([, d]) => d <= (e.pointerType === 'touch' ? HIT_PX_TOUCH : HIT_PX))
       .sort((a, b) => a[1] - b[1])[0];
     try {
       this.canvas.setPointerCapture(e.pointerId);

@@ -7,7 +7,8 @@ import { rftOf } from './analysis.js';
 import { observedPath } from './observed.js';
 import { gaitSpec } from './gait-handles.js';
 import { reportError, clearError, warn, begin } from './status.js';
-import { readGait, readOptions, setGait } from './controls.js';
+import { readGait, readNumber, readOptions, setGait } from './controls.js';
+import { setNote as setTemplateNote } from './panels/template.js';
 import { showPrediction } from './panels/performance.js';
 import { percent } from './format.js';
 import * as view from './view.js';
@@ -43,7 +44,10 @@ export function showGeometric(entry, spec) {
     reportError('gait', e);
     return false;
   }
-  warn('masked', shown.masked > 0 ? `${percent(shown.masked)} of the gait's area lies on grid nodes where the force balance failed: the geometric prediction is withheld (direct RFT still runs); move the gait or change the model` : '');
+  warn('masked', !(shown.masked > 0) ? ''
+    : shown.geometric
+      ? `${percent(shown.masked)} of the gait's area lies on grid nodes where the force balance failed: the geometric prediction (marked †) is from the rest of the gait`
+      : `${percent(shown.masked)} of the gait's area lies on grid nodes where the force balance failed: the geometric prediction is withheld (direct RFT still runs); move the gait or change the model`);
   state.gaitMark = { amplitude: spec.kind === 'offset' ? spec.amplitude : null, geometric: shown.geometric };
   redrawPerformance();
   const known = entry.rft.get(JSON.stringify(spec));
@@ -132,7 +136,24 @@ export function onGaitMode(mode) {
   onHandleCommit(gait);
 }
 
-export function onTemplate(gait) {
-  setGait(gait);
+/** "use this template": the data's waves n (when within the engine's range), amplitude and
+ *  offset into the controls, said beside the button, then one model update. */
+export function onTemplate({ waves, amplitude, offset }) {
+  const set = [];
+  const previous = $('waves').value;
+  if (Number.isFinite(waves)) {
+    $('waves').value = String(waves);
+    try {
+      readNumber('waves', 'waves n');
+      set.push(`waves n = ${waves}`);
+    } catch {
+      $('waves').value = previous;
+      try { readNumber('waves', 'waves n'); } catch { /* an invalid field keeps its own message beside it */ }
+      set.push(`waves n kept at ${previous} (the fit's ${waves} is outside the engine's range)`);
+    }
+  }
+  setGait({ amplitude, offset });
+  set.push(`κmλs (amplitude) = ${amplitude}`, `offset x_c = ${offset}`);
+  setTemplateNote(`set ${set.join(', ')}`);
   onGait();
 }

@@ -9,14 +9,17 @@
 // sweep, "computing…" until each arrives. A newer change cancels older work (AbortSignal);
 // cancel keeps the previous result. Every failure shows up in the status area.
 import init, * as gp from './pkg/geophase.js';
-import { Compute } from './rpc.js';
+import { Compute, shareWasmModule } from './rpc.js';
+import { compileWasm } from './wasm.js';
+import { registerOffline } from './offline.js';
+import { initHelp } from './help.js';
 import { Pool } from './pool.js';
 import { Analyses } from './analysis.js';
 import { GaitHandles } from './gait-handles.js';
 import { observedPath } from './observed.js';
 import { onCanvasResize } from './canvas.js';
 import { makeCatalogue } from './catalogue.js';
-import { begin, reportError, onCancel } from './status.js';
+import { begin, reportError, clearError, onCancel } from './status.js';
 import { budgeted } from './budget.js';
 import { initControls, readModel, readGait, readGrid, readComponent, readOptions, setPresets } from './controls.js';
 import { initDataPanel, format, setSource, showWarnings } from './panels/data.js';
@@ -82,9 +85,12 @@ function hasWasmSimd() {
 async function main() {
   window.addEventListener('error', (e) => reportError('page', e.error ?? e.message));
   window.addEventListener('unhandledrejection', (e) => reportError('page', e.reason));
+  initHelp();
   const end = begin('wasm');
   try {
-    await init();
+    const module = await compileWasm(new URL('./pkg/geophase_bg.wasm', import.meta.url));
+    await init({ module_or_path: module });
+    shareWasmModule(module);
     app.gp = gp;
     $('version').textContent = app.gp.version();
     end();
@@ -119,6 +125,7 @@ async function main() {
   // The source label changes only once the new files have loaded: a failed load keeps the
   // previous data, its label and its modes.
   const loadFiles = async (files, name) => {
+    clearError('files'); // a new load supersedes the refusal of the previous one
     const previous = state.files;
     state.files = files;
     if (await runPca()) {
@@ -126,7 +133,8 @@ async function main() {
       view.onSource(files, name);
     } else if (state.files === files) state.files = previous;
   };
-  const start = view.init({ gp: app.gp, readModel, readGait, readGrid, readOptions, readComponent, results: shownResults, loadFiles,
+  const usePreset = (name) => { $('preset').value = name; onPreset(name); };
+  const start = view.init({ gp: app.gp, readModel, readGait, readGrid, readOptions, readComponent, results: shownResults, loadFiles, usePreset,
     // The animation in the model's frame (mpc: the analysis' β; see Analysis.in_frame).
     inFrame: (a, g) => currentAnalysis()?.analysis.in_frame(a, g.amplitude, g.offset) ?? a });
   state.files = start.files;
@@ -147,7 +155,8 @@ async function main() {
   onCanvasResize(document.querySelectorAll('canvas'), redrawAll);
   app.handles.setGait(circleOfControls());
   runPca();
-  onModel();
+  await onModel();
+  registerOffline();
 }
 
 main();

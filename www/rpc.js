@@ -1,6 +1,14 @@
 // Main-thread client of worker.js: call(type, payload) -> Promise of the value.
 // Errors reject with an Error carrying `.internal`. If the wasm traps, the
-// worker is replaced, so later calls still work.
+// worker is replaced, so later calls still work. Every worker gets the page's compiled
+// WebAssembly.Module as its first message ({wasmModule}), so the wasm is fetched and compiled
+// once for the page and all its workers (a worker without one loads it itself).
+
+let wasmModule = null;
+/** The compiled module handed to every worker started from now on. */
+export function shareWasmModule(module) {
+  wasmModule = module;
+}
 
 export class Compute {
   constructor(url = new URL('./worker.js', import.meta.url)) {
@@ -12,6 +20,7 @@ export class Compute {
 
   start() {
     this.worker = new Worker(this.url, { type: 'module' });
+    if (wasmModule) this.worker.postMessage({ wasmModule });
     this.worker.onmessage = (e) => this.receive(e.data);
     this.worker.onerror = (e) => {
       // The worker script itself failed (load error, syntax error): fail everything pending.

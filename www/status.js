@@ -14,6 +14,7 @@ const errors = new Map();  // kind -> message
 const timings = new Map(); // kind -> ms
 const warnings = new Map(); // kind -> message
 let ticker = 0;
+let cancelledRun = false; // the last action was cancelled: the screen shows older results
 let started = 0;
 let done = 0;
 
@@ -23,7 +24,7 @@ function render() {
   body.dataset.done = String(done);
   const state = running.size ? 'busy' : errors.size ? 'error' : 'idle';
   body.dataset.state = state;
-  statusEl.dataset.state = state;
+  statusEl.dataset.state = state === 'idle' && cancelledRun ? 'cancelled' : state;
   if (running.size) {
     const t0 = Math.min(...[...running.values()].map((r) => r.t0));
     const elapsed = (performance.now() - t0) / 1000;
@@ -32,6 +33,8 @@ function render() {
     ticker ||= setInterval(render, 500);
   } else if (errors.size) {
     statusEl.textContent = `${errors.size} error${errors.size > 1 ? 's' : ''} (see below)`;
+  } else if (cancelledRun) {
+    statusEl.textContent = 'cancelled: the plots and numbers are the last finished ones, not those of the controls (change a control to compute again)';
   } else {
     const t = [...timings].map(([k, ms]) => `${k} ${ms < 1000 ? `${Math.round(ms)} ms` : `${(ms / 1000).toFixed(1)} s`}`);
     statusEl.textContent = `ready${t.length ? ` (${t.join(', ')})` : ''}`;
@@ -53,6 +56,7 @@ export function begin(kind) {
   const token = Symbol(kind);
   running.set(token, { kind, t0: performance.now() });
   errors.delete(kind);
+  cancelledRun = false;
   render();
   let ended = false;
   return (error) => {
@@ -94,6 +98,7 @@ export function progress(doneN, total) {
 /** The cancel button calls `fn` (which stops the newest work; results on screen stay). */
 export function onCancel(fn) {
   cancelEl.addEventListener('click', () => {
+    cancelledRun = running.size > 0;
     fn();
     document.body.dataset.cancelled = String(Number(document.body.dataset.cancelled ?? 0) + 1);
   });

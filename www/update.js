@@ -119,7 +119,17 @@ async function runSweepRft(entry, sweep, signal) {
 }
 
 /** A model (or sweep) change: one analysis (cached by its parameters), then RFT. */
+/** The head frame turns with the head's own swing, so the connection there is large and
+ *  the first-order height-function prediction misses most of the motion (the paper uses the
+ *  mean and minimum-perturbation frames): say so beside the numbers. */
+function warnFrame() {
+  warn('frame', $('frame').value === 'head'
+    ? 'head frame: this frame swings with the head, so the connection is large and the geometric (height-function) prediction can be far from direct RFT; the paper uses the mean or mpc frame'
+    : '');
+}
+
 export async function onModel() {
+  warnFrame();
   refreshPresetNote();
   view.onModel();
   state.work?.abort();

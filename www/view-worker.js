@@ -5,7 +5,8 @@
 import init, * as gp from './pkg/geophase.js';
 import { pcaOf } from './midlines.js';
 
-const ready = init();
+/** The wasm instance: from the page's compiled module (rpc.js sends it first), else loaded here. */
+let ready = null;
 
 const methods = {
   pca: ({ files, opts }) => pcaOf(gp, files, opts),
@@ -15,9 +16,14 @@ const methods = {
   preset_example: ({ name }) => gp.preset_example(name),
 };
 
-self.onmessage = async ({ data: { id, type, payload } }) => {
+self.onmessage = async ({ data }) => {
+  if (data?.wasmModule) {
+    ready = init({ module_or_path: data.wasmModule });
+    return;
+  }
+  const { id, type, payload } = data;
   try {
-    await ready;
+    await (ready ??= init());
     const method = methods[type];
     if (!method) throw new Error(`internal error: unknown method ${type}`);
     postMessage({ id, type: 'result', value: await method(payload) });

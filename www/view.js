@@ -23,7 +23,7 @@ import { svgPerformance } from './panels/performance.js';
 import * as band from './panels/band.js';
 
 const $ = (id) => document.getElementById(id);
-let ctx; // {gp, readModel, readGait, readGrid, readOptions, readComponent, results, loadFiles}
+let ctx; // {gp, readModel, readGait, readGrid, readOptions, readComponent, results, loadFiles, usePreset}
 let worker;
 const data = { pca: null, height: null, curves: {}, optimum: null, animation: null, params: {} };
 const gen = {};
@@ -302,7 +302,9 @@ export function init(c) {
   select.addEventListener('change', () => {
     if (!select.value) return;
     try {
+      // The example is the animal's data: the model follows with the animal's preset.
       ctx.loadFiles(exampleFiles(select.value), `example: ${select.value}`);
+      ctx.usePreset?.(select.value);
     } catch (e) {
       reportError('example', e);
     }

@@ -7,7 +7,8 @@
 import init, * as gp from './pkg/geophase.js';
 import { pcaOf } from './midlines.js';
 
-const ready = init();
+/** The wasm instance: from the page's compiled module (rpc.js sends it first), else loaded here. */
+let ready = null;
 
 const methods = {
   version: () => gp.version(),
@@ -50,9 +51,13 @@ function transferables(value, list = []) {
 }
 
 self.onmessage = async (event) => {
+  if (event.data?.wasmModule) {
+    ready = init({ module_or_path: event.data.wasmModule });
+    return;
+  }
   const { id, type, payload } = event.data;
   try {
-    await ready;
+    await (ready ??= init());
     const method = Object.hasOwn(methods, type) ? methods[type] : null;
     if (!method) throw new Error(`internal error: unknown worker method ${type}`);
     const value = await method(payload);

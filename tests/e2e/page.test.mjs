@@ -325,15 +325,17 @@ test('granular-subsurface (small grid) finishes with finite numbers and solver c
 
 test('every substrate runs in the page (one full update each), and the sidewinder preset', async (t) => {
   // A gait that reads grid nodes where the force balance failed keeps its direct RFT, and its
-  // geometric cell says "masked" with the share in the warnings instead of a number (the bare
-  // sidewinding law on the worm example's large gait may reach such nodes at w1 > 8).
+  // geometric cell shows the engine's value from the sound part marked †, or says "withheld",
+  // with the share in the warnings (the bare sidewinding law on the worm example's large gait
+  // may reach such nodes at w1 > 8).
   const check = async (name) => {
     const ms = await updateMs();
     t.diagnostic(`${name}: grid ${await inputValue('grid')}, update ${ms} ms, sweep ${await text('sweep-solver')}`);
     const rft = await value('rft-bl');
     assert.ok(Number.isFinite(rft) && rft > 0, `${name} rft-bl = ${rft}`);
-    if ((await text('gm-bl')) === 'masked') {
-      t.diagnostic(`${name}: ${await text('warnings')}`);
+    if (Number(await page.$eval('#gm-bl', (el) => el.dataset.masked || 0)) > 0) {
+      t.diagnostic(`${name}: ${await text('gm-bl')}; ${await text('warnings')}`);
+      assert.match(await text('gm-bl'), /^(withheld \(.+ % masked\)|.+ †)$/);
       assert.match(await text('warnings'), /masked: (< 0\.1|\d+\.\d) % of the gait's area lies on grid nodes where the force balance failed/);
     } else {
       const gm = await value('gm-bl');

@@ -11,11 +11,14 @@ const canvas = () => document.getElementById('performance-canvas');
 const $ = (id) => document.getElementById(id);
 
 const failures = (s) => s?.failures ?? 0;
-const ROUND_OFF = 1e-12;
+
+/** The mark of a geometric value computed from the sound part of a gait that touches failed
+ *  nodes (its masked share in the cell's title and the table's note). */
+const PARTIAL = '†';
 
 /** The prediction of the current gait: `amplitude`/`offset` (circles only), `geometric`
- *  (null, with `masked` the share of its area on failed nodes, when withheld), and `rft`
- *  (null while the direct RFT check is computing). */
+ *  (with `masked` the share of its area on failed nodes: a value from the sound part, or null
+ *  when the engine withholds it), and `rft` (null while the direct RFT check is computing). */
 export function showPrediction(p) {
   for (const k of ['amplitude', 'offset']) {
     if (p[k] === undefined) {
@@ -23,23 +26,32 @@ export function showPrediction(p) {
       $(`predict-${k}`).dataset.value = '';
     } else setNumber(`predict-${k}`, p[k]);
   }
+  const masked = p.masked > 0;
   for (const [prefix, d] of [['gm', p.geometric], ['rft', p.rft]]) {
     for (const k of ['dx', 'dy', 'dtheta', 'bl']) {
       const id = `${prefix}-${k}`;
+      const el = $(id);
+      el.dataset.masked = prefix === 'gm' && masked ? String(p.masked) : '';
       if (!d) {
-        const masked = prefix === 'gm' && p.masked > 0;
-        setText(id, masked ? 'masked' : 'computing…');
-        $(id).title = masked ? `${percent(p.masked)} of the gait's area lies on nodes where the force balance failed` : '';
-        $(id).dataset.value = '';
+        const withheld = prefix === 'gm' && masked;
+        setText(id, withheld ? `withheld (${percent(p.masked)} masked)` : 'computing…');
+        el.title = withheld ? `${percent(p.masked)} of the gait's area lies on nodes where the force balance failed: too much for a value from the rest` : '';
+        el.dataset.value = '';
         continue;
       }
+      el.title = '';
       setNumber(id, d[k]);
-      // Round-off (symmetric gaits give |dy|, |dθ| ~ 1e-17) reads as zero; data-value keeps it.
-      const tiny = Math.abs(d[k]) < ROUND_OFF;
-      if (tiny) setText(id, '≈ 0');
-      $(id).title = tiny ? String(d[k]) : '';
+      if (prefix === 'gm' && masked) {
+        el.textContent += ` ${PARTIAL}`;
+        el.title = `from the sound part of the gait: ${percent(p.masked)} of its area lies on nodes where the force balance failed`;
+      }
     }
   }
+  setText('predict-masked', masked
+    ? (p.geometric
+      ? `${PARTIAL} geometric value from the sound part: ${percent(p.masked)} of the gait's area lies on failed nodes`
+      : `geometric value withheld: ${percent(p.masked)} of the gait's area lies on failed nodes`)
+    : '');
   setText('gm-label', p.bracket ? 'geometric (DA)' : 'geometric');
   $('gm-label').title = p.bracket
     ? 'surface integral of the bracket-corrected height function DA = dA + [A₁, A₂]'
@@ -57,7 +69,7 @@ export function showSweepNumbers(sweep) {
     + (masked ? `; ${masked} on masked nodes (no geometric value)` : '')
     + (pending ? `; direct RFT computing… (${pending} to go)` : ''));
   // The full numbers, for scripts and tests that compare the page with the CLI's `sweep`.
-  $('sweep-solver').dataset.points = JSON.stringify(sweep.points.map((q) => [q.amplitude, q.geometric.dx, q.geometric.dy, q.rft?.dx ?? null, q.rft?.dy ?? null]));
+  $('sweep-solver').dataset.points = JSON.stringify(sweep.points.map((q) => [q.amplitude, q.geometric?.dx ?? null, q.geometric?.dy ?? null, q.rft?.dx ?? null, q.rft?.dy ?? null]));
   $('sweep-solver').classList.toggle('warn', failures(sweep.solver) > 0);
   const o = sweep.optimum;
   const measure = sweep.measure === 'bl' ? 'Δ' : 'Δx';

@@ -63,6 +63,7 @@ async function drawOne(gp, run, preset, el) {
 export function initSpecies({ gp, run, presets, onError }) {
   const button = $('species-run');
   if (!button) return;
+  button.disabled = false; // disabled in the markup until this handler exists
   button.addEventListener('click', async () => {
     const grid = $('species-grid');
     const status = $('species-status');

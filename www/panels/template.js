@@ -4,7 +4,8 @@
 //
 // The template circle has radius r and centre (x_c, y_c); the model's gait is the circle
 // w1 = (A − |x_c|) sin t + x_c, w2 = (A − |x_c|) cos t, so A = r + |x_c|, offset = x_c
-// (y_c has no counterpart in the model's gait and is only shown).
+// (y_c has no counterpart in the model's gait and is only shown). The waves n of the model
+// are the sine fit's of mode 1 (the pca report's fit[0].waves), as the paper's v1 = sin(2πns/L).
 import { fmt } from '../format.js';
 
 const $ = (id) => document.getElementById(id);
@@ -40,19 +41,37 @@ export function showTemplate(pca) {
     + `(${t.clockwise} clockwise, ${t.counter_clockwise} counter-clockwise), `
     + `κmλs = r = ${pm(t.radius)}, x_c = ${pm(t.x_c)}, y_c = ${pm(t.y_c)}${period} `
     + `→ gait amplitude ${fmt(gait.amplitude, 4)}, offset ${fmt(gait.offset, 3)}`;
+  const waves = pca.fit?.[0]?.waves;
   button.dataset.amplitude = String(gait.amplitude);
   button.dataset.offset = String(gait.offset);
-  button.title = `set the gait to amplitude ${gait.amplitude} (= r + |x_c|), offset ${gait.offset} (= x_c)`;
+  button.dataset.waves = Number.isFinite(waves) ? String(Number(waves.toFixed(2))) : '';
+  button.title = `set waves n to ${button.dataset.waves || '(no fit)'} (mode 1's sine fit), the gait to amplitude ${gait.amplitude} (= r + |x_c|), offset ${gait.offset} (= x_c)`;
+  setNote('');
   if (t.counter_clockwise > t.clockwise) {
     box.textContent += '; note: most cycles run counter-clockwise (tail-to-head wave), the model\'s gait runs clockwise';
   }
   return gait;
 }
 
-/** onUse({amplitude, offset}) when the button is clicked. */
+/** The line under the template saying what "use this template" set (empty hides it). */
+export function setNote(text) {
+  let note = $('template-set');
+  if (!note) {
+    note = document.createElement('span');
+    note.id = 'template-set';
+    note.dataset.testid = 'template-set';
+    note.className = 'caption';
+    $('use-template').after(note);
+  }
+  note.textContent = text;
+  note.hidden = !text;
+}
+
+/** onUse({amplitude, offset, waves}) when the button is clicked (waves NaN: no fit). */
 export function initTemplate({ onUse }) {
   const button = $('use-template');
   button.addEventListener('click', () => {
-    onUse({ amplitude: Number(button.dataset.amplitude), offset: Number(button.dataset.offset) });
+    const b = button.dataset;
+    onUse({ amplitude: Number(b.amplitude), offset: Number(b.offset), waves: b.waves === '' ? NaN : Number(b.waves) });
   });
 }

@@ -149,19 +149,29 @@ pub fn predict(params: JsValue) -> Result<JsValue, JsError> {
 /// `substrates()` → the catalogue, the one source of every default, unit and range:
 /// `{substrates: [{name, label, description, source, interactive_grid, params: [{key, label,
 /// unit, default, min, min_exclusive, max, description, source}]}], body: [..params],
-/// mu: param, default_base}`. For `sidewinding`, `params` are the contact's; the base law's
-/// follow from its own entry.
+/// mu: param, default_base, grid: {min, max}, tolerance}`. For `sidewinding`, `params` are the
+/// contact's; the base law's follow from its own entry. `grid` is the nodes per axis a grid
+/// accepts; `tolerance` the force balance's relative residual (a displacement below it, in BL
+/// or rad per cycle, is not told apart from zero).
 #[wasm_bindgen]
 pub fn substrates() -> Result<JsValue, JsError> {
     use crate::physics::substrate::{self, BODY, DEFAULT_BASE, MU};
+    #[derive(serde::Serialize)]
+    struct Nodes {
+        min: usize,
+        max: usize,
+    }
     #[derive(serde::Serialize)]
     struct Catalogue {
         substrates: &'static [substrate::SubstrateSpec],
         body: &'static [substrate::Param],
         mu: substrate::Param,
         default_base: substrate::Substrate,
+        grid: Nodes,
+        tolerance: f64,
     }
-    to_js(&Catalogue { substrates: substrate::substrates(), body: BODY, mu: MU, default_base: DEFAULT_BASE })
+    let (min, max) = crate::geometry::grid::GRID_NODES;
+    to_js(&Catalogue { substrates: substrate::substrates(), body: BODY, mu: MU, default_base: DEFAULT_BASE, grid: Nodes { min, max }, tolerance: crate::physics::solve::TOLERANCE })
 }
 
 /// `presets()` → the paper's systems (Tables S1/S2): `[{name, description, params, waves,

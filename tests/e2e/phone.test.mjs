@@ -87,3 +87,22 @@ test('a touch drag on the gait moves the gait and not the page', async () => {
   assert.equal(s.state, 'idle', s.errors);
   assert.deepEqual(pageErrors, []);
 });
+
+test('a tap on "?" explains the term beside it, and the first-visit guide goes once dismissed', async () => {
+  const help = page.locator('label:has(#frame) button.help');
+  await help.scrollIntoViewIfNeeded();
+  const note = page.locator(`#${await help.getAttribute('aria-controls')}`);
+  assert.equal(await note.isVisible(), false);
+  await help.tap();
+  assert.equal(await note.isVisible(), true);
+  assert.match(await note.textContent(), /mpc: minimum perturbation coordinates/);
+  await help.tap();
+  assert.equal(await note.isVisible(), false);
+  // Three steps: load, pick a substrate, drag the gait.
+  assert.equal(await page.locator('#guide li').count(), 3);
+  await page.locator('[data-testid=guide-close]').tap();
+  await page.reload();
+  await settled(page, SETTLE_MS);
+  assert.equal(await page.locator('#guide').count(), 0, 'the guide stays dismissed');
+  assert.match(await page.locator('[data-testid=performance-panel-figure]').getAttribute('href'), /^https:\/\/doi\.org\//);
+});

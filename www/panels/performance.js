@@ -130,7 +130,7 @@ function plotted(sweep) {
 export function drawPerformance(gp, sweep, animal, gait) {
   setText('performance-label', sweep.measure === 'bl'
     ? 'Sidewinding: the curve shows Δ = √(Δx² + Δy²) per cycle.'
-    : 'Δx per cycle against the gait amplitude (centred circles at the current offset).');
+    : 'Δx per cycle against the gait amplitude, for centred circles (offset 0); the triangle marks the current gait, off the curve when its offset is not 0.');
   fitCanvas(canvas());
   const bands = shades();
   const area = gp.plot_performance(canvas(), plotted(sweep), animal, yLabel(sweep), bands, gait);

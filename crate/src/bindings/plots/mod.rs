@@ -17,6 +17,7 @@ mod height;
 mod modes;
 mod optimum;
 mod performance;
+mod ticks;
 mod variance;
 
 pub use body::plot_body;
@@ -177,6 +178,7 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
     y: std::ops::Range<f64>,
     mesh: bool,
 ) -> Result<Chart<'a, DB>> {
+    let ((x0, x1), (y0, y1)) = ((x.start, x.end), (y.start, y.end));
     let mut chart = ChartBuilder::on(root)
         .margin(s.px(10.0))
         .caption(axes.title, s.font(15.0))
@@ -188,7 +190,13 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
     if !mesh {
         m.disable_mesh();
     }
-    m.x_desc(axes.x_desc).y_desc(axes.y_desc).label_style(s.font(11.0)).draw().map_err(drawn)?;
+    m.x_desc(axes.x_desc)
+        .y_desc(axes.y_desc)
+        .label_style(s.font(11.0))
+        .x_label_formatter(&|v| ticks::tick(*v, x0, x1))
+        .y_label_formatter(&|v| ticks::tick(*v, y0, y1))
+        .draw()
+        .map_err(drawn)?;
     Ok(chart)
 }
 
@@ -226,7 +234,7 @@ pub(crate) fn colorbar<DB: DrawingBackend>(
         .disable_mesh()
         .disable_x_axis()
         .y_labels(5)
-        .y_label_formatter(&|v| format!("{v:.2e}"))
+        .y_label_formatter(&|v| ticks::tick(*v, lo, hi))
         .label_style(s.font(9.0))
         .draw()
         .map_err(drawn)?;

@@ -176,8 +176,15 @@ export function refreshPresetNote() {
 /** The gait or an option changed on the same model: everything geometric again from the
  *  ready field (the sweeps follow the amplitude and the bracket), then the gait's RFT. */
 export async function refresh() {
-  const sweep = sweepOf();
+  let sweep;
+  try {
+    sweep = sweepOf();
+  } catch {
+    return onModel(); // which reports the refusal as the analysis' own error
+  }
   if (!state.entry || app.analyses.describe(sweep).key !== state.entry.key) return onModel();
+  // The analysis on screen is the current model's: an earlier refusal of the inputs is over.
+  clearError('analysis');
   const end = begin('gait');
   try {
     await showAnalysis(state.entry, sweep);

@@ -92,6 +92,24 @@ test('an out-of-range grid or n = 0 says so beside the input, with no console er
   assert.deepEqual(consoleErrors, []);
 });
 
+test('hostile values in every input raise no page error, and a good value clears the message', async () => {
+  // 100000 is beyond what the sweep accepts (amplitudes 1..T, at most 1000 points): the refusal
+  // must be the analysis' own message, gone once the amplitude is back.
+  for (const [id, good] of [['amplitude', 6], ['offset', 0], ['waves', 1], ['grid', 41], ['drag-ratio', 1.5]]) {
+    for (const v of ['', 'abc', '1e400', '-1', '1e-320', '100000']) {
+      await page.$eval(`#${id}`, (el, val) => {
+        el.value = val;
+        el.dispatchEvent(new Event('change', { bubbles: true }));
+      }, v);
+      await settle();
+    }
+    const s = await change(id, good);
+    assert.equal(s.state, 'idle', `${id} back to ${good}: ${s.errors}`);
+  }
+  assert.deepEqual(pageErrors, []);
+  assert.deepEqual(consoleErrors, []);
+});
+
 test('a refused file\'s error clears when the built-in example is loaded', async () => {
   const file = path.join(TMP, 'random50.csv');
   // Bytes 0..255 repeated: NULs and control bytes, which the core's sniffing calls binary.

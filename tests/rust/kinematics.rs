@@ -158,3 +158,6 @@ fn lamprey_csv() {
     // ±0.02 estimator allowance as for the worm, and the paper's > 0.5.
     assert!((vf[0] + vf[1] - 0.858).abs() < 0.02, "vf {:?}", &vf[..2]);
 }
+#[cfg(all(shared_data, not(target_arch = "wasm32")))]
+#[path = "kinematics/hdf5.rs"]
+mod hdf5;

@@ -103,7 +103,7 @@ impl PcaReader {
 }
 
 /// `midline_kind(name, bytes)` → what the first bytes say the file is (`long CSV`, `WCON`,
-/// `DeepLabCut CSV`, `geophase JSON`, `zip archive`), or an error naming the file and what it
+/// `DeepLabCut CSV`, `geophase JSON`, `zip archive`, `HDF5`), or an error naming the file and what it
 /// is instead (empty, an image, binary data). Cheap (looks at the head only): the page calls
 /// it before a full load so that a wrong file never replaces the current data.
 #[wasm_bindgen]
@@ -113,6 +113,7 @@ pub fn midline_kind(name: &str, bytes: &[u8]) -> Result<String, JsError> {
         Kind::Empty => Err(not("empty")),
         Kind::Foreign(what) => Err(not(what)),
         Kind::Zip => Ok("zip archive".into()),
+        Kind::Hdf5 => Ok("HDF5".into()),
         Kind::Text => {
             let body = sniff::strip_bom(bytes);
             let head = &body[..body.len().min(sniff::PROBE)];

@@ -16,6 +16,7 @@ fn read_options(o: &PcaOptions) -> ReadOptions {
         x_col: o.x_col.clone(),
         y_col: o.y_col.clone(),
         min_likelihood: o.min_likelihood,
+        nodes: o.nodes.clone(),
     }
 }
 
@@ -26,6 +27,25 @@ pub struct FileFacts {
     pub units: Vec<(String, String)>,
     /// DeepLabCut points dropped for low likelihood, all files.
     pub dropped_low_likelihood: usize,
+    /// What was read from each file (or zip entry), in reading order.
+    pub sources: Vec<Source>,
+}
+
+/// What one file (or zip entry) was read as.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Source {
+    /// The file's name.
+    pub file: String,
+    /// The format (or HDF5 layout) that was read.
+    pub format: String,
+    /// Its length unit, where it says.
+    pub units: Option<String>,
+    /// Its frame rate (Hz), where it says.
+    pub fps: Option<f64>,
+    /// The node names of the points used, in order, where the file names them.
+    pub nodes: Option<Vec<String>>,
+    /// Trials (animals) read from it.
+    pub trials: usize,
 }
 
 /// Reads all files (their raw bytes, or text) into trials (no preprocessing).
@@ -93,8 +113,19 @@ impl Inputs {
     /// Ends the current file: its trials join those of the files before.
     pub fn end(&mut self) -> Result<()> {
         let reader = self.current.take().ok_or_else(|| Error::param("files", "a file ended that was not begun"))?;
-        for loaded in reader.finish()? {
+        for mut loaded in reader.finish()? {
+            if let Some(nodes) = &self.ro.nodes {
+                midline::select_nodes(&mut loaded, nodes)?;
+            }
             midline::check_point_counts(&loaded.trials)?;
+            self.facts.sources.push(Source {
+                file: loaded.trials.first().map_or_else(|| self.names.last().cloned().unwrap_or_default(), |t| t.file.clone()),
+                format: loaded.format.name().to_string(),
+                units: loaded.units.clone(),
+                fps: loaded.fps,
+                nodes: loaded.nodes.clone(),
+                trials: loaded.trials.len(),
+            });
             if let (Some(u), Some(t)) = (loaded.units, loaded.trials.first()) {
                 self.facts.units.push((t.file.clone(), u));
             }

@@ -13,7 +13,7 @@
 pub use super::pooling::{curvatures, pool, Counts, Pooled, TrialCurvature};
 use crate::error::{require_non_negative, require_positive, require_range, Error, Result};
 use crate::kinematics::midline::prep::{self, Head};
-pub use super::loading::{load_files, read_files, FileFacts, Inputs};
+pub use super::loading::{load_files, read_files, FileFacts, Inputs, Source};
 use crate::kinematics::midline::{dlc, Trial};
 use crate::kinematics::plausibility::{self, Facts};
 pub use crate::kinematics::pca::ModeFit;
@@ -51,6 +51,9 @@ pub struct PcaOptions {
     pub min_likelihood: f64,
     /// Frame rate, for files without times (t = frame / fps).
     pub fps: Option<f64>,
+    /// Node (body part) names to use as the midline, in order, for files that name their
+    /// points (DeepLabCut, SLEAP, NWB); `None` keeps each file's own order.
+    pub nodes: Option<Vec<String>>,
     /// Fill runs of at most this many missing frames per point by interpolation in time (0 = off).
     pub fill_gaps: usize,
     /// Head end of the point lists: `first`, `last` or `auto` (the end leading the motion).
@@ -86,6 +89,7 @@ impl Default for PcaOptions {
             lambda_s: None,
             min_likelihood: dlc::DEFAULT_MIN_LIKELIHOOD,
             fps: None,
+            nodes: None,
             fill_gaps: 0,
             head: "first".into(),
             include_projections: false,
@@ -190,6 +194,9 @@ pub struct PcaReport {
     pub covariance: Option<Vec<Vec<f64>>>,
     /// Plausibility warnings (`crate::kinematics::plausibility`); empty when all looks right.
     pub warnings: Vec<String>,
+    /// What each file was read as: format, units, frame rate, nodes (absent without files).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub sources: Vec<Source>,
 }
 
 fn check_options(o: &PcaOptions) -> Result<Head> {
@@ -356,6 +363,7 @@ fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, 
         }),
         covariance: opts.include_covariance.then(|| covariance_rows(pca)),
         warnings,
+        sources: facts.sources.clone(),
     })
 }
 

@@ -49,7 +49,7 @@ fn empty_binary_and_image_files_say_what_they_are() {
     assert_eq!(refused("p.jpg", b"\xff\xd8\xff\xe0\0\x10JFIF"), "p.jpg is a JPEG image, not a midline file");
     assert_eq!(refused("a.gif", b"GIF89a\x01\0"), "a.gif is a GIF image, not a midline file");
     assert_eq!(refused("x.bin", b"frame\0\x01\x02\x03"), "x.bin is binary data, not a midline file");
-    assert!(refused("x.h5", b"\x89HDF\r\n\x1a\n\0").starts_with("x.h5 is an HDF5 file"));
+    assert!(refused("x.h5", b"\x89HDF\r\n\x1a\n\0").starts_with("x.h5: not a readable HDF5 file"));
     let latin1 = b"frame,point,x,y\n0,0,1,caf\xe9\n";
     assert_eq!(refused("l.csv", latin1), "l.csv:2: not UTF-8 text (byte 0xE9); save the file as UTF-8");
 }

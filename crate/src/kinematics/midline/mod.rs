@@ -12,12 +12,15 @@
 //! instead: [`sniff`] tells what they are (refusing empty, image and binary files by name),
 //! [`archive`] opens zip archives, and a UTF-8 byte order mark is dropped for every format.
 //! [`stream::Reader`] takes the bytes in chunks (long CSV and DeepLabCut CSV are parsed as
-//! they arrive, by `records`); `read_bytes` is that reader fed one chunk.
+//! they arrive, by `records`); `read_bytes` is that reader fed one chunk. HDF5 files
+//! (DeepLabCut, SLEAP, Tierpsy, NWB, WormPose) are told by their signature and read by
+//! [`hdf5`], whatever `--format` says (it names text formats).
 
 pub mod archive;
 pub mod csv;
 mod decimal;
 pub mod dlc;
+pub mod hdf5;
 pub mod json;
 pub mod prep;
 mod records;
@@ -63,6 +66,8 @@ pub enum Format {
     Dlc,
     /// `geophase-midlines/1` JSON.
     Json,
+    /// Pose data in an HDF5 file, in the given layout.
+    Hdf5(hdf5::Layout),
 }
 
 /// Column-name overrides and thresholds shared by the readers.
@@ -78,6 +83,8 @@ pub struct ReadOptions {
     pub y_col: Option<String>,
     /// DeepLabCut points with a lower likelihood are missing.
     pub min_likelihood: f64,
+    /// Node (body part) names to keep, in this order ([`select_nodes`]); `None` keeps the file's.
+    pub nodes: Option<Vec<String>>,
 }
 
 impl Format {
@@ -123,6 +130,7 @@ impl Format {
             Format::Wcon => "WCON",
             Format::Dlc => "DeepLabCut CSV",
             Format::Json => "geophase JSON",
+            Format::Hdf5(layout) => layout.name(),
         }
     }
 }
@@ -144,6 +152,10 @@ pub struct Loaded {
     pub units: Option<String>,
     /// DeepLabCut points set missing for a likelihood below `min_likelihood`.
     pub dropped_low_likelihood: usize,
+    /// Frame rate (Hz), where the file states it.
+    pub fps: Option<f64>,
+    /// Node (body part) names of the points, in their order, where the file names them.
+    pub nodes: Option<Vec<String>>,
 }
 
 fn read_text(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions) -> Result<Loaded> {
@@ -159,8 +171,9 @@ fn read_text(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions)
             (t, Some("px".to_string()))
         }
         Format::Json => json::read_with_units(file, text)?,
+        Format::Hdf5(_) => return Err(Error::NotMidline { file: file.to_string(), what: "text, not an HDF5 file".into() }),
     };
-    Ok(Loaded { trials, format, units, dropped_low_likelihood: dropped })
+    Ok(Loaded { trials, format, units, dropped_low_likelihood: dropped, fps: None, nodes: None })
 }
 
 /// Reads one file from its raw bytes: refuses what is not midline text with a message that
@@ -180,6 +193,7 @@ pub(super) fn read_whole(file: &str, bytes: &[u8], format: Option<Format>, opts:
     match sniff::kind(bytes) {
         sniff::Kind::Empty => Err(not("empty")),
         sniff::Kind::Foreign(what) => Err(not(what)),
+        sniff::Kind::Hdf5 => read_hdf5(file, bytes.to_vec(), opts).map(|l| vec![l]),
         sniff::Kind::Zip if !open_zip => Err(not("a zip archive inside a zip archive")),
         sniff::Kind::Zip => {
             let mut out = Vec::new();
@@ -200,6 +214,43 @@ pub(super) fn read_whole(file: &str, bytes: &[u8], format: Option<Format>, opts:
             Ok(vec![read_text(file, text, format, opts)?])
         }
     }
+}
+
+/// Reads an HDF5 file from its bytes (taken, so that they are held once).
+pub(super) fn read_hdf5(file: &str, bytes: Vec<u8>, opts: &ReadOptions) -> Result<Loaded> {
+    let (layout, pose) = hdf5::read(file, bytes, opts)?;
+    Ok(Loaded {
+        trials: pose.trials,
+        format: Format::Hdf5(layout),
+        units: pose.units,
+        dropped_low_likelihood: pose.dropped_low_likelihood,
+        fps: pose.fps,
+        nodes: pose.nodes,
+    })
+}
+
+/// Keeps the nodes `wanted` of every frame, in that order (the midline through named body
+/// parts); refuses a name the file does not have, and a file that names no nodes.
+pub fn select_nodes(loaded: &mut Loaded, wanted: &[String]) -> Result<()> {
+    let file = loaded.trials.first().map_or(String::new(), |t| t.file.clone());
+    let Some(have) = &loaded.nodes else {
+        return Err(Error::param("nodes", format!("{file} ({}) does not name its points; --nodes needs a file with node names", loaded.format.name())));
+    };
+    let idx = wanted
+        .iter()
+        .map(|w| {
+            have.iter().position(|h| h == w).ok_or_else(|| {
+                Error::param("nodes", format!("{file} has no node `{}` (its nodes: {})", sniff::snippet(w), have.join(", ")))
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    for t in &mut loaded.trials {
+        for f in t.frames.iter_mut().filter(|f| !f.points.is_empty()) {
+            f.points = idx.iter().map(|&i| f.points.get(i).copied().flatten()).collect();
+        }
+    }
+    loaded.nodes = Some(wanted.to_vec());
+    Ok(())
 }
 
 /// Checks a whole trial list for the structural errors the issue lists: fewer than 4

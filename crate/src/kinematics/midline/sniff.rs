@@ -2,7 +2,7 @@
 //! other binary data, or text in one of the midline formats.
 //!
 //! Magic numbers: PNG `89 50 4E 47 0D 0A 1A 0A`, JPEG `FF D8 FF`, GIF `GIF87a`/`GIF89a`,
-//! PDF `%PDF-`, HDF5 `89 48 44 46 0D 0A 1A 0A` (DeepLabCut's `.h5` output), gzip `1F 8B`,
+//! PDF `%PDF-`, HDF5 `89 48 44 46 0D 0A 1A 0A` (read by [`super::hdf5`]), gzip `1F 8B`,
 //! zip `PK 03 04` (or `PK 05 06`, an empty archive). Other bytes are binary when the first
 //! [`PROBE`] bytes hold a NUL or the whole is not UTF-8. Text (after an optional UTF-8 byte
 //! order mark) is classified by [`super::Format::detect`].
@@ -17,19 +17,20 @@ pub enum Kind {
     Empty,
     /// A zip archive (`.wcon.zip`).
     Zip,
+    /// An HDF5 file (pose data of DeepLabCut, SLEAP, Tierpsy, NWB or WormPose).
+    Hdf5,
     /// A format that is recognised but holds no midline text; the string says what it is.
     Foreign(&'static str),
     /// Text (UTF-8, byte order mark removed).
     Text,
 }
 
-const MAGIC: [(&[u8], &str); 7] = [
+const MAGIC: [(&[u8], &str); 6] = [
     (b"\x89PNG\r\n\x1a\n", "a PNG image"),
     (b"\xff\xd8\xff", "a JPEG image"),
     (b"GIF87a", "a GIF image"),
     (b"GIF89a", "a GIF image"),
     (b"%PDF-", "a PDF document"),
-    (b"\x89HDF\r\n\x1a\n", "an HDF5 file (export DeepLabCut results as CSV)"),
     (b"\x1f\x8b", "gzip-compressed data (decompress it first)"),
 ];
 
@@ -45,6 +46,9 @@ pub fn strip_bom(bytes: &[u8]) -> &[u8] {
 pub fn kind(bytes: &[u8]) -> Kind {
     if let Some((_, what)) = MAGIC.iter().find(|(m, _)| bytes.starts_with(m)) {
         return Kind::Foreign(what);
+    }
+    if bytes.starts_with(super::hdf5::file::SIGNATURE) {
+        return Kind::Hdf5;
     }
     if bytes.starts_with(b"PK\x03\x04") || bytes.starts_with(b"PK\x05\x06") {
         return Kind::Zip;

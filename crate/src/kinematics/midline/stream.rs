@@ -124,6 +124,9 @@ impl Reader {
             return Err(e);
         }
         let (trials, units, dropped, format) = match self.mode {
+            Mode::Head | Mode::Whole if sniff::kind(&self.bytes) == Kind::Hdf5 => {
+                return super::read_hdf5(&self.file, self.bytes, &self.opts).map(|l| vec![l]);
+            }
             Mode::Head | Mode::Whole => return read_whole(&self.file, &self.bytes, self.format, &self.opts, true),
             Mode::Csv(r) => {
                 let (trials, units) = r.finish()?.finish()?;
@@ -134,7 +137,7 @@ impl Reader {
                 (trials, Some("px".to_string()), dropped, Format::Dlc)
             }
         };
-        Ok(vec![Loaded { trials, format, units, dropped_low_likelihood: dropped }])
+        Ok(vec![Loaded { trials, format, units, dropped_low_likelihood: dropped, fps: None, nodes: None }])
     }
 
     /// How to read the file, from its head: `None` while the head cannot tell yet.
@@ -145,7 +148,7 @@ impl Reader {
         }
         let text = match sniff::kind(head) {
             Kind::Empty => return None,
-            Kind::Foreign(_) | Kind::Zip => return Some(Mode::Whole),
+            Kind::Foreign(_) | Kind::Zip | Kind::Hdf5 => return Some(Mode::Whole),
             Kind::Text => {
                 let probe = &body[..body.len().min(LOOK_LIMIT)];
                 match std::str::from_utf8(probe) {
@@ -162,7 +165,7 @@ impl Reader {
         Some(match self.format.unwrap_or_else(|| Format::detect(&self.file, text)) {
             Format::Csv => Mode::Csv(Records::new(&self.file, LongCsv::new(&self.file, &self.opts))),
             Format::Dlc => Mode::Dlc(Records::new(&self.file, Dlc::new(&self.file, self.opts.min_likelihood))),
-            Format::Wcon | Format::Json => Mode::Whole,
+            Format::Wcon | Format::Json | Format::Hdf5(_) => Mode::Whole,
         })
     }
 

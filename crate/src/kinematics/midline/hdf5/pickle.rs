@@ -271,7 +271,7 @@ mod tests {
     fn pandas_column_labels_decode() {
         // `pickle.dumps([(1, [("sc", "snout", "x"), ("sc", "snout", "y")])], protocol=0)` as
         // pandas writes it, with memo PUTs and a GET of the repeated strings.
-        let p = b"(lp0\n(L1L\n(lp1\n(Vsc\np2\nVsnout\np3\nVx\np4\ntp5\na(g2\ng3\nVy\np6\ntp7\naatp8\na.";
+        let p = b"(lp0\n(L1L\n(lp1\n(Vsc\np2\nVsnout\np3\nVx\np4\ntp5\na(g2\ng3\nVy\np6\ntp7\natp8\na.";
         let v = decode(p).unwrap();
         let cols = Value::List(vec![Value::List(vec![s("sc"), s("snout"), s("x")]), Value::List(vec![s("sc"), s("snout"), s("y")])]);
         assert_eq!(v, Value::List(vec![Value::List(vec![Value::Int(1), cols])]));

@@ -30,6 +30,11 @@ export function saveFiles(files) {
     localStorage.removeItem(FILES_KEY);
     return 'a zip archive is not kept in this browser: after a reload, load the file again';
   }
+  const hdf5 = (f) => f.bytes && f.bytes[0] === 0x89 && f.bytes[1] === 0x48 && f.bytes[2] === 0x44 && f.bytes[3] === 0x46;
+  if (files.some(hdf5)) {
+    localStorage.removeItem(FILES_KEY);
+    return 'an HDF5 file is not kept in this browser: after a reload, load the file again';
+  }
   // Large files are read in chunks (panels/data.js WHOLE_BYTES), never whole: not kept.
   if (files.some((f) => f.file)) {
     localStorage.removeItem(FILES_KEY);

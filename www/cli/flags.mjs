@@ -106,6 +106,7 @@ export const FLAGS = {
   'lambda-s': f('lambda_s', T.positive, 'L', 'lambda_s in file units (with --lambda-s-mode user)'),
   'min-likelihood': f('min_likelihood', T.nonneg, 'p', 'DeepLabCut points below this likelihood are missing'),
   fps: f('fps', T.positive, 'Hz', 'frame rate for files without times'),
+  nodes: f('nodes', T.names, 'a,b,c', 'midline through these named body parts, in this order (files that name their nodes: DeepLabCut, SLEAP, NWB; default the file\'s order)'),
   'fill-gaps': f('fill_gaps', T.whole, 'K', 'fill runs of <= K missing frames by interpolation in time'),
   head: f('head', T.oneOf('first', 'last', 'auto'), 'first|last|auto', 'which end of the point list is the head'),
   projections: f('include_projections', T.boolean, '', 'add per-trial projections on the modes'),

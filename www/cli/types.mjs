@@ -37,6 +37,11 @@ export const T = {
     return raw;
   },
   list: (raw, flag) => raw.split(',').map((p) => T.positive(p, flag)),
+  names: (raw, flag) => {
+    const names = raw.split(',').map((p) => p.trim());
+    if (names.some((n) => n === '')) throw new UsageError(`--${flag} needs a comma-separated list of names, got ${JSON.stringify(raw)}`);
+    return names;
+  },
   range: (raw, flag) => {
     const parts = raw.split(':');
     if (parts.length !== 3) throw new UsageError(`--${flag} needs start:stop:step, got ${JSON.stringify(raw)}`);

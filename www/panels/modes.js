@@ -36,6 +36,17 @@ export function showPcaNumbers(pca) {
     body.append(tr);
   });
   setText('points', String(pca.points));
+  setText('read-as', readAs(pca.sources));
+}
+
+/** What each file was read as: format, length unit, frame rate and nodes, as the reader found them. */
+function readAs(sources) {
+  if (!sources?.length) return '–';
+  return sources.map((s) => {
+    const fps = s.fps ? `${fmt(s.fps, 4)} Hz` : 'no frame rate';
+    const nodes = s.nodes?.length ? `; nodes ${s.nodes.join(', ')}` : '';
+    return `${s.file}: ${s.format}, ${s.units ?? 'unit not stated'}, ${fps}${nodes}`;
+  }).join(' | ');
 }
 
 export function drawModes(gp, pca) {

@@ -2,7 +2,7 @@
 # Fuzz every midline reader, the gait forms and the physics entry points with cargo-fuzz
 # (libFuzzer), seeded with the real files in ../shared/data, a few gait forms and the
 # regression corpus in fuzz/regressions/.
-#   bash scripts/fuzz.sh [RUNS] [TARGET...]     default: 1000000 runs of csv wcon dlc json auto gait physics
+#   bash scripts/fuzz.sh [RUNS] [TARGET...]     default: 1000000 runs of csv wcon dlc json auto gait physics hdf5
 # Needs: rustup toolchain install nightly --profile minimal; cargo install cargo-fuzz.
 # Crashes land in fuzz/artifacts/<target>/; copy each (small) one to fuzz/regressions/ with a
 # descriptive name once fixed, so that `cargo test --test kinematics` replays it forever.
@@ -13,7 +13,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT/fuzz"
 RUNS="${1:-1000000}"
 shift || true
-TARGETS="${*:-csv wcon dlc json auto gait physics}"
+TARGETS="${*:-csv wcon dlc json auto gait physics hdf5}"
 DATA="$ROOT/../shared/data"
 for t in $TARGETS; do
   corpus="corpus/$t"
@@ -29,6 +29,7 @@ for t in $TARGETS; do
           printf '%s' '{"kind":"polyline","points":[[-3,-3],[3,-3],[3,3],[-3,3]]}' > "$corpus/polyline"
           printf '%s' '{"kind":"fourier","center":[0,0],"cos":[[2,0]],"sin":[[0,2]]}' > "$corpus/fourier" ;;
     physics) ;; # structured by arbitrary from raw bytes: no seeds needed
+    hdf5) cp "$DATA"/hdf5_examples/*.h5 "$DATA"/hdf5_examples/*.hdf5 "$DATA"/hdf5_examples/*.slp "$DATA"/hdf5_examples/*.nwb "$corpus/" ;;
   esac
   cp regressions/* "$corpus/" 2>/dev/null || true
   rm -f "$corpus"/README.md
@@ -39,7 +40,9 @@ for t in $TARGETS; do
   sanitizer=address; [ "$t" = physics ] && sanitizer=none
   cargo +nightly fuzz build -O -s "$sanitizer" "$t"
   mkdir -p "artifacts/$t"
-  "target/x86_64-unknown-linux-gnu/release/$t" "$corpus" -runs="$RUNS" -max_len=4096 \
+  # HDF5 seeds keep their whole structure (metadata sits at both ends of the file): 2 MiB.
+  max_len=4096; [ "$t" = hdf5 ] && max_len=$((2 << 20))
+  "target/x86_64-unknown-linux-gnu/release/$t" "$corpus" -runs="$RUNS" -max_len="$max_len" \
     -rss_limit_mb=2048 -artifact_prefix="artifacts/$t/" -print_final_stats=1 2>&1 \
     | tee "fuzz-$t.log" | grep -aE '^#[0-9]+ +DONE|Done [0-9]+ runs|ERROR|panicked' || true
 done

@@ -16,7 +16,7 @@
 //! head first, `None` = missing), plus the length unit, the frame rate and the node (body
 //! part) names where the file has them, in the file's order. Files with another layout, or
 //! with the layout's datasets but no pose in them, are refused with the file, the dataset and
-//! the reason. The HDF5 decoding itself is [`file`]; DeepLabCut's column labels are pickles,
+//! the reason. The HDF5 decoding itself is [`mod@file`]; DeepLabCut's column labels are pickles,
 //! read by [`pickle`].
 
 pub mod dlc;

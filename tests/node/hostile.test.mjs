@@ -59,7 +59,8 @@ for (const [what, name, content, message] of cases) {
 
 test('pca --lambda-s-mode user --lambda-s 1e300 is a parameter error, exit 2', () => {
   const line = fails(2, 'pca', file('w.csv', wave(20, 12)), '--lambda-s-mode', 'user', '--lambda-s', '1e300');
-  assert.match(line, /lambda_s.*body lengths/);
+  // Named by the flag the user wrote (the bindings say `lambda_s`).
+  assert.match(line, /--lambda-s.*body lengths/);
 });
 
 test('a byte order mark and CRLF endings load like the plain file', () => {
@@ -79,9 +80,10 @@ test('files in mm and px together are warned about inside the JSON', () => {
   assert.ok(r.warnings.some((w) => /files disagree in length units/.test(w)), JSON.stringify(r.warnings));
 });
 
-test('an amplitude whose direct RFT overflows is refused naming the gait, exit 2', () => {
-  // Amplitude 1e300 gives finite body velocities whose cycle overflows f64: the RFT
-  // displacement was NaN (printed null) with exit 0; now the refusal says why.
+test('an amplitude far beyond the body is refused naming it, exit 2', () => {
+  // Amplitude 1e300 gave finite body velocities whose cycle overflows f64 (NaN, printed null,
+  // with exit 0); the body crosses itself long before (physics/coiling.rs), and that refusal
+  // comes first, before any solve.
   const line = fails(2, 'predict', '--substrate', 'viscous', '--amplitude', '1e300');
-  assert.match(line, /gait.*direct RFT overflowed at step \d+ of 200/);
+  assert.match(line, /`amplitude`: 1e?0*.*puts the body through itself.*coils above about 13\.\d/);
 });

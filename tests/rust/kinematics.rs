@@ -11,6 +11,8 @@ use std::f64::consts::PI;
 
 #[path = "kinematics/bad_input.rs"]
 mod bad_input;
+#[path = "kinematics/closure.rs"]
+mod closure;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "kinematics/chunks.rs"]
 mod chunks;
@@ -141,7 +143,9 @@ fn wormpose_csv_frame_counts() {
 #[test]
 fn lamprey_csv() {
     let f = data("lamprey_midline_tytell/lampreydata.csv");
-    let rep = analyze(&[f], &PcaOptions::default()).unwrap();
+    // Exact interpolation (`smooth` 0): the values below were measured without smoothing;
+    // the default's smoothing and noise removal are measured in `closure.rs`.
+    let rep = analyze(&[f], &PcaOptions { smooth: Some(0.0), ..Default::default() }).unwrap();
     eprintln!(
         "lamprey: total {} used {} miss {} deg {} L {} lambda {} {} vf {:?} fit {:?}",
         rep.frames_total, rep.frames_used, rep.frames_missing, rep.frames_degenerate, rep.body_length,

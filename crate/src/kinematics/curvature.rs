@@ -60,6 +60,13 @@ impl Curvature {
     }
 }
 
+impl Curvature {
+    /// Mean of the unwrapped chord angles (head to tail) of the last midline, rad.
+    pub fn mean_chord_angle(&self) -> f64 {
+        self.theta.iter().sum::<f64>() / self.theta.len().max(1) as f64
+    }
+}
+
 /// Removes 2π jumps so that consecutive angles differ by less than π.
 pub fn unwrap(angles: &mut [f64]) {
     for j in 1..angles.len() {

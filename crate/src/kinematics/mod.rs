@@ -4,11 +4,14 @@
 //! 1. [`midline`]: read long CSV, WCON, DeepLabCut CSV or the project's JSON into trials of
 //!    frames of (x, y) points in the file's units, head first;
 //! 2. `resample`: N points evenly spaced in arc length (cubic spline), optional smoothing;
+//!    `smoothing`: by default a penalised smoother of the raw points chosen from the data's
+//!    noise (the bandwidth of least curvature risk), and the noise covariance the PCA removes;
 //! 3. `curvature`: κ(s) = dθ/ds from the tangent angle, λ_s from zero crossings, κλ_s;
 //! 4. `pca`: the pooled covariance of κλ_s over all frames and its eigenmodes; the first two
 //!    give the shape variables (w₁, w₂), and each mode's sine fit;
 //! 5. `template`: gait cycles in (w₁, w₂), the fitted serpenoid circle and the density;
-//! 6. `report`: the whole `pca` command, files → [`PcaReport`].
+//! 6. `report`: the whole `pca` command, files → [`PcaReport`];
+//! 7. [`observe`]: the motion through the world per gait cycle (displacement, rotation, slip).
 //!
 //! `synthetic` makes serpenoid midlines (the built-in example, and ground truth for tests).
 //! Layout: frame-major arrays, N values per frame; lengths in file units, κλ_s dimensionless.
@@ -16,11 +19,13 @@
 pub(crate) mod curvature;
 mod loading;
 pub mod midline;
+pub mod observe;
 pub(crate) mod pca;
 pub(crate) mod plausibility;
 mod pooling;
 pub(crate) mod report;
 pub(crate) mod resample;
+pub(crate) mod smoothing;
 pub(crate) mod examples;
 pub(crate) mod synthetic;
 pub(crate) mod template;
@@ -29,7 +34,7 @@ pub use curvature::{curvature, ZeroCrossings};
 pub use examples::{example_names, preset_example, preset_example_csv};
 pub use pca::{wrap, ModeFit, Pca};
 pub use report::{
-    analyze, analyze_inputs, analyze_trials, curvatures, load_files, pool, read_files, Counts, FileFacts, Inputs, PcaOptions,
+    analyze, analyze_inputs, analyze_motion, TrialMotion, analyze_trials, curvatures, load_files, pool, read_files, Counts, FileFacts, Inputs, PcaOptions,
     PcaReport,
     Pooled, TrialCurvature,
 };

@@ -22,6 +22,11 @@ use std::f64::consts::PI;
 /// Frames per covariance block.
 pub const BLOCK: usize = 1024;
 
+/// A frame farther from the mean than this many times the median squared distance is a
+/// folded outlier ([`Pca::fit_denoised`]); for Gaussian-like profiles of ≥ 2 effective
+/// dimensions the median is ≥ 0.7 of the mean, so 25 × is a > 10σ event.
+pub const FOLDED: f64 = 25.0;
+
 /// Fit of v(s) ≈ A sin(2πns/L + φ) to one mode.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct ModeFit {
@@ -63,6 +68,16 @@ impl Pca {
 
     /// [`Pca::fit`] over data split in parts (one per trial), each frame-major.
     pub fn fit_parts(parts: &[&[f64]], n: usize, keep: usize, what: &str) -> Result<Pca> {
+        Pca::fit_denoised(parts, n, keep, what, None).map(|r| r.0)
+    }
+
+    /// [`Pca::fit_parts`] of noisy profiles: the known noise covariance `noise` (n × n,
+    /// row-major) is subtracted from the sample covariance before the eigen-decomposition
+    /// (noise independent of the shape adds its covariance to the shape's), and frames whose
+    /// squared distance from the mean exceeds [`FOLDED`] × the median are left out of the mean
+    /// and the covariance (a midline folded by noise has curvatures far beyond any posture,
+    /// and a handful of them would set the modes). Returns the PCA and the frames left out.
+    pub fn fit_denoised(parts: &[&[f64]], n: usize, keep: usize, what: &str, noise: Option<&[f64]>) -> Result<(Pca, usize)> {
         if n < 2 || parts.iter().any(|p| !p.len().is_multiple_of(n)) {
             return Err(Error::Internal(format!("PCA data is not a multiple of {n} values")));
         }
@@ -73,26 +88,62 @@ impl Pca {
                 message: format!("PCA needs at least 2 usable frames, got {frames}"),
             });
         }
-        let mut mean = vec![0.0; n];
-        for row in parts.iter().flat_map(|p| p.chunks_exact(n)) {
-            for (m, x) in mean.iter_mut().zip(row) {
-                *m += x;
+        let mean_of = |keep: &dyn Fn(usize) -> bool| {
+            let mut mean = vec![0.0; n];
+            let mut count = 0usize;
+            for (f, row) in parts.iter().flat_map(|p| p.chunks_exact(n)).enumerate() {
+                if keep(f) {
+                    count += 1;
+                    for (m, x) in mean.iter_mut().zip(row) {
+                        *m += x;
+                    }
+                }
+            }
+            mean.iter_mut().for_each(|m| *m /= count.max(1) as f64);
+            (mean, count)
+        };
+        let (mut mean, mut used) = mean_of(&|_| true);
+        let mut out: Vec<bool> = Vec::new();
+        if noise.is_some() {
+            let d: Vec<f64> = parts
+                .iter()
+                .flat_map(|p| p.chunks_exact(n))
+                .map(|row| row.iter().zip(&mean).map(|(x, m)| (x - m) * (x - m)).sum())
+                .collect();
+            let mut sorted = d.clone();
+            let mid = sorted.len() / 2;
+            let limit = FOLDED * *sorted.select_nth_unstable_by(mid, f64::total_cmp).1;
+            out = d.iter().map(|&v| v > limit).collect();
+            if out.iter().any(|&o| o) && out.iter().filter(|&&o| !o).count() >= 2 {
+                (mean, used) = mean_of(&|f| !out[f]);
+            } else {
+                out.clear();
             }
         }
-        mean.iter_mut().for_each(|m| *m /= frames as f64);
+        let excluded = frames - used;
         let mut cov = DMatrix::<f64>::zeros(n, n);
+        let mut first = 0;
         for chunk in parts.iter().flat_map(|p| p.chunks(BLOCK * n)) {
             let b = chunk.len() / n;
             let mut blk = DMatrix::<f64>::from_column_slice(n, b, chunk);
-            for mut col in blk.column_iter_mut() {
+            for (k, mut col) in blk.column_iter_mut().enumerate() {
+                let drop = out.get(first + k).copied().unwrap_or(false);
                 for (x, m) in col.iter_mut().zip(&mean) {
-                    *x -= m;
+                    *x = if drop { 0.0 } else { *x - m };
                 }
             }
+            first += b;
             let blk_t = blk.transpose();
             cov.gemm(1.0, &blk, &blk_t, 1.0);
         }
-        cov /= (frames - 1) as f64;
+        cov /= (used.max(2) - 1) as f64;
+        if let Some(noise) = noise.filter(|c| c.len() == n * n) {
+            for i in 0..n {
+                for j in 0..n {
+                    cov[(i, j)] -= noise[i * n + j];
+                }
+            }
+        }
         if cov.iter().any(|v| !v.is_finite()) {
             // Finite inputs whose squares overflow: curvatures spanning too many orders of
             // magnitude (near-coincident points), a fault of the data, not of the code.
@@ -131,7 +182,7 @@ impl Pca {
             modes.push(v);
             fits.push(f);
         }
-        Ok(Pca { points: n, frames, mean, covariance: cov, eigenvalues, modes, fits })
+        Ok((Pca { points: n, frames, mean, covariance: cov, eigenvalues, modes, fits }, excluded))
     }
 
     /// Variance fractions λ_i / Σλ, descending, summing to 1.

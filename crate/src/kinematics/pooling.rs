@@ -7,6 +7,7 @@ use crate::error::{Error, Result};
 use crate::kinematics::midline::{RawFrame, Trial};
 use crate::kinematics::pca::Pca;
 use crate::kinematics::resample::{smooth, Degenerate, Resampler};
+use crate::kinematics::smoothing::{Smoother, Whittaker};
 
 /// The curvatures of one trial.
 #[derive(Debug, Clone)]
@@ -21,6 +22,11 @@ pub struct TrialCurvature {
     pub t: Vec<Option<f64>>,
     /// Body length of each used frame.
     pub lengths: Vec<f64>,
+    /// World pose (x, y, θ) of each used frame's mean frame: the centroid of the resampled
+    /// midline (trapezoid weights) and its mean chord angle, pointing towards the head.
+    pub poses: Vec<[f64; 3]>,
+    /// Head point (the first resampled point) of each used frame.
+    pub heads: Vec<[f64; 2]>,
     /// κ, 1/(file unit), frames × N (moved into [`Pooled::data`] by [`pool`]).
     pub kappa: Vec<f64>,
     /// λ_s zero-crossing statistics of this trial.
@@ -42,7 +48,7 @@ pub struct Counts {
 
 /// Resamples and takes the curvature of every complete frame of every trial. The trials are
 /// used up frame by frame, so that the raw points are freed as the curvatures are made.
-pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvature>, Counts) {
+pub fn curvatures(trials: Vec<Trial>, n: usize, smoother: &Smoother) -> (Vec<TrialCurvature>, Counts) {
     let mut counts = Counts::default();
     let mut out = Vec::with_capacity(trials.len());
     let mut work = FrameWork::default();
@@ -56,12 +62,14 @@ pub fn curvatures(trials: Vec<Trial>, n: usize, sigma: f64) -> (Vec<TrialCurvatu
             frames: Vec::with_capacity(m),
             t: Vec::with_capacity(m),
             lengths: Vec::with_capacity(m),
+            poses: Vec::with_capacity(m),
+            heads: Vec::with_capacity(m),
             kappa: Vec::with_capacity(m * n),
             crossings: ZeroCrossings::default(),
         };
         for f in frames {
             counts.total += 1;
-            match work.frame(&f, n, sigma, &mut tc) {
+            match work.frame(&f, n, smoother, &mut tc) {
                 Ok(()) => {}
                 Err(None) => counts.missing += 1,
                 Err(Some(d)) => {
@@ -91,6 +99,9 @@ struct FrameWork {
     kappa: Vec<f64>,
     resampler: Resampler,
     curvature: Curvature,
+    /// The penalised smoother of the last raw point count seen.
+    whittaker: Option<(usize, Option<Whittaker>)>,
+    buf: Vec<f64>,
 }
 
 impl FrameWork {
@@ -103,17 +114,28 @@ impl FrameWork {
     /// per frame it does from the first frames on. (wasm-opt, which inlines functions with one
     /// caller, is told to keep this one: `scripts/build.sh`, `NO_INLINE`.)
     #[inline(never)]
-    fn frame(&mut self, f: &RawFrame, n: usize, sigma: f64, tc: &mut TrialCurvature) -> std::result::Result<(), Option<Degenerate>> {
+    fn frame(&mut self, f: &RawFrame, n: usize, smoother: &Smoother, tc: &mut TrialCurvature) -> std::result::Result<(), Option<Degenerate>> {
         self.pts.clear();
         self.pts.extend(f.points.iter().flatten().copied());
         if f.points.is_empty() || self.pts.len() != f.points.len() {
             return Err(None);
         }
+        if let Smoother::Penalised(_) = smoother {
+            let raw = self.pts.len();
+            if self.whittaker.as_ref().is_none_or(|w| w.0 != raw) {
+                self.whittaker = Some((raw, smoother.penalised(raw)));
+            }
+            if let Some((_, Some(w))) = &self.whittaker {
+                w.apply_points(&mut self.pts, &mut self.buf);
+            }
+        }
         let length = self.resampler.resample(&self.pts, n, &mut self.points).map_err(Some)?;
-        if sigma > 0.0 {
-            self.points = smooth(&self.points, sigma);
+        if let Smoother::Gaussian(sigma) = smoother {
+            self.points = smooth(&self.points, *sigma);
         }
         self.curvature.curvature(&self.points, &mut self.kappa);
+        tc.poses.push(mean_pose(&self.points, self.curvature.mean_chord_angle()));
+        tc.heads.push(self.points[0]);
         tc.crossings.add(&self.kappa, length / (n - 1) as f64);
         tc.kappa.extend_from_slice(&self.kappa);
         tc.frames.push(f.frame);
@@ -121,6 +143,20 @@ impl FrameWork {
         tc.lengths.push(length);
         Ok(())
     }
+}
+
+/// Trapezoid centroid of evenly spaced `points` and the head-ward mean chord angle
+/// (`tail_angle` is the mean of the head-to-tail chord angles).
+fn mean_pose(points: &[[f64; 2]], tail_angle: f64) -> [f64; 3] {
+    let m = points.len();
+    let w = |j: usize| if j == 0 || j + 1 == m { 0.5 } else { 1.0 };
+    let (mut c, mut total) = ([0.0; 2], 0.0);
+    for (j, p) in points.iter().enumerate() {
+        c[0] += w(j) * p[0];
+        c[1] += w(j) * p[1];
+        total += w(j);
+    }
+    [c[0] / total, c[1] / total, tail_angle + std::f64::consts::PI]
 }
 
 pub(super) fn median(v: &mut [f64]) -> f64 {
@@ -143,6 +179,8 @@ pub struct Pooled {
     pub source: String,
     /// The PCA of `data`.
     pub pca: Pca,
+    /// Frames left out of the covariance as folded outliers (only with a noise model).
+    pub excluded: usize,
 }
 
 fn parts(d: &[Vec<f64>]) -> Vec<&[f64]> {
@@ -181,6 +219,13 @@ fn check_user_lambda(tcs: &[TrialCurvature], lambda_s: f64) -> Result<()> {
 /// Moves each trial's κ into [`Pooled::data`] and scales it in place, so that the pooled
 /// data never exists twice in memory.
 pub fn pool(tcs: &mut [TrialCurvature], n: usize, opts: &PcaOptions, what: &str) -> Result<Pooled> {
+    pool_denoised(tcs, n, opts, what, None)
+}
+
+/// [`pool`] with a noise model: `noise` = (σ², the n × n covariance of κ·L per unit σ²,
+/// row-major; [`crate::kinematics::smoothing::noise_covariance`]). The covariance of κλ_s is
+/// σ² (λ_s / L_f)² J Jᵀ for frame f, so the mean of (λ_s / L_f)² over the frames scales it.
+pub fn pool_denoised(tcs: &mut [TrialCurvature], n: usize, opts: &PcaOptions, what: &str, noise: Option<(f64, &[f64])>) -> Result<Pooled> {
     let med_len = |tc: &TrialCurvature| median(&mut tc.lengths.clone());
     let mode = if opts.lambda_s_mode == "auto" {
         if opts.lambda_s.is_some() { "user" } else { "zero_crossings" }
@@ -220,12 +265,23 @@ pub fn pool(tcs: &mut [TrialCurvature], n: usize, opts: &PcaOptions, what: &str)
     }
     let lam: Vec<f64> = lam.into_iter().map(|l| l.unwrap_or(0.0)).collect();
     scale_all(&mut data, &lam);
-    let pca = Pca::fit_parts(&parts(&data), n, keep, what)?;
+    let noise = noise.map(|(s2, jj)| {
+        let (mut sum, mut count) = (0.0, 0usize);
+        for (tc, l) in tcs.iter().zip(&lam) {
+            for len in &tc.lengths {
+                sum += (l / len).powi(2);
+                count += 1;
+            }
+        }
+        let scale = s2 * sum / count.max(1) as f64;
+        jj.iter().map(|v| v * scale).collect::<Vec<f64>>()
+    });
+    let (pca, excluded) = Pca::fit_denoised(&parts(&data), n, keep, what, noise.as_deref())?;
     let source = match (mode, fallback) {
         ("zero_crossings", true) => "zero_crossings+waves",
         ("zero_crossings", false) => "zero_crossings",
         ("user", _) => "user",
         _ => "waves",
     };
-    Ok(Pooled { data, lambda_s: lam, source: source.into(), pca })
+    Ok(Pooled { data, lambda_s: lam, source: source.into(), pca, excluded })
 }

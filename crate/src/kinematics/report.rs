@@ -10,7 +10,8 @@
 //! Lengths in the report are in the files' units (mm for WCON); κλ_s, modes and projections
 //! are non-dimensional. Layout: frame-major, `points` values per frame.
 
-pub use super::pooling::{curvatures, pool, Counts, Pooled, TrialCurvature};
+pub use super::pooling::{curvatures, pool, pool_denoised, Counts, Pooled, TrialCurvature};
+use crate::kinematics::smoothing::{noise_covariance, Smoother, SmoothingReport};
 use crate::error::{require_non_negative, require_positive, require_range, Error, Result};
 use crate::kinematics::midline::prep::{self, Head};
 pub use super::loading::{load_files, read_files, FileFacts, Inputs};
@@ -38,8 +39,10 @@ pub struct PcaOptions {
     pub x_col: Option<String>,
     /// Long CSV y column override.
     pub y_col: Option<String>,
-    /// Gaussian smoothing along the body, σ as a fraction of the body length; 0 = off.
-    pub smooth: f64,
+    /// Smoothing: `None` (default) chooses a penalised smoother from the data
+    /// ([`crate::kinematics::smoothing`]); `Some(σ)` is a Gaussian kernel along the body, σ as a
+    /// fraction of the body length; `Some(0)` interpolates exactly.
+    pub smooth: Option<f64>,
     /// How λ_s is found: `auto` (the user value if given, else zero crossings), `zero_crossings`
     /// (2 × mean arc length between adjacent zero crossings of κ, per trial, falling back to L/n
     /// for trials without crossings), `waves` (L/n, n from the sine fit of mode 1) or `user`.
@@ -81,7 +84,7 @@ impl Default for PcaOptions {
             point_col: None,
             x_col: None,
             y_col: None,
-            smooth: 0.0,
+            smooth: None,
             lambda_s_mode: "auto".into(),
             lambda_s: None,
             min_likelihood: dlc::DEFAULT_MIN_LIKELIHOOD,
@@ -188,6 +191,8 @@ pub struct PcaReport {
     /// Covariance of κλ_s, N rows of N.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub covariance: Option<Vec<Vec<f64>>>,
+    /// The smoothing used: `{method, value, noise, frames_excluded}` (see `crate::kinematics::smoothing`).
+    pub smoothing: SmoothingReport,
     /// Plausibility warnings (`crate::kinematics::plausibility`); empty when all looks right.
     pub warnings: Vec<String>,
 }
@@ -198,9 +203,11 @@ fn check_options(o: &PcaOptions) -> Result<Head> {
     require_range("points", o.points, 4, 1000)?;
     require_range("modes", o.modes, 1, o.points.min(50))?;
     require_range("density_grid", o.density_grid, 2, 1000)?;
-    require_non_negative("smooth", o.smooth)?;
-    if o.smooth > 0.5 {
-        return Err(Error::param("smooth", format!("must be ≤ 0.5 body lengths, got {}", o.smooth)));
+    if let Some(s) = o.smooth {
+        require_non_negative("smooth", s)?;
+        if s > 0.5 {
+            return Err(Error::param("smooth", format!("must be ≤ 0.5 body lengths, got {s}")));
+        }
     }
     if !(0.0..=1.0).contains(&o.min_likelihood) {
         return Err(Error::param("min_likelihood", format!("must be in [0, 1], got {}", o.min_likelihood)));
@@ -241,7 +248,34 @@ pub fn analyze_trials(trials: Vec<Trial>, opts: &PcaOptions, what: &str) -> Resu
     analyze_loaded(trials, &FileFacts::default(), opts, what)
 }
 
-fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, what: &str) -> Result<PcaReport> {
+fn analyze_loaded(trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, what: &str) -> Result<PcaReport> {
+    analyze_motion(trials, facts, opts, what).map(|r| r.0)
+}
+
+/// The used frames of one trial with their world poses and (w₁, w₂): what
+/// [`crate::kinematics::observe`] measures the motion from.
+#[derive(Debug, Clone)]
+pub struct TrialMotion {
+    /// Trial name.
+    pub trial: String,
+    /// Frame numbers of the used frames.
+    pub frames: Vec<f64>,
+    /// Times (s) where known.
+    pub t: Vec<Option<f64>>,
+    /// Mean-frame world pose (x, y in file units, θ rad) of each used frame.
+    pub poses: Vec<[f64; 3]>,
+    /// Head point of each used frame, file units.
+    pub heads: Vec<[f64; 2]>,
+    /// Body length of each used frame, file units.
+    pub lengths: Vec<f64>,
+    /// (w₁, w₂) of each used frame.
+    pub w: Vec<[f64; 2]>,
+    /// λ_s of this trial, file units.
+    pub lambda_s: f64,
+}
+
+/// The `pca` report and each trial's [`TrialMotion`].
+pub fn analyze_motion(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, what: &str) -> Result<(PcaReport, Vec<TrialMotion>)> {
     let head = check_options(opts)?;
     let n = opts.points;
     let mut gaps_filled = 0;
@@ -253,7 +287,8 @@ fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, 
             prep::set_times(t, fps);
         }
     }
-    let (mut tcs, counts) = curvatures(trials, n, opts.smooth);
+    let smoother = Smoother::of(opts.smooth, &trials);
+    let (mut tcs, counts) = curvatures(trials, n, &smoother);
     let used: usize = tcs.iter().map(|t| t.lengths.len()).sum();
     if used < 2 {
         let mut bad = counts.first_bad.as_deref().map(|b| format!("; first degenerate frame: {b}")).unwrap_or_default();
@@ -271,7 +306,11 @@ fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, 
             ),
         });
     }
-    let pooled = pool(&mut tcs, n, opts, what)?;
+    let jj = match &smoother {
+        Smoother::Penalised(c) => smoother.penalised(c.points).and_then(|w| noise_covariance(&w, c.points, n)).map(|jj| (c.noise * c.noise, jj)),
+        _ => None,
+    };
+    let pooled = pool_denoised(&mut tcs, n, opts, what, jj.as_ref().map(|(s2, jj)| (*s2, jj.as_slice())))?;
     let pca = &pooled.pca;
     let project = |k: usize| -> Vec<Projection> {
         tcs.iter()
@@ -304,6 +343,21 @@ fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, 
         Some(Some(t)) => t.radius.mean,
         _ => (scale / used as f64).sqrt(),
     };
+    let motions: Vec<TrialMotion> = tcs
+        .iter()
+        .zip(&planar)
+        .zip(&pooled.lambda_s)
+        .map(|((tc, p), &lambda_s)| TrialMotion {
+            trial: tc.name.clone(),
+            frames: tc.frames.clone(),
+            t: tc.t.clone(),
+            poses: tc.poses.clone(),
+            heads: tc.heads.clone(),
+            lengths: tc.lengths.clone(),
+            w: pairs(&p.w),
+            lambda_s,
+        })
+        .collect();
     let warnings = plausibility::warnings(&Facts {
         fits: &pca.fits[..k.min(2)],
         lambda_s,
@@ -311,7 +365,7 @@ fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, 
         amplitude,
         units: &facts.units,
     });
-    Ok(PcaReport {
+    Ok((PcaReport {
         frames_total: counts.total,
         frames_used: used,
         frames_skipped: counts.total - used,
@@ -355,8 +409,9 @@ fn analyze_loaded(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, 
             template::density(&all, opts.density_grid)
         }),
         covariance: opts.include_covariance.then(|| covariance_rows(pca)),
+        smoothing: smoother.report(opts.smooth, pooled.excluded),
         warnings,
-    })
+    }, motions))
 }
 
 fn pairs(w: &[Vec<f64>]) -> Vec<[f64; 2]> {

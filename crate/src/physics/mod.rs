@@ -15,7 +15,8 @@
 //!    laws, and sampled on a grid;
 //!    `branches` sweeps the grid by continuation, masks failed nodes and finds ambiguous ones;
 //!    `mirror`: A(−α) = −diag(1, −1, −1) A(α) without handedness, so grids solve half their rows;
-//! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on stage 3).
+//! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on stage 3);
+//!    `world`: that motion over several cycles placed in the world and written as midlines.
 //!
 //! Units: lengths in body lengths (BL), angles in rad, velocities per unit time of the gait.
 
@@ -31,6 +32,7 @@ pub mod rft;
 pub(crate) mod simulate;
 pub(crate) mod solve;
 pub(crate) mod substrate;
+pub(crate) mod world;
 
 pub use body::{posture, Frame, Posture, ShapeBasis};
 pub use branches::{cold_probes, Flood, Probe};
@@ -43,3 +45,4 @@ pub use rft::{Coulomb, ForceLaw, GranularSubsurface, GranularSurface, NodeContex
 pub use simulate::{simulate, Trajectory, DEFAULT_STEPS};
 pub use solve::{body_velocity, residual, solve, Solution, SolverStats, TOLERANCE};
 pub use substrate::{substrates, Param, Substrate, SubstrateSpec};
+pub use world::{world_midlines, WorldOptions, WorldRun};

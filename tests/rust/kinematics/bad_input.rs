@@ -125,5 +125,5 @@ fn bad_parameters() {
     assert!(bad(PcaOptions { lambda_s_mode: "user".into(), ..Default::default() }).contains("`lambda_s`"));
     assert!(bad(PcaOptions { fps: Some(0.0), ..Default::default() }).contains("`fps`"));
     assert!(bad(PcaOptions { head: "middle".into(), ..Default::default() }).contains("`head`"));
-    assert!(bad(PcaOptions { smooth: f64::NAN, ..Default::default() }).contains("`smooth`"));
+    assert!(bad(PcaOptions { smooth: Some(f64::NAN), ..Default::default() }).contains("`smooth`"));
 }

@@ -170,8 +170,12 @@ fn smoothing_rescues_noisy_midlines() {
     // noise unless smoothed. Measured: 0.08 of the variance in two modes unsmoothed, 0.90
     // with σ = 0.06 L (which damps an n = 1 wave by only exp(−(2π·0.06)²/2) ≈ 0.93).
     let ex = || ExampleOptions { noise: 0.01, ..Default::default() };
-    let raw = run(ex(), PcaOptions::default());
-    let smooth = run(ex(), PcaOptions { smooth: 0.06, ..Default::default() });
+    let raw = run(ex(), PcaOptions { smooth: Some(0.0), ..Default::default() });
+    let smooth = run(ex(), PcaOptions { smooth: Some(0.06), ..Default::default() });
+    // The default chooses its smoothing from the data and removes the noise covariance.
+    let auto = run(ex(), PcaOptions::default());
+    eprintln!("auto {:?} {:?} {:?}", auto.variance_fraction[..3].to_vec(), auto.fit, auto.smoothing);
+    assert!(auto.variance_fraction[0] + auto.variance_fraction[1] > 0.9);
     assert!(raw.variance_fraction[0] + raw.variance_fraction[1] < 0.2);
     assert!(smooth.variance_fraction[0] + smooth.variance_fraction[1] > 0.85);
     assert!(smooth.fit.iter().all(|f| (f.waves - 1.0).abs() < 0.05));
@@ -182,7 +186,8 @@ fn smoothing_rescues_noisy_midlines() {
 fn real_gaits_turn_clockwise() {
     use super::data;
     use geophase::kinematics::analyze;
-    let opts = PcaOptions { include_template: true, ..Default::default() };
+    // Exact interpolation: the values below were measured without smoothing.
+    let opts = PcaOptions { include_template: true, smooth: Some(0.0), ..Default::default() };
     // Lamprey, 50 Hz with times in the file, swimming forward with the head first: every
     // cycle is clockwise (head-to-tail wave). Measured: 5 cycles, period 0.256 ± 0.017 s,
     // radius κ_mλ_s 2.45 ± 0.07; the tolerances are a tenth of the values.

@@ -119,6 +119,24 @@ export const FLAGS = {
   vary: { ...f('vary', T.string, 'NAME=lo:hi[:k]', 'uncertainty band over a parameter, k values (default 3); repeatable'), repeatable: true },
   units: f('units', T.boolean, '', "also give the displacement per cycle in the preset animal's length unit (mm or cm, Tables S1/S2)"),
   out: f('out', T.string, 'DIR', 'output directory (reproduce: default docs/reproduction)'),
+  'export-midlines': f('export_midlines', T.string, 'FILE', 'simulate: write the world-frame midlines to FILE (geophase-midlines/1 JSON)'),
+  'num-cycles': f('cycles', T.count, 'K', 'simulate: gait cycles (default 3)'),
+  'frames-per-cycle': f('frames_per_cycle', T.count, 'F', 'simulate: frames per cycle (default 50)'),
+  substeps: f('substeps', T.count, 'k', 'simulate: RK steps between frames (default 4)'),
+  heading: f('heading', T.real, 'rad', 'simulate: initial heading of the body (default 0)'),
+  noise: f('noise', T.nonneg, 'sd', 'simulate: Gaussian noise on every coordinate, sd in body lengths (default 0)'),
+  seed: f('seed', T.whole, 'k', 'simulate: seed of the noise (default 1)'),
+  fit: f('fit', T.string, 'PARAM', 'calibrate: the substrate parameter to fit (a catalogue key, e.g. drag_ratio)'),
+  'fit-range': f('fit_range', (raw, flag) => {
+    const parts = raw.split(':').map((x) => T.real(x, flag));
+    if (parts.length !== 2 || !(parts[0] < parts[1])) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (lo:hi with lo < hi)`);
+    return parts;
+  }, 'lo:hi', 'calibrate: search range of the parameter (default: the catalogue range)'),
+  observed: f('observed', T.real, 'D', 'calibrate: observed forward displacement per cycle, BL (instead of files)'),
+  'observed-sd': f('observed_sd', T.nonneg, 's', 'calibrate: its sd, BL (default 0)'),
+  'per-file': f('per_file', T.boolean, '', 'observe: one JSON line per file (file, frames, template, observed); refused files as {file, refused}'),
+  manifest: f('manifest', T.string, 'FILE', 'observe: also the files listed in FILE (one path per line, or CSV / JSON lines with the path first or as `file`)'),
+  shard: f('shard', T.string, 'i/N', 'observe: only every N-th file from the i-th (1-based): the part of job i of an array of N'),
 };
 
 export const SUBSTRATE_FLAGS = [...new Set(Object.values(SUBSTRATES).flatMap((s) => s.flags))];

@@ -11,6 +11,7 @@ import { idOf } from '../catalogue.js';
 import { GEOMETRY } from './geometry.mjs';
 import { plain } from './io.mjs';
 import { KINEMATICS } from './kinematics.mjs';
+import { LOCOMOTION } from './locomotion.mjs';
 import { PHYSICS } from './physics.mjs';
 import { REPRODUCE } from './reproduce.mjs';
 import { withScience } from './science.mjs';
@@ -23,6 +24,7 @@ import { InputError, UsageError, shown } from './types.mjs';
 // `pca` has no check (it solves nothing: the fuzzer runs it on a tiny file).
 export const COMMANDS = withScience({
   ...KINEMATICS,
+  ...LOCOMOTION,
   ...PHYSICS,
   ...GEOMETRY,
   ...REPRODUCE,
@@ -145,6 +147,12 @@ export async function main(all, io) {
   }
   const g = load();
   const out = plain(threads > 1 ? await runPooled(cmd, g, opts, positional, threads) : cmd.run(g, opts, positional));
+  if (out && Array.isArray(out.jsonLines)) {
+    // One result per input (observe --per-file): JSON lines, refusals said once on stderr.
+    for (const line of out.jsonLines) io.stdout.write(JSON.stringify(line) + '\n');
+    if (out.refused > 0) io.stderr.write(`geophase: ${out.refused} of ${out.jsonLines.length} files refused (their lines say why)\n`);
+    return 0;
+  }
   io.stdout.write(JSON.stringify(out) + '\n');
   return 0;
 }

@@ -16,6 +16,7 @@ mod assembly;
 mod animation;
 mod geometry;
 mod kinematics;
+mod locomotion;
 mod physics;
 mod plots;
 mod science;

@@ -17,13 +17,16 @@
 //! 8. `optimize`: soap-bubble optimisation of Fourier gaits (Ramasamy & Hatton 2019);
 //! 9. what the paper could not show: `decomposition` (the error of the prediction split into
 //!    the linearity ansatz and non-commutativity), `bands` (uncertainty bands over parameter
-//!    ranges) and `track` (the sidewinding track angle and contact fraction).
+//!    ranges) and `track` (the sidewinding track angle and contact fraction);
+//! 10. `calibrate`: the substrate parameter at which direct RFT of a measured template moves
+//!    the body as far per cycle as the animal did.
 //!
 //! Units: w dimensionless (κλ_s); x, y in BL and θ in rad per cycle. Fields are row-major,
 //! index i·m + j with i the w₁ index.
 
 pub(crate) mod bands;
 pub(crate) mod budget;
+pub(crate) mod calibrate;
 pub(crate) mod curves;
 pub(crate) mod decomposition;
 pub(crate) mod gait;
@@ -39,6 +42,7 @@ pub(crate) mod sweep;
 pub(crate) mod track;
 
 pub use bands::{runs, Band, BandEntry, Spread, Vary};
+pub use calibrate::{calibrate, CalibrateParams, Calibration};
 pub use budget::{Work, COSTLIEST_SECONDS_PER_UNIT, WORK_LIMIT};
 pub use curves::{curve, curve_series, Curve, CurveKind, CurvePoint, CurveSeries, CurveParams, Optimum};
 pub use decomposition::{body_velocity_integral, decompose, mean_residual, Decomposition, ErrorBudget};

@@ -30,6 +30,11 @@ use std::f64::consts::PI;
 /// Relative size (of the body length) below which a motion is exactly none: rounding, not
 /// an animal (a tracker's pixel is ≳ 10⁻³ L).
 pub const STILL: f64 = 1e-9;
+/// A centroid (or head) that stays within this many body lengths (and a heading within as
+/// many rad) over the whole file is fixed: a body frame, centred by whatever centroid its
+/// maker used (the plain mean of the points differs from the trapezoid one by ~0.5/N L), or
+/// an animal that did not move.
+pub const FIXED: f64 = 1e-2;
 
 /// Mean, sd and count.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -166,14 +171,14 @@ pub struct Motion {
     pub cycle_list: Vec<ObservedCycle>,
 }
 
-/// Fixed to [`STILL`] × L in every frame?
+/// Within [`FIXED`] × L of the first in every frame?
 fn fixed(v: impl Iterator<Item = [f64; 2]> + Clone, l: f64) -> bool {
     let first = v.clone().next();
-    first.is_some_and(|a| v.into_iter().all(|b| (b[0] - a[0]).hypot(b[1] - a[1]) <= STILL * l))
+    first.is_some_and(|a| v.into_iter().all(|b| (b[0] - a[0]).hypot(b[1] - a[1]) <= FIXED * l))
 }
 
 fn classify(m: &TrialMotion, l: f64) -> &'static str {
-    let angles_fixed = |a: &[f64]| a.iter().all(|t| (t - a[0]).abs() <= STILL);
+    let angles_fixed = |a: &[f64]| a.iter().all(|t| (crate::kinematics::pca::wrap(t - a[0])).abs() <= FIXED);
     let th: Vec<f64> = m.poses.iter().map(|p| p[2]).collect();
     if fixed(m.poses.iter().map(|p| [p[0], p[1]]), l) && angles_fixed(&th) {
         "centred"

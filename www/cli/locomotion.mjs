@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import { readChunks } from './io.mjs';
 import { MODEL } from './flags.mjs';
 import { withPresetAmplitude } from './physics.mjs';
-import { InputError, UsageError } from './types.mjs';
+import { InputError, UsageError, shown } from './types.mjs';
 
 const READ_FLAGS = ['format', 'points', 'frame-col', 'point-col', 'x-col', 'y-col', 'smooth',
   'lambda-s-mode', 'lambda-s', 'min-likelihood', 'fps', 'fill-gaps', 'head'];
@@ -40,12 +40,19 @@ function fileList(p, positional) {
     try {
       text = fs.readFileSync(p.manifest, 'utf8');
     } catch (e) {
-      throw new InputError(`${p.manifest}: cannot read manifest (${e.code === 'ENOENT' ? 'no such file' : e.message})`);
+      throw new InputError(`--manifest ${shown(p.manifest)}: cannot read file (${e.code === 'ENOENT' ? 'no such file' : e.code ?? 'unreadable'})`);
     }
     for (const line of text.split(/\r?\n/)) {
       const t = line.trim();
       if (t === '' || t.startsWith('#') || /^file([,\t]|$)/.test(t)) continue;
-      files.push(t.startsWith('{') ? JSON.parse(t).file : t.split(/[,\t]/)[0]);
+      let file;
+      try {
+        file = t.startsWith('{') ? JSON.parse(t).file : t.split(/[,\t]/)[0];
+      } catch {
+        throw new InputError(`--manifest ${shown(p.manifest)}: a line is neither a path nor a JSON object`);
+      }
+      if (typeof file !== 'string' || file === '') throw new InputError(`--manifest ${shown(p.manifest)}: a line names no file`);
+      files.push(file);
     }
   }
   if (p.shard !== undefined) {
@@ -86,7 +93,7 @@ export const LOCOMOTION = {
       try {
         fs.writeFileSync(p.export_midlines, r.text);
       } catch (e) {
-        throw new InputError(`${p.export_midlines}: cannot write file (${e.code ?? e.message})`);
+        throw new InputError(`--export-midlines ${shown(p.export_midlines)}: cannot write file (${e.code ?? 'unwritable'})`);
       }
       return { file: p.export_midlines, frames: r.frames, points: r.points, fps: r.fps, net: r.net, solver: r.solver };
     },
@@ -100,8 +107,9 @@ export const LOCOMOTION = {
     required: [],
     run(g, p, positional) {
       const files = fileList(p, positional);
-      if (files.length === 0 && p.shard === undefined) throw new UsageError('observe needs at least one FILE (or --manifest)');
       const opts = without(p, ARCHIVE_FLAGS.map((f) => f.replace(/-/g, '_')));
+      if (files.length === 0 && p.per_file) return { jsonLines: [], refused: 0 };
+      if (files.length === 0) throw new UsageError(p.shard === undefined ? 'observe needs at least one FILE (or --manifest)' : `--shard ${shown(p.shard)}: no FILE falls in this shard`);
       if (!p.per_file) return observeFiles(g, opts, files);
       const { lines, refused } = perFile(g, opts, files);
       return { jsonLines: lines, refused };

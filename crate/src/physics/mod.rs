@@ -16,7 +16,8 @@
 //!    `branches` sweeps the grid by continuation, masks failed nodes and finds ambiguous ones;
 //!    `mirror`: A(−α) = −diag(1, −1, −1) A(α) without handedness, so grids solve half their rows;
 //!    `directional`: ξ(α, φ) over the whole circle of shape-velocity directions, beyond A;
-//! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on stage 3).
+//! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on stage 3);
+//!    `world`: that motion over several cycles placed in the world and written as midlines.
 //!
 //! Units: lengths in body lengths (BL), angles in rad, velocities per unit time of the gait.
 
@@ -34,6 +35,7 @@ pub mod rft;
 pub(crate) mod simulate;
 pub(crate) mod solve;
 pub(crate) mod substrate;
+pub(crate) mod world;
 
 pub use body::{posture, Frame, Posture, ShapeBasis};
 pub use branches::{cold_probes, Flood, Probe};
@@ -47,3 +49,4 @@ pub use rft::{Coulomb, ForceLaw, GranularSubsurface, GranularSurface, NodeContex
 pub use simulate::{simulate, Trajectory, DEFAULT_STEPS};
 pub use solve::{body_velocity, residual, solve, Solution, SolverStats, TOLERANCE};
 pub use substrate::{substrates, Param, Substrate, SubstrateSpec};
+pub use world::{world_midlines, WorldOptions, WorldRun};

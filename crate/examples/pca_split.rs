@@ -1,10 +1,10 @@
-//! Where the `pca` command's time goes, natively: reading the long CSV, resampling with
-//! curvature, and the pooled PCA, on the synthetic example (4 trials × frames/4, 100 raw
+//! Where the `pca` command's time goes, natively: reading the long CSV, choosing the smoothing,
+//! resampling with curvature, and the pooled PCA, on the synthetic example (4 trials × frames/4, 100 raw
 //! points per frame). `cargo run --release -p geophase --example pca_split -- 20000`
 //! (the argument is the total frame count). Wall time per stage, one run each.
 
 use geophase::kinematics::midline::{self, ReadOptions};
-use geophase::kinematics::{analyze, curvatures, example_csv, pool, ExampleOptions, PcaOptions};
+use geophase::kinematics::{analyze, curvatures, example_csv, pool, ExampleOptions, PcaOptions, Smoother};
 use std::time::Instant;
 
 fn main() {
@@ -19,7 +19,8 @@ fn main() {
     let read_ms = t.elapsed().as_secs_f64() * 1e3;
     println!("read (parse+frames){read_ms:8.0} ms");
     let t = Instant::now();
-    let (mut tcs, _) = curvatures(trials, opts.points, 0.0);
+    let smoother = Smoother::of(opts.smooth, &trials);
+    let (mut tcs, _) = curvatures(trials, opts.points, &smoother);
     println!("resample+curvature {:8.0} ms", t.elapsed().as_secs_f64() * 1e3);
     let t = Instant::now();
     pool(&mut tcs, opts.points, &opts, "bench").expect("pool");

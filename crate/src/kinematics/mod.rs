@@ -39,5 +39,6 @@ pub use report::{
     Pooled, TrialCurvature,
 };
 pub use resample::{resample, Spline};
+pub use smoothing::{Smoother, SmoothingReport};
 pub use synthetic::{example_csv, serpenoid, serpenoid_midlines, ExampleOptions, SplitMix};
 pub use template::{circle_fit, density, segment_cycles, summarise, Cycle, Density, MeanSd, Template};

@@ -74,7 +74,7 @@ impl Pca {
     /// [`Pca::fit_parts`] of noisy profiles: the known noise covariance `noise` (n × n,
     /// row-major) is subtracted from the sample covariance before the eigen-decomposition
     /// (noise independent of the shape adds its covariance to the shape's), and frames whose
-    /// squared distance from the mean exceeds [`FOLDED`] × the median are left out of the mean
+    /// squared distance from the mean exceeds `FOLDED` × the median are left out of the mean
     /// and the covariance (a midline folded by noise has curvatures far beyond any posture,
     /// and a handful of them would set the modes). Returns the PCA and the frames left out.
     pub fn fit_denoised(parts: &[&[f64]], n: usize, keep: usize, what: &str, noise: Option<&[f64]>) -> Result<(Pca, usize)> {

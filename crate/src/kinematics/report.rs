@@ -40,7 +40,7 @@ pub struct PcaOptions {
     /// Long CSV y column override.
     pub y_col: Option<String>,
     /// Smoothing: `None` (default) chooses a penalised smoother from the data
-    /// ([`crate::kinematics::smoothing`]); `Some(σ)` is a Gaussian kernel along the body, σ as a
+    /// (`crate::kinematics::smoothing`); `Some(σ)` is a Gaussian kernel along the body, σ as a
     /// fraction of the body length; `Some(0)` interpolates exactly.
     pub smooth: Option<f64>,
     /// How λ_s is found: `auto` (the user value if given, else zero crossings), `zero_crossings`

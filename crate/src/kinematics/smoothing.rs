@@ -3,7 +3,7 @@
 //!
 //! Model: raw point j of a frame is p_j + ε_j, ε Gaussian with sd σ·L (L the frame's length).
 //! - σ from the fourth differences Δ⁴p_j = p_j − 4p_{j+1} + 6p_{j+2} − 4p_{j+3} + p_{j+4}: for
-//!   a smooth midline of N ≥ [`MIN_POINTS`] points they are O(L/N⁴) (below 1e-5 L for the
+//!   a smooth midline of N ≥ `MIN_POINTS` points they are O(L/N⁴) (below 1e-5 L for the
 //!   paper's shapes at 49 points), while noise gives |Δ⁴ε|² = 70σ²L²·χ²₂, whose median is
 //!   70σ²L²·2 ln 2; the median over the points of up to [`SAMPLE_FRAMES`] frames (robust to
 //!   a few folded frames) gives σ.
@@ -127,7 +127,7 @@ pub struct Choice {
     pub points: usize,
 }
 
-/// Complete frames (every point present) of `trials` with at least [`MIN_POINTS`] points,
+/// Complete frames (every point present) of `trials` with at least `MIN_POINTS` points,
 /// up to `max` of them, evenly spaced over all trials; each centred and scaled by its length.
 fn sample(trials: &[Trial], max: usize) -> (usize, Vec<Vec<[f64; 2]>>) {
     let mut counts = std::collections::BTreeMap::<usize, usize>::new();
@@ -209,7 +209,7 @@ fn columns(w: &Whittaker, n: usize) -> Vec<Vec<f64>> {
 }
 
 /// Chooses the bandwidth for `trials` (see the module doc); `None` when no frame has
-/// [`MIN_POINTS`] complete points.
+/// `MIN_POINTS` complete points.
 pub fn choose(trials: &[Trial]) -> Option<Choice> {
     let (n, frames) = sample(trials, SAMPLE_FRAMES);
     if frames.is_empty() {
@@ -296,9 +296,9 @@ pub enum Smoother {
     /// Exact interpolation (`smooth` 0, or too few points to choose).
     #[default]
     None,
-    /// Gaussian kernel of σ body lengths after resampling ([`crate::kinematics::resample::smooth`]).
+    /// Gaussian kernel of σ body lengths after resampling (`crate::kinematics::resample::smooth`).
     Gaussian(f64),
-    /// The penalised smoother of the raw points at the data's [`Choice`].
+    /// The penalised smoother of the raw points at the data's `Choice`.
     Penalised(Choice),
 }
 
@@ -347,7 +347,7 @@ impl Smoother {
     }
 
     /// The penalised smoother for frames of `n` raw points, if this is one (`None` below
-    /// [`MIN_POINTS`]); bandwidths are kept in body lengths, so other point counts get theirs.
+    /// `MIN_POINTS`); bandwidths are kept in body lengths, so other point counts get theirs.
     pub fn penalised(&self, n: usize) -> Option<Whittaker> {
         match self {
             Smoother::Penalised(c) if n >= MIN_POINTS && c.bandwidth > 0.0 => {

@@ -99,10 +99,13 @@ test('agreed, each worker panel beyond the budget asks for itself and shows its 
   await page.click('#decomposition-run');
   await page.waitForFunction(() => document.getElementById('decomposition-run').dataset.state === 'done', null, { timeout: SETTLE_MS, polling: 100 });
   await settle();
-  for (const who of ['turning curve', 'sidewinding curve', 'optimiser', 'decomposition']) {
-    assert.equal(asked(who).length, 1, `${who} asked once`);
+  for (const who of ['turning curve', 'sidewinding curve', 'optimiser', 'decomposition']) assert.equal(asked(who).length, 1, `${who} asked once`);
+  for (const who of ['turning curve', 'sidewinding curve', 'optimiser']) {
     assert.match(asked(who)[0], /251² grid nodes × 8 directions × 100 segments = 5\.04e7 units of work .*Run it anyway\?/);
   }
+  // The decomposition samples the linear connection (8 directions) and the directional field
+  // (40) on the same grid: 251² × 100 × (8 + 40) = 3.02e8.
+  assert.match(asked('decomposition')[0], /2 grids of up to 251² grid nodes × 40 directions × 100 segments = 3\.02e8 units of work .*Run it anyway\?/);
   assert.doesNotMatch(await errors(), /curve|optimiser|decomposition/, 'the workers accepted every forced run');
   assert.equal(await page.$$eval('[data-testid^="decomposition-"].decomposition-row', (rows) => rows.length), 5, 'the five estimates shown');
 });
@@ -124,13 +127,13 @@ test('declined, each worker panel says "not started" and runs nothing', async ()
   await page.waitForFunction(() => document.getElementById('decomposition-run').dataset.state === 'declined', null, { timeout: SETTLE_MS, polling: 100 });
   await settle();
   for (const who of ['analysis', 'turning curve', 'sidewinding curve', 'optimiser', 'decomposition']) {
-    assert.ok(asked(who).some((d) => /^The .* needs 253² grid nodes/.test(d)), `${who} asked for 253²`);
+    assert.ok(asked(who).some((d) => /^The .* needs (2 grids of up to )?253² grid nodes/.test(d)), `${who} asked for 253²`);
   }
   const shown = await errors();
   for (const kind of ['analysis', 'turning curve', 'sidewinding curve', 'optimiser', 'decomposition']) {
-    assert.match(shown, new RegExp(`${kind}: not started: 253² grid nodes`), kind);
+    assert.match(shown, new RegExp(`${kind}: not started: (2 grids of up to )?253² grid nodes`), kind);
   }
-  assert.match(await page.$eval('#decomposition-summary', (el) => el.textContent), /^not started: 253² grid nodes/);
+  assert.match(await page.$eval('#decomposition-summary', (el) => el.textContent), /^not started: 2 grids of up to 253² grid nodes/);
   assert.equal(await page.$eval('#optimum-value', (el) => el.textContent), optimum, 'the optimiser result stays');
 });
 

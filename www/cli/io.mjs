@@ -76,3 +76,15 @@ export function nestFields(obj, m) {
   }
   return out;
 }
+
+/** The bindings' chunked reader (`PcaReader`) with every file of `files` pushed into it, in
+ *  chunks, so that no file is ever whole in memory; call its `report()` or `observe()`. */
+export function readerOf(g, opts, files) {
+  const reader = new g.PcaReader(opts);
+  for (const name of files) {
+    reader.begin(name);
+    readChunks(name, (chunk) => reader.push(chunk));
+    reader.end();
+  }
+  return reader;
+}

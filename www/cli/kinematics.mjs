@@ -1,5 +1,5 @@
 // CLI commands of the kinematics bindings: pca.
-import { readChunks } from './io.mjs';
+import { readerOf } from './io.mjs';
 import { UsageError } from './types.mjs';
 
 const PCA_FLAGS = ['format', 'points', 'modes', 'frame-col', 'point-col', 'x-col', 'y-col', 'smooth',
@@ -15,14 +15,7 @@ export const KINEMATICS = {
     required: [],
     run(g, opts, files) {
       if (files.length === 0) throw new UsageError('pca needs at least one FILE');
-      // Files are read in chunks into the reader: the text is never whole in memory.
-      const reader = new g.PcaReader(opts);
-      for (const name of files) {
-        reader.begin(name);
-        readChunks(name, (chunk) => reader.push(chunk));
-        reader.end();
-      }
-      return reader.report();
+      return readerOf(g, opts, files).report();
     },
   },
 };

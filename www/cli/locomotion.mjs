@@ -3,13 +3,13 @@
 // calibrate (the substrate parameter at which direct RFT of the measured template moves the
 // body as far per cycle as the animal did).
 import fs from 'node:fs';
-import { readChunks } from './io.mjs';
+import { readerOf } from './io.mjs';
 import { MODEL } from './flags.mjs';
 import { withPresetAmplitude } from './physics.mjs';
 import { InputError, UsageError, shown } from './types.mjs';
 
 const READ_FLAGS = ['format', 'points', 'frame-col', 'point-col', 'x-col', 'y-col', 'smooth',
-  'lambda-s-mode', 'lambda-s', 'min-likelihood', 'fps', 'fill-gaps', 'head'];
+  'lambda-s-mode', 'lambda-s', 'min-likelihood', 'fps', 'nodes', 'fill-gaps', 'head'];
 const ARCHIVE_FLAGS = ['per-file', 'manifest', 'shard'];
 const WORLD_KEYS = ['cycles', 'frames_per_cycle', 'substeps', 'fps', 'heading', 'noise', 'seed'];
 const OWN_KEYS = ['export_midlines', 'fit', 'fit_range', 'observed', 'observed_sd', 'per_file', 'manifest', 'shard', ...WORLD_KEYS, 'amplitude', 'offset'];
@@ -21,13 +21,7 @@ function without(p, keys) {
 
 /** The observe report of `files` (read in chunks). */
 function observeFiles(g, opts, files) {
-  const reader = new g.ObserveReader(opts);
-  for (const name of files) {
-    reader.begin(name);
-    readChunks(name, (chunk) => reader.push(chunk));
-    reader.end();
-  }
-  return reader.report();
+  return readerOf(g, opts, files).observe();
 }
 
 /** The file list: positional files, then the manifest's (one path per line, or a CSV/JSON

@@ -4,6 +4,7 @@
 use super::{field_names, from_js, js_error, to_js};
 use crate::kinematics::midline::sniff::{self, Kind};
 use crate::kinematics::midline::Format;
+use crate::kinematics::observe::observe_inputs;
 use crate::kinematics::report::{analyze, analyze_inputs, Inputs, PcaOptions};
 use crate::kinematics::synthetic::{example_csv as synthetic_csv, ExampleOptions};
 use crate::Error;
@@ -99,6 +100,13 @@ impl PcaReader {
     /// The PCA report of all files (the reader is used up).
     pub fn report(self) -> Result<JsValue, JsError> {
         to_js(&analyze_inputs(self.inputs, &self.opts).map_err(js_error)?)
+    }
+
+    /// The `observe` report of all files (the reader is used up): `displacement_per_cycle
+    /// {mean, sd, n}`, `forward_per_cycle`, `rotation_per_cycle`, `travel_angle`, `frequency`,
+    /// `speed`, `wave_speed`, `wave_efficiency`, `slip`, `cycle_list`, `trials`, `frame`, `template`.
+    pub fn observe(self) -> Result<JsValue, JsError> {
+        to_js(&observe_inputs(self.inputs, &self.opts).map_err(js_error)?)
     }
 }
 

@@ -1,6 +1,6 @@
-//! Exports for observed locomotion: direct RFT exported as world-frame midlines, the
-//! `observe` report of midline files read in chunks, and the calibration of a substrate
-//! parameter ([`crate::physics::world`], [`crate::kinematics::observe`],
+//! Exports for observed locomotion: direct RFT exported as world-frame midlines and the
+//! calibration of a substrate parameter (the `observe` report of files read in chunks is
+//! `PcaReader::observe`, in the kinematics bindings) ([`crate::physics::world`], [`crate::kinematics::observe`],
 //! [`crate::geometry::calibrate`]).
 
 use super::field_names;
@@ -8,8 +8,6 @@ use super::physics::keys;
 use super::{from_js, js_error, to_js};
 use crate::geometry::calibrate::{calibrate as fit, CalibrateParams};
 use crate::geometry::predict::Displacement;
-use crate::kinematics::observe::observe_inputs;
-use crate::kinematics::report::{Inputs, PcaOptions};
 use crate::physics::world::{world_midlines as run_world, WorldOptions};
 use crate::physics::ModelParams;
 use wasm_bindgen::prelude::*;
@@ -52,46 +50,6 @@ pub fn world_midlines(params: JsValue) -> Result<JsValue, JsError> {
         net: Displacement::from(run.net),
         solver: run.stats,
     })
-}
-
-/// `new ObserveReader(options)`: as `PcaReader` (the same options and chunked reading),
-/// whose `report()` is the `observe` result: `displacement_per_cycle {mean, sd, n}`,
-/// `forward_per_cycle`, `rotation_per_cycle`, `travel_angle`, `frequency`, `speed`,
-/// `wave_speed`, `wave_efficiency`, `slip`, `cycle_list`, `trials`, `frame`, `template`.
-#[wasm_bindgen]
-pub struct ObserveReader {
-    inputs: Inputs,
-    opts: PcaOptions,
-}
-
-#[wasm_bindgen]
-impl ObserveReader {
-    /// Options as for `pca`.
-    #[wasm_bindgen(constructor)]
-    pub fn new(options: JsValue) -> Result<ObserveReader, JsError> {
-        let opts: PcaOptions = from_js(options, &field_names::<PcaOptions>())?;
-        Ok(ObserveReader { inputs: Inputs::new(&opts).map_err(js_error)?, opts })
-    }
-
-    /// Starts file `name`.
-    pub fn begin(&mut self, name: &str) -> Result<(), JsError> {
-        self.inputs.begin(name).map_err(js_error)
-    }
-
-    /// The next chunk of the current file.
-    pub fn push(&mut self, chunk: &[u8]) -> Result<(), JsError> {
-        self.inputs.push(chunk).map_err(js_error)
-    }
-
-    /// Ends the current file.
-    pub fn end(&mut self) -> Result<(), JsError> {
-        self.inputs.end().map_err(js_error)
-    }
-
-    /// The `observe` report of all files (the reader is used up).
-    pub fn report(self) -> Result<JsValue, JsError> {
-        to_js(&observe_inputs(self.inputs, &self.opts).map_err(js_error)?)
-    }
 }
 
 /// `calibrate({..model, fit, range: [lo, hi], amplitude, offset, observed, observed_sd})` →

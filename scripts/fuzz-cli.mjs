@@ -325,9 +325,11 @@ export async function throughCli(argv, refused) {
   }
   if (code !== 0 || io.stderr.text !== '') return `exit ${code}, stderr ${JSON.stringify(io.stderr.text)}`;
   try {
-    JSON.parse(io.stdout.text);
+    // --per-file prints JSON lines, one document per file (none for an empty shard).
+    if (argv.includes('--per-file')) io.stdout.text.split('\n').filter((l) => l !== '').forEach((l) => JSON.parse(l));
+    else JSON.parse(io.stdout.text);
   } catch {
-    return 'stdout is not one JSON document';
+    return argv.includes('--per-file') ? 'stdout is not JSON lines' : 'stdout is not one JSON document';
   }
   return null;
 }

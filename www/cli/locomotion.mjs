@@ -102,7 +102,8 @@ export const LOCOMOTION = {
     run(g, p, positional) {
       const files = fileList(p, positional);
       const opts = without(p, ARCHIVE_FLAGS.map((f) => f.replace(/-/g, '_')));
-      if (files.length === 0 && p.per_file) return { jsonLines: [], refused: 0 };
+      // A job of an array whose shard holds no file writes an empty table, not an error.
+      if (files.length === 0 && p.per_file && p.shard !== undefined) return { jsonLines: [], refused: 0 };
       if (files.length === 0) throw new UsageError(p.shard === undefined ? 'observe needs at least one FILE (or --manifest)' : `--shard ${shown(p.shard)}: no FILE falls in this shard`);
       if (!p.per_file) return observeFiles(g, opts, files);
       const { lines, refused } = perFile(g, opts, files);

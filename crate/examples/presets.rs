@@ -7,7 +7,10 @@ use geophase::physics::ModelParams;
 fn main() {
     for p in geophase::physics::presets() {
         let r = predict(&PredictParams {
-            model: ModelParams { preset: Some(p.name.into()), ..Default::default() },
+            model: ModelParams {
+                preset: Some(p.name.into()),
+                ..Default::default()
+            },
             amplitude: p.amplitude,
             ..Default::default()
         })

@@ -58,7 +58,10 @@ pub fn require_positive(name: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(Error::param(name, format!("must be a finite number > 0, got {value}")))
+        Err(Error::param(
+            name,
+            format!("must be a finite number > 0, got {value}"),
+        ))
     }
 }
 
@@ -67,7 +70,10 @@ pub fn require_non_negative(name: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(Error::param(name, format!("must be a finite number >= 0, got {value}")))
+        Err(Error::param(
+            name,
+            format!("must be a finite number >= 0, got {value}"),
+        ))
     }
 }
 
@@ -76,7 +82,10 @@ pub fn require_finite(name: &str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(Error::param(name, format!("must be a finite number, got {value}")))
+        Err(Error::param(
+            name,
+            format!("must be a finite number, got {value}"),
+        ))
     }
 }
 
@@ -85,6 +94,9 @@ pub fn require_range(name: &str, value: usize, lo: usize, hi: usize) -> Result<u
     if (lo..=hi).contains(&value) {
         Ok(value)
     } else {
-        Err(Error::param(name, format!("must be in {lo}..={hi}, got {value}")))
+        Err(Error::param(
+            name,
+            format!("must be in {lo}..={hi}, got {value}"),
+        ))
     }
 }

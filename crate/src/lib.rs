@@ -27,9 +27,9 @@
 pub mod error;
 pub mod se2;
 
+pub mod geometry;
 pub mod kinematics;
 pub mod physics;
-pub mod geometry;
 
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;

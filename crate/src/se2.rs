@@ -26,7 +26,11 @@ pub fn exp(v: [f64; 3]) -> [f64; 3] {
 /// Group product g·h of poses.
 pub fn compose(g: [f64; 3], h: [f64; 3]) -> [f64; 3] {
     let (s, c) = g[2].sin_cos();
-    [g[0] + c * h[0] - s * h[1], g[1] + s * h[0] + c * h[1], g[2] + h[2]]
+    [
+        g[0] + c * h[0] - s * h[1],
+        g[1] + s * h[0] + c * h[1],
+        g[2] + h[2],
+    ]
 }
 
 /// Inverse of a pose: compose(g, inverse(g)) = identity.
@@ -70,7 +74,10 @@ mod tests {
     fn conjugation_by_identity_and_rotation() {
         assert_eq!(conjugate([0.0; 3], G), G);
         // A pure translation conjugated by a quarter turn is rotated by −π/2.
-        close(conjugate([0.0, 0.0, FRAC_PI_2], [1.0, 0.0, 0.0]), [0.0, -1.0, 0.0]);
+        close(
+            conjugate([0.0, 0.0, FRAC_PI_2], [1.0, 0.0, 0.0]),
+            [0.0, -1.0, 0.0],
+        );
     }
 
     #[test]
@@ -81,14 +88,21 @@ mod tests {
         // exp((s + t) v) = exp(s v) exp(t v), across the series/closed-form switch too.
         for v in [[0.7, -0.3, 1.9], [0.7, -0.3, 1e-9]] {
             let scaled = |a: f64| [a * v[0], a * v[1], a * v[2]];
-            close(exp(scaled(0.75)), compose(exp(scaled(0.5)), exp(scaled(0.25))));
+            close(
+                exp(scaled(0.75)),
+                compose(exp(scaled(0.5)), exp(scaled(0.25))),
+            );
         }
     }
 
     #[test]
     fn bracket_is_antisymmetric_and_satisfies_jacobi() {
         close(bracket(G, H), bracket(H, G).map(|x| -x));
-        let j = [bracket(G, bracket(H, K)), bracket(H, bracket(K, G)), bracket(K, bracket(G, H))];
+        let j = [
+            bracket(G, bracket(H, K)),
+            bracket(H, bracket(K, G)),
+            bracket(K, bracket(G, H)),
+        ];
         close([0, 1, 2].map(|i| j[0][i] + j[1][i] + j[2][i]), [0.0; 3]);
     }
 }

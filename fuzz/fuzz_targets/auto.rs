@@ -5,7 +5,10 @@
 use geophase::kinematics::{analyze, PcaOptions};
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    let opts = PcaOptions { points: 8, ..Default::default() };
+    let opts = PcaOptions {
+        points: 8,
+        ..Default::default()
+    };
     if let Err(e) = analyze(&[("fuzz.input".to_string(), data)], &opts) {
         assert!(e.is_input_error(), "internal error on input: {e}");
     }

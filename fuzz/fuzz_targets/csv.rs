@@ -4,7 +4,10 @@
 use geophase::kinematics::midline::{self, Format, ReadOptions};
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    let opts = ReadOptions { min_likelihood: 0.6, ..Default::default() };
+    let opts = ReadOptions {
+        min_likelihood: 0.6,
+        ..Default::default()
+    };
     if let Ok(files) = midline::read_bytes("fuzz.csv", data, Some(Format::Csv), &opts) {
         for f in files {
             let _ = midline::check_point_counts(&f.trials);

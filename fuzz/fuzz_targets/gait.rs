@@ -11,15 +11,27 @@ fn height() -> &'static HeightFunction {
     static H: OnceLock<HeightFunction> = OnceLock::new();
     H.get_or_init(|| {
         let grid = Grid::symmetric(4.0, 11).expect("a fixed grid");
-        let f = |r: usize, c: usize| ScalarField::from_fn(grid, move |a, b| [[-b / 2.0, a / 2.0], [0.0, a], [b, 0.0]][r][c]);
-        let field = ConnectionField { entries: [[f(0, 0), f(0, 1)], [f(1, 0), f(1, 1)], [f(2, 0), f(2, 1)]], residual: f(0, 0) };
+        let f = |r: usize, c: usize| {
+            ScalarField::from_fn(grid, move |a, b| {
+                [[-b / 2.0, a / 2.0], [0.0, a], [b, 0.0]][r][c]
+            })
+        };
+        let field = ConnectionField {
+            entries: [[f(0, 0), f(0, 1)], [f(1, 0), f(1, 1)], [f(2, 0), f(2, 1)]],
+            residual: f(0, 0),
+        };
         HeightFunction::curl(&field)
     })
 }
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
-    let specs = [GaitSpec::parse(text).ok(), serde_json::from_str::<GaitSpec>(text).ok()];
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let specs = [
+        GaitSpec::parse(text).ok(),
+        serde_json::from_str::<GaitSpec>(text).ok(),
+    ];
     for spec in specs.into_iter().flatten() {
         if let Ok(gait) = spec.build() {
             let _ = height().integrate(gait.as_ref());

@@ -11,7 +11,10 @@ libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     // Seeds are real HDF5 files; mutations that break the signature would only test the sniffer.
     let mut bytes = SIGNATURE.to_vec();
     bytes.extend_from_slice(data.strip_prefix(SIGNATURE).unwrap_or(data));
-    let opts = PcaOptions { points: 8, ..Default::default() };
+    let opts = PcaOptions {
+        points: 8,
+        ..Default::default()
+    };
     if let Err(e) = analyze(&[("fuzz.h5".to_string(), bytes.as_slice())], &opts) {
         assert!(e.is_input_error(), "internal error on input: {e}");
     }

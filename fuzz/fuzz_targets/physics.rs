@@ -7,17 +7,30 @@
 use geophase::physics::{ModelParams, SolverStats, Substrate};
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 
-const SUBSTRATES: [Substrate; 5] =
-    [Substrate::Viscous, Substrate::GranularSubsurface, Substrate::GranularSurface, Substrate::Coulomb, Substrate::Sidewinding];
+const SUBSTRATES: [Substrate; 5] = [
+    Substrate::Viscous,
+    Substrate::GranularSubsurface,
+    Substrate::GranularSurface,
+    Substrate::Coulomb,
+    Substrate::Sidewinding,
+];
 
 fn value(u: &mut Unstructured) -> Result<Option<f64>> {
-    Ok(if u.arbitrary()? { Some(u.arbitrary()?) } else { None })
+    Ok(if u.arbitrary()? {
+        Some(u.arbitrary()?)
+    } else {
+        None
+    })
 }
 
 fn model(u: &mut Unstructured) -> Result<ModelParams> {
     Ok(ModelParams {
         substrate: Some(SUBSTRATES[u.choose_index(SUBSTRATES.len())?]),
-        base_substrate: if u.arbitrary()? { Some(SUBSTRATES[u.choose_index(SUBSTRATES.len())?]) } else { None },
+        base_substrate: if u.arbitrary()? {
+            Some(SUBSTRATES[u.choose_index(SUBSTRATES.len())?])
+        } else {
+            None
+        },
         drag_ratio: value(u)?,
         depth: value(u)?,
         c_s: value(u)?,
@@ -42,7 +55,9 @@ libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let mut u = Unstructured::new(data);
     let Ok(params) = model(&mut u) else { return };
     let Ok(swimmer) = params.build() else { return };
-    let Ok(shape) = u.arbitrary::<[f64; 4]>() else { return };
+    let Ok(shape) = u.arbitrary::<[f64; 4]>() else {
+        return;
+    };
     let mut stats = SolverStats::default();
     let _ = swimmer.body_velocity([shape[0], shape[1]], [shape[2], shape[3]], &mut stats);
     let _ = swimmer.contact_fraction([shape[0], shape[1]]);

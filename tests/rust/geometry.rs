@@ -6,7 +6,10 @@
 //! ones quoted in the closing note.
 
 use geophase::geometry::signed_area;
-use geophase::geometry::{line_integral, minimum_perturbation, Circle, Ellipse, Gait, Grid, HeightFunction, MpcParams, Polyline, ScalarField};
+use geophase::geometry::{
+    line_integral, minimum_perturbation, Circle, Ellipse, Gait, Grid, HeightFunction, MpcParams,
+    Polyline, ScalarField,
+};
 use geophase::physics::ConnectionField;
 use geophase::se2::{compose, exp};
 use geophase::Error;
@@ -30,11 +33,29 @@ fn constant_curl(a: f64, b: f64) -> [[f64; 2]; 3] {
 fn gaits() -> Vec<(Box<dyn Gait>, &'static str)> {
     vec![
         (Box::new(Circle::new(3.5, 1.0).unwrap()), "offset circle"),
-        (Box::new(Ellipse::new([0.5, -0.3], 3.0, 1.5, 0.7).unwrap()), "rotated ellipse"),
-        (Box::new(Ellipse::new([0.0, 0.0], -2.0, 3.9, 0.0).unwrap()), "ellipse reaching the edge"),
+        (
+            Box::new(Ellipse::new([0.5, -0.3], 3.0, 1.5, 0.7).unwrap()),
+            "rotated ellipse",
+        ),
+        (
+            Box::new(Ellipse::new([0.0, 0.0], -2.0, 3.9, 0.0).unwrap()),
+            "ellipse reaching the edge",
+        ),
         (
             // A non-convex "C" polygon, counter-clockwise, touching the grid edge at w1 = −4.
-            Box::new(Polyline::new(vec![[-4.0, -3.0], [3.0, -3.0], [3.0, -1.0], [-1.0, -1.0], [-1.0, 1.0], [3.0, 1.0], [3.0, 3.0], [-4.0, 3.0]]).unwrap()),
+            Box::new(
+                Polyline::new(vec![
+                    [-4.0, -3.0],
+                    [3.0, -3.0],
+                    [3.0, -1.0],
+                    [-1.0, -1.0],
+                    [-1.0, 1.0],
+                    [3.0, 1.0],
+                    [3.0, 3.0],
+                    [-4.0, 3.0],
+                ])
+                .unwrap(),
+            ),
             "non-convex polygon",
         ),
     ]
@@ -50,14 +71,20 @@ fn constant_curl_integrates_to_curl_times_signed_area() {
     for (gait, name) in gaits() {
         let area = signed_area(gait.as_ref());
         let d = hf.integrate(gait.as_ref()).unwrap();
-        assert!((d[0] - area).abs() < 1e-9 * area.abs(), "{name}: {d:?} vs area {area}");
+        assert!(
+            (d[0] - area).abs() < 1e-9 * area.abs(),
+            "{name}: {d:?} vs area {area}"
+        );
         assert!((d[1] - 3.0 * area).abs() < 1e-9 * area.abs(), "{name}");
         assert!(d[2].abs() < 1e-12, "{name}");
     }
     // Exact areas: πab for the ellipses (clockwise ⇒ negative), 7·6 − 4·2 for the "C".
     let g = gaits();
     assert!((signed_area(g[1].0.as_ref()) + PI * 4.5).abs() < 1e-10);
-    assert!((signed_area(g[2].0.as_ref()) - PI * 7.8).abs() < 1e-10, "a < 0 reverses");
+    assert!(
+        (signed_area(g[2].0.as_ref()) - PI * 7.8).abs() < 1e-10,
+        "a < 0 reverses"
+    );
     assert!((signed_area(g[3].0.as_ref()) - 34.0).abs() < 1e-12);
 }
 
@@ -71,15 +98,25 @@ fn gaits_leaving_the_grid_are_refused() {
         Box::new(Polyline::new(vec![[0.0, 0.0], [4.01, 0.0], [0.0, 1.0]]).unwrap()),
     ];
     for g in out {
-        assert!(matches!(hf.integrate(g.as_ref()), Err(Error::OutOfGrid(_))), "{g:?}");
-        assert!(matches!(line_integral(&field, g.as_ref()), Err(Error::OutOfGrid(_))));
+        assert!(
+            matches!(hf.integrate(g.as_ref()), Err(Error::OutOfGrid(_))),
+            "{g:?}"
+        );
+        assert!(matches!(
+            line_integral(&field, g.as_ref()),
+            Err(Error::OutOfGrid(_))
+        ));
     }
 }
 
 /// Smooth test connection and its analytic curl.
 fn smooth(a: f64, b: f64) -> [[f64; 2]; 3] {
     let g = (-(a * a + b * b) / 8.0).exp();
-    [[(0.3 * a * b).sin(), (0.4 * (a - b)).cos()], [b * b * b / 10.0, a * a * b / 5.0], [0.0, a * g]]
+    [
+        [(0.3 * a * b).sin(), (0.4 * (a - b)).cos()],
+        [b * b * b / 10.0, a * a * b / 5.0],
+        [0.0, a * g],
+    ]
 }
 
 fn smooth_curl(a: f64, b: f64) -> [f64; 3] {
@@ -161,7 +198,10 @@ fn bracket_term_has_the_integrators_sign() {
     let area = PI * eps * eps;
     assert!(curl[1].abs() < 1e-12);
     assert!((total[1] + area).abs() < 1e-9 * area, "{total:?}");
-    assert!((g[1] / total[1] - 1.0).abs() < 1e-2, "exact {g:?} vs DA {total:?}");
+    assert!(
+        (g[1] / total[1] - 1.0).abs() < 1e-2,
+        "exact {g:?} vs DA {total:?}"
+    );
 }
 
 #[test]
@@ -171,13 +211,25 @@ fn mpc_removes_pure_gauge_connections() {
     // discretisation and the central differences are exact: only the CG tolerance remains.
     let grid = Grid::symmetric(3.0, 41).unwrap();
     let cases: [(Conn, &str); 2] = [
-        (|a, b| [[0.0; 2], [0.0; 2], [0.1 * a - 0.05 * b, -0.05 * a + 0.1]], "rotation"),
-        (|a, b| [[0.1 * b + 0.04 * a, 0.1 * a], [-0.05, 0.06 * b], [0.0; 2]], "translation"),
+        (
+            |a, b| [[0.0; 2], [0.0; 2], [0.1 * a - 0.05 * b, -0.05 * a + 0.1]],
+            "rotation",
+        ),
+        (
+            |a, b| [[0.1 * b + 0.04 * a, 0.1 * a], [-0.05, 0.06 * b], [0.0; 2]],
+            "translation",
+        ),
     ];
     for (f, name) in cases {
         let field = field_from(grid, f);
         let mpc = minimum_perturbation(&field, &MpcParams::default()).unwrap();
-        let worst = mpc.connection.entries.iter().flatten().flat_map(|e| e.values().to_vec()).fold(0.0, |m: f64, v| m.max(v.abs()));
+        let worst = mpc
+            .connection
+            .entries
+            .iter()
+            .flatten()
+            .flat_map(|e| e.values().to_vec())
+            .fold(0.0, |m: f64, v| m.max(v.abs()));
         assert!(worst < 1e-7, "{name}: A' up to {worst:e}, {:?}", mpc.stats);
     }
     // The rotation's β_θ is −φ up to the zero-mean constant, φ = 0.05 a² − 0.05 ab + 0.1 b.

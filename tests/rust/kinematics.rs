@@ -4,32 +4,32 @@
 //! (`<repo>/../shared/data`, see its README for the facts used below).
 
 use geophase::kinematics::curvature;
-use geophase::kinematics::{analyze, analyze_trials, PcaOptions};
 use geophase::kinematics::resample;
+use geophase::kinematics::{analyze, analyze_trials, PcaOptions};
 use geophase::kinematics::{example_csv, serpenoid_midlines, ExampleOptions};
 use std::f64::consts::PI;
 
 #[path = "kinematics/bad_input.rs"]
 mod bad_input;
-#[path = "kinematics/closure.rs"]
-mod closure;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "kinematics/chunks.rs"]
 mod chunks;
+#[path = "kinematics/closure.rs"]
+mod closure;
 #[cfg(all(shared_data, not(target_arch = "wasm32")))]
 #[path = "kinematics/foreign.rs"]
 mod foreign;
 #[path = "kinematics/hostile.rs"]
 mod hostile;
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "kinematics/regressions.rs"]
-mod regressions;
-#[cfg(not(target_arch = "wasm32"))]
 #[path = "kinematics/props.rs"]
 mod props;
 #[cfg(shared_data)]
 #[path = "kinematics/readers.rs"]
 mod readers;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "kinematics/regressions.rs"]
+mod regressions;
 #[path = "kinematics/templates.rs"]
 mod templates;
 
@@ -58,17 +58,29 @@ fn circle_has_curvature_one_over_radius() {
     // Evenly spaced points: chord angles step by exactly Δφ, and the chord/arc length ratio
     // 1 − Δφ²/24 ≈ 1 − 9.4e-5 (Δφ = 1.5π/99) is the only error.
     for (j, kj) in curvature(&arc(r, 100, 0.0)).iter().enumerate() {
-        assert!((kj * r - 1.0).abs() < 1.5e-4, "even, point {j}: κR = {}", kj * r);
+        assert!(
+            (kj * r - 1.0).abs() < 1.5e-4,
+            "even, point {j}: κR = {}",
+            kj * r
+        );
     }
     // Through the spline from 50 uneven raw points (h/R ≈ 0.1 rad): the spline's second
     // derivative is O((h/R)²) ≈ 1e-2 off at the two end segments, O(h⁴) inside.
     let res = resample(&arc(r, 50, 0.03), 100).expect("circle resamples");
     // Arc length 3/4·2πR; the spline's position error is O((h/R)⁴) ≈ 1e-4 relative at most.
-    assert!((res.length / (1.5 * PI * r) - 1.0).abs() < 1e-5, "length {}", res.length);
+    assert!(
+        (res.length / (1.5 * PI * r) - 1.0).abs() < 1e-5,
+        "length {}",
+        res.length
+    );
     let k = curvature(&res.points);
     for (j, kj) in k.iter().enumerate() {
         let tol = if (5..95).contains(&j) { 1e-3 } else { 1e-2 };
-        assert!((kj * r - 1.0).abs() < tol, "spline, point {j}: κR = {}", kj * r);
+        assert!(
+            (kj * r - 1.0).abs() < tol,
+            "spline, point {j}: κR = {}",
+            kj * r
+        );
     }
     // Walking the same circle clockwise flips the sign of κ.
     let mut cw = arc(r, 100, 0.0);
@@ -79,11 +91,21 @@ fn circle_has_curvature_one_over_radius() {
 #[test]
 fn noise_free_serpenoid_gives_sin_cos_pair() {
     for &waves in &[1.0, 1.5] {
-        let opts = ExampleOptions { noise: 0.0, waves, ..Default::default() };
+        let opts = ExampleOptions {
+            noise: 0.0,
+            waves,
+            ..Default::default()
+        };
         let trials = serpenoid_midlines(&opts).unwrap();
         let rep = analyze_trials(trials, &PcaOptions::default(), "synthetic").unwrap();
         let vf = &rep.variance_fraction;
-        eprintln!("n={waves}: vf {:?} fit {:?} lambda {} {}", &vf[..4], rep.fit, rep.lambda_s, rep.lambda_s_source);
+        eprintln!(
+            "n={waves}: vf {:?} fit {:?} lambda {} {}",
+            &vf[..4],
+            rep.fit,
+            rep.lambda_s,
+            rep.lambda_s_source
+        );
         // Foundation issue: noise-free serpenoid data → two modes with > 99 % of the variance.
         assert!(vf[0] + vf[1] > 0.99);
         for f in &rep.fit {
@@ -101,7 +123,12 @@ fn noise_free_serpenoid_gives_sin_cos_pair() {
 fn example_csv_round_trips() {
     let csv = example_csv(&ExampleOptions::default()).unwrap();
     let rep = analyze(&[("example.csv".into(), csv)], &PcaOptions::default()).unwrap();
-    eprintln!("example: vf {:?} fit {:?} lambda {}", &rep.variance_fraction[..4], rep.fit, rep.lambda_s);
+    eprintln!(
+        "example: vf {:?} fit {:?} lambda {}",
+        &rep.variance_fraction[..4],
+        rep.fit,
+        rep.lambda_s
+    );
     // Defaults: 3 trials × 120 frames, no missing values.
     assert_eq!(rep.frames_total, 360);
     assert_eq!(rep.frames_used, 360);
@@ -119,8 +146,15 @@ fn wormpose_csv_frame_counts() {
     let rep = analyze(&[f], &PcaOptions::default()).unwrap();
     eprintln!(
         "wormpose: total {} used {} miss {} deg {} L {} lambda {} {} vf {:?} fit {:?}",
-        rep.frames_total, rep.frames_used, rep.frames_missing, rep.frames_degenerate, rep.body_length,
-        rep.lambda_s, rep.lambda_s_source, &rep.variance_fraction[..4], rep.fit
+        rep.frames_total,
+        rep.frames_used,
+        rep.frames_missing,
+        rep.frames_degenerate,
+        rep.body_length,
+        rep.lambda_s,
+        rep.lambda_s_source,
+        &rep.variance_fraction[..4],
+        rep.fit
     );
     // shared/data/README.md: 1000 frames, 280 of them all-missing (coiled worm).
     assert_eq!(rep.frames_total, 1000);
@@ -128,7 +162,11 @@ fn wormpose_csv_frame_counts() {
     assert_eq!(rep.frames_used, 720);
     assert_eq!(rep.frames_degenerate, 0);
     // README: median body length about 89 px; the spline length is within 1 px of that.
-    assert!((rep.body_length - 89.0).abs() < 1.0, "L = {}", rep.body_length);
+    assert!(
+        (rep.body_length - 89.0).abs() < 1.0,
+        "L = {}",
+        rep.body_length
+    );
     let vf = &rep.variance_fraction;
     // Paper (SI "Principal components analysis"): more than half of the variance lies in
     // the first two modes for every animal. Measured here: 0.393 + 0.288 = 0.681; ±0.02
@@ -145,18 +183,36 @@ fn lamprey_csv() {
     let f = data("lamprey_midline_tytell/lampreydata.csv");
     // Exact interpolation (`smooth` 0): the values below were measured without smoothing;
     // the default's smoothing and noise removal are measured in `closure.rs`.
-    let rep = analyze(&[f], &PcaOptions { smooth: Some(0.0), ..Default::default() }).unwrap();
+    let rep = analyze(
+        &[f],
+        &PcaOptions {
+            smooth: Some(0.0),
+            ..Default::default()
+        },
+    )
+    .unwrap();
     eprintln!(
         "lamprey: total {} used {} miss {} deg {} L {} lambda {} {} vf {:?} fit {:?}",
-        rep.frames_total, rep.frames_used, rep.frames_missing, rep.frames_degenerate, rep.body_length,
-        rep.lambda_s, rep.lambda_s_source, &rep.variance_fraction[..4], rep.fit
+        rep.frames_total,
+        rep.frames_used,
+        rep.frames_missing,
+        rep.frames_degenerate,
+        rep.body_length,
+        rep.lambda_s,
+        rep.lambda_s_source,
+        &rep.variance_fraction[..4],
+        rep.fit
     );
     // README: 80 frames at 50 Hz, 20 points; the first two frames have no coordinates.
     assert_eq!(rep.frames_total, 80);
     assert_eq!(rep.frames_missing, 2);
     assert_eq!(rep.frames_used, 78);
     // README: body about 154 mm.
-    assert!((rep.body_length - 154.0).abs() < 2.0, "L = {}", rep.body_length);
+    assert!(
+        (rep.body_length - 154.0).abs() < 2.0,
+        "L = {}",
+        rep.body_length
+    );
     let vf = &rep.variance_fraction;
     // Measured 0.498 + 0.360 = 0.858 (a steady swimmer: a clean travelling wave); same
     // ±0.02 estimator allowance as for the worm, and the paper's > 0.5.

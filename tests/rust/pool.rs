@@ -6,10 +6,10 @@
 //! bit for bit, and every result computed from it (height maps, predict, curve) the same
 //! numbers exactly: the assertions are `==`, not tolerances.
 
+use geophase::geometry::MpcParams;
 use geophase::geometry::{curve, curve_series, CurveKind, CurveParams};
 use geophase::geometry::{predict, predict_on, PredictParams};
 use geophase::geometry::{AnalysisOptions, SampledModel};
-use geophase::geometry::MpcParams;
 use geophase::physics::{mirror, ConnectionField};
 use geophase::physics::{ModelParams, SolverStats};
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -23,11 +23,16 @@ fn pooled(model: &ModelParams, grid: geophase::geometry::Grid) -> SampledModel {
     let (a, b) = (rows.start + rows.len() / 3, rows.start + 2 * rows.len() / 3);
     let bands: Vec<_> = [b..rows.end, rows.start..a, a..b]
         .into_iter()
-        .map(|r| ConnectionField::sample_rows(&swimmer, &grid, r, &mut stats, &mut |_, _| {}).unwrap())
+        .map(|r| {
+            ConnectionField::sample_rows(&swimmer, &grid, r, &mut stats, &mut |_, _| {}).unwrap()
+        })
         .collect();
     let base = ConnectionField::from_rows(&swimmer, grid, &bands).unwrap();
     let frame = swimmer.frame();
-    let probes: Vec<_> = bands.iter().flat_map(|b| b.probes.iter().copied()).collect();
+    let probes: Vec<_> = bands
+        .iter()
+        .flat_map(|b| b.probes.iter().copied())
+        .collect();
     let sampled = base.checked(&swimmer, &probes, &mut stats).unwrap();
     SampledModel::from_parts(swimmer, frame, sampled, stats, &MpcParams::default()).unwrap()
 }
@@ -37,19 +42,33 @@ fn ambiguity_probes_computed_with_the_bands_give_the_serial_report_and_counts() 
     // The sidewinder with the printed contact b = 0.5 has ambiguous nodes below w2 ≈ −4 on
     // 25 × 25 over ±10 (tests/rust/budget.rs): the probes' cold solves now travel with the
     // bands, and the flood that follows must find the same nodes with the same solve counts.
-    let model = ModelParams { preset: Some("sidewinder".into()), contact_b: Some(0.5), ..Default::default() };
+    let model = ModelParams {
+        preset: Some("sidewinder".into()),
+        contact_b: Some(0.5),
+        ..Default::default()
+    };
     let swimmer = model.build().unwrap();
     let grid = geophase::geometry::Grid::symmetric(10.0, 25).unwrap();
     let mut serial_stats = SolverStats::default();
-    let (_, serial) = ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {}).unwrap();
+    let (_, serial) =
+        ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {})
+            .unwrap();
     let mut stats = SolverStats::default();
     let bands: Vec<_> = [13..25, 0..5, 5..13]
         .into_iter()
-        .map(|r| ConnectionField::sample_rows(&swimmer, &grid, r, &mut stats, &mut |_, _| {}).unwrap())
+        .map(|r| {
+            ConnectionField::sample_rows(&swimmer, &grid, r, &mut stats, &mut |_, _| {}).unwrap()
+        })
         .collect();
-    let probes: Vec<_> = bands.iter().flat_map(|b| b.probes.iter().copied()).collect();
+    let probes: Vec<_> = bands
+        .iter()
+        .flat_map(|b| b.probes.iter().copied())
+        .collect();
     assert_eq!(probes.len(), 49, "7 × 7 probe nodes, none masked");
-    let (_, report) = ConnectionField::from_rows(&swimmer, grid, &bands).unwrap().checked(&swimmer, &probes, &mut stats).unwrap();
+    let (_, report) = ConnectionField::from_rows(&swimmer, grid, &bands)
+        .unwrap()
+        .checked(&swimmer, &probes, &mut stats)
+        .unwrap();
     assert!(!report.ambiguous.is_empty());
     assert_eq!(report, serial);
     assert_eq!(stats, serial_stats);
@@ -57,14 +76,32 @@ fn ambiguity_probes_computed_with_the_bands_give_the_serial_report_and_counts() 
 
 #[wasm_bindgen_test(unsupported = test)]
 fn predict_on_pooled_bands_is_predict() {
-    let p = PredictParams { amplitude: 5.0, offset: 1.0, options: AnalysisOptions { grid: 11, ..Default::default() }, ..Default::default() };
+    let p = PredictParams {
+        amplitude: 5.0,
+        offset: 1.0,
+        options: AnalysisOptions {
+            grid: 11,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
     let analysis = pooled(&p.model, p.sample_grid().unwrap());
     assert_eq!(predict_on(&analysis, &p).unwrap(), predict(&p).unwrap());
 }
 
 #[wasm_bindgen_test(unsupported = test)]
 fn curve_series_on_pooled_bands_is_curve() {
-    let p = CurveParams { kind: CurveKind::Offset, amplitude: 6.0, points: 3, rft: false, options: AnalysisOptions { grid: 9, ..Default::default() }, ..Default::default() };
+    let p = CurveParams {
+        kind: CurveKind::Offset,
+        amplitude: 6.0,
+        points: 3,
+        rft: false,
+        options: AnalysisOptions {
+            grid: 9,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
     let analysis = pooled(&p.model, p.sample_grid().unwrap());
     let serial = curve(&p).unwrap();
     let series = curve_series(&analysis, &p, None).unwrap();
@@ -81,11 +118,16 @@ mod bindings {
 
     fn params(json: &str) -> JsValue {
         let v: serde_json::Value = serde_json::from_str(json).unwrap();
-        v.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).unwrap()
+        v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .unwrap()
     }
 
     fn field(obj: &JsValue, key: &str) -> Vec<f64> {
-        Reflect::get(obj, &key.into()).unwrap().dyn_into::<Float64Array>().unwrap().to_vec()
+        Reflect::get(obj, &key.into())
+            .unwrap()
+            .dyn_into::<Float64Array>()
+            .unwrap()
+            .to_vec()
     }
 
     #[wasm_bindgen_test]
@@ -98,11 +140,17 @@ mod bindings {
         for (s, e) in [(5, 7), (3, 4), (4, 5)] {
             bands.push(&bindings::connection_rows(params(json), s, e).unwrap());
         }
-        let pooled = bindings::Analysis::new(params(json), bands).unwrap().maps().unwrap();
+        let pooled = bindings::Analysis::new(params(json), bands)
+            .unwrap()
+            .maps()
+            .unwrap();
         let serial = bindings::height(params(json)).unwrap();
         for k in ["x", "y", "theta", "residual"] {
             let (a, b) = (field(&pooled, k), field(&serial, k));
-            assert!(a.iter().zip(&b).all(|(p, q)| p.to_bits() == q.to_bits()), "{k}");
+            assert!(
+                a.iter().zip(&b).all(|(p, q)| p.to_bits() == q.to_bits()),
+                "{k}"
+            );
         }
     }
 
@@ -110,14 +158,21 @@ mod bindings {
     fn a_missing_or_image_band_is_a_js_error_naming_the_row() {
         let json = r#"{"drag_ratio": 2, "range": 6, "grid": 5}"#;
         let message = |band: (usize, usize)| {
-            let bands = Array::of1(&bindings::connection_rows(params(json), band.0, band.1).unwrap());
+            let bands =
+                Array::of1(&bindings::connection_rows(params(json), band.0, band.1).unwrap());
             let err = bindings::Analysis::new(params(json), bands).err().unwrap();
-            Reflect::get(&JsValue::from(err), &"message".into()).unwrap().as_string().unwrap()
+            Reflect::get(&JsValue::from(err), &"message".into())
+                .unwrap()
+                .as_string()
+                .unwrap()
         };
         let msg = message((2, 4));
         assert!(msg.contains("grid row 4 is missing"), "{msg}");
         let msg = message((0, 5));
-        assert!(msg.contains("grid row 0 is the mirror image of row 4"), "{msg}");
+        assert!(
+            msg.contains("grid row 0 is the mirror image of row 4"),
+            "{msg}"
+        );
     }
 }
 
@@ -129,14 +184,21 @@ fn the_flood_fed_in_rounds_and_pieces_finds_the_serial_ambiguous_nodes() {
     // Flood for its pending nodes, solves them anywhere, in any split, and feeds them back; the
     // nodes found and the solver tally must be the serial ones exactly.
     use geophase::physics::{cold_probes, Flood};
-    let model = ModelParams { substrate: Some(geophase::physics::Substrate::Sidewinding), waves: Some(1.5), ..Default::default() };
+    let model = ModelParams {
+        substrate: Some(geophase::physics::Substrate::Sidewinding),
+        waves: Some(1.5),
+        ..Default::default()
+    };
     let swimmer = model.build().unwrap();
     let grid = geophase::geometry::Grid::symmetric(12.0, 21).unwrap();
     let mut serial_stats = SolverStats::default();
-    let (_, serial) = ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {}).unwrap();
+    let (_, serial) =
+        ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {})
+            .unwrap();
     assert_eq!(serial.ambiguous.len(), 38);
     let mut stats = SolverStats::default();
-    let rows = ConnectionField::sample_rows(&swimmer, &grid, 0..21, &mut stats, &mut |_, _| {}).unwrap();
+    let rows =
+        ConnectionField::sample_rows(&swimmer, &grid, 0..21, &mut stats, &mut |_, _| {}).unwrap();
     let field = ConnectionField::from_rows(&swimmer, grid, std::slice::from_ref(&rows)).unwrap();
     let mut flood = Flood::new(&swimmer, &field, &rows.probes);
     let (mut rounds, axis) = (0, grid.axis());
@@ -148,7 +210,9 @@ fn the_flood_fed_in_rounds_and_pieces_finds_the_serial_ambiguous_nodes() {
         rounds += 1;
         let (a, b) = need.split_at(need.len() / 2);
         for part in [b, a] {
-            flood.feed(&cold_probes(&swimmer, &axis, part, &mut stats).unwrap()).unwrap();
+            flood
+                .feed(&cold_probes(&swimmer, &axis, part, &mut stats).unwrap())
+                .unwrap();
         }
     }
     assert!(rounds >= 2, "{rounds} rounds");

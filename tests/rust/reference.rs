@@ -2,14 +2,18 @@
 //!
 //! Every constant says where it comes from and why its tolerance is what it is.
 
-use geophase::geometry::{predict, Circle, Gait, PredictParams};
 use geophase::geometry::AnalysisOptions;
+use geophase::geometry::{predict, Circle, Gait, PredictParams};
 use geophase::physics::{simulate, ModelParams, SolverStats};
 use std::f64::consts::PI;
 
 fn viscous(drag_ratio: f64, waves: f64, amplitude: f64) -> PredictParams {
     PredictParams {
-        model: ModelParams { drag_ratio: Some(drag_ratio), waves: Some(waves), ..Default::default() },
+        model: ModelParams {
+            drag_ratio: Some(drag_ratio),
+            waves: Some(waves),
+            ..Default::default()
+        },
         amplitude,
         ..Default::default()
     }
@@ -28,7 +32,14 @@ fn isotropic_drag_gives_zero_net_displacement() {
     // Drag ratio 1: f = −v, so ∫ f ds = 0 pins the centroid (the mean frame origin) in the
     // world. Round-off only: 1e-12 BL.
     for amplitude in [2.0, 6.0, 10.0] {
-        let out = predict(&PredictParams { options: AnalysisOptions { grid: 21, ..Default::default() }, ..viscous(1.0, 1.0, amplitude) }).unwrap();
+        let out = predict(&PredictParams {
+            options: AnalysisOptions {
+                grid: 21,
+                ..Default::default()
+            },
+            ..viscous(1.0, 1.0, amplitude)
+        })
+        .unwrap();
         assert!(out.rft.bl < 1e-12, "{out:?}");
         assert!(out.rft.dtheta.abs() < 1e-12, "{out:?}");
         assert!(out.geometric.bl < 1e-10, "{out:?}");
@@ -47,17 +58,28 @@ fn long_body_small_amplitude_matches_gray_hancock() {
     };
     let (small, larger) = (run(0.5), run(1.0));
     assert!((small - 1.0).abs() < 0.03, "ratio {small}");
-    assert!((small - 1.0).abs() < (larger - 1.0).abs(), "{small} vs {larger}");
+    assert!(
+        (small - 1.0).abs() < (larger - 1.0).abs(),
+        "{small} vs {larger}"
+    );
 }
 
 #[test]
 fn height_function_prediction_agrees_with_direct_rft_for_forward_gaits() {
     // The paper's claim for viscous forward swimming (Fig. 5A): GM within a few percent of RFT.
     // In the mean frame the measured gap is ≤ 2% for these gaits; 4% leaves room for the grid.
-    for (ratio, waves, amplitude) in [(1.5, 0.73, 7.9), (2.0, 1.0, 6.0), (2.5, 1.5, 4.0), (1.5, 1.0, 9.0)] {
+    for (ratio, waves, amplitude) in [
+        (1.5, 0.73, 7.9),
+        (2.0, 1.0, 6.0),
+        (2.5, 1.5, 4.0),
+        (1.5, 1.0, 9.0),
+    ] {
         let out = predict(&viscous(ratio, waves, amplitude)).unwrap();
         let gap = (out.geometric.dx - out.rft.dx).abs() / out.rft.dx;
-        assert!(out.rft.dx > 0.0 && gap < 0.04, "{ratio} {waves} {amplitude}: {out:?}");
+        assert!(
+            out.rft.dx > 0.0 && gap < 0.04,
+            "{ratio} {waves} {amplitude}: {out:?}"
+        );
         assert_eq!(out.solver.failures, 0);
     }
 }
@@ -94,5 +116,8 @@ fn reversing_the_gait_reverses_the_displacement() {
     let mut st = SolverStats::default();
     let fwd = simulate(&s, &gait, 200, &mut st).unwrap().net;
     let back = simulate(&s, &gait.reversed(), 200, &mut st).unwrap().net;
-    assert!((fwd[0] + back[0]).abs() < 1e-9 * fwd[0].abs().max(1.0), "{fwd:?} {back:?}");
+    assert!(
+        (fwd[0] + back[0]).abs() < 1e-9 * fwd[0].abs().max(1.0),
+        "{fwd:?} {back:?}"
+    );
 }

@@ -1,15 +1,15 @@
 //! Science checks: the error decomposition, uncertainty bands and sidewinding descriptors
 //! (crate/src/geometry/{decomposition, bands, track}.rs) against theory and the paper.
 
-use geophase::geometry::{runs, Band, Vary};
-use geophase::geometry::{body_velocity_integral, decompose, mean_residual};
 use geophase::geometry::Circle;
 use geophase::geometry::Grid;
 use geophase::geometry::MpcParams;
 use geophase::geometry::RANGE_MARGIN;
-use geophase::geometry::{predict, Displacement, PredictParams};
-use geophase::geometry::{AnalysisOptions, SampledModel};
+use geophase::geometry::{body_velocity_integral, decompose, mean_residual};
 use geophase::geometry::{mean_contact_fraction, track_angle};
+use geophase::geometry::{predict, Displacement, PredictParams};
+use geophase::geometry::{runs, Band, Vary};
+use geophase::geometry::{AnalysisOptions, SampledModel};
 use geophase::physics::ModelParams;
 use geophase::physics::SolverStats;
 
@@ -29,16 +29,29 @@ fn viscous_gait_five_entries_agree_within_one_percent() {
     // by the body's fore–aft symmetry, so the bracket, the exp map and the group composition
     // only enter at third order in the amplitude; at κ_mλ_s = 3 (half the animal's) they stay
     // below 1 %, the tolerance.
-    let model = ModelParams { drag_ratio: Some(1.5), waves: Some(0.73), ..Default::default() };
+    let model = ModelParams {
+        drag_ratio: Some(1.5),
+        waves: Some(0.73),
+        ..Default::default()
+    };
     let m = sampled(model, 3.0, 51);
     let gait = Circle::new(3.0, 0.0).unwrap();
     let mut st = SolverStats::default();
     let d = decompose(&m, &gait, 200, &mut st).unwrap();
-    let all = [d.linear_curl, d.linear_total, d.exp_map, d.body_velocity_integral, d.rft];
+    let all = [
+        d.linear_curl,
+        d.linear_total,
+        d.exp_map,
+        d.body_velocity_integral,
+        d.rft,
+    ];
     for e in &all {
         assert!(rel(e.bl, d.rft.bl) < 0.01, "{e:?} vs rft {:?}", d.rft);
     }
-    assert!(rel(d.linear_curl.dx, d.body_velocity_integral.dx) < 1e-3, "no ansatz gap for a linear law: {d:?}");
+    assert!(
+        rel(d.linear_curl.dx, d.body_velocity_integral.dx) < 1e-3,
+        "no ansatz gap for a linear law: {d:?}"
+    );
     assert_eq!(mean_residual(&m, &gait, 90), 0.0);
 }
 
@@ -49,7 +62,10 @@ fn rate_independent_law_body_velocity_integral_matches_rft_and_the_ansatz_gap_is
     // differs from summing it component-wise only at third order (< 2 %). The regressed
     // connection, however, is not ξ: its gap is the linearity ansatz, which must show up as a
     // non-zero residual and a non-zero `ansatz` term in the budget.
-    let model = ModelParams { preset: Some("sandfish".into()), ..Default::default() };
+    let model = ModelParams {
+        preset: Some("sandfish".into()),
+        ..Default::default()
+    };
     let m = sampled(model, 4.3, 41);
     let gait = Circle::new(4.3, 0.0).unwrap();
     let mut st = SolverStats::default();
@@ -57,8 +73,14 @@ fn rate_independent_law_body_velocity_integral_matches_rft_and_the_ansatz_gap_is
     assert!(rel(d.body_velocity_integral.bl, d.rft.bl) < 0.02, "{d:?}");
     let residual = mean_residual(&m, &gait, 90);
     let budget = d.budget(residual);
-    assert!(residual > 0.01, "a nonlinear law is not exactly linear in α̇: {residual}");
-    assert!(budget.ansatz.abs() > budget.noncommutativity.abs(), "{budget:?}");
+    assert!(
+        residual > 0.01,
+        "a nonlinear law is not exactly linear in α̇: {residual}"
+    );
+    assert!(
+        budget.ansatz.abs() > budget.noncommutativity.abs(),
+        "{budget:?}"
+    );
     assert!(budget.summary.contains("ansatz"), "{}", budget.summary);
     eprintln!("sandfish decomposition {d:?}\n{}", budget.summary);
 }
@@ -67,14 +89,21 @@ fn rate_independent_law_body_velocity_integral_matches_rft_and_the_ansatz_gap_is
 fn mpc_body_velocity_integral_equals_the_mpc_line_integral_for_a_linear_law() {
     // In mpc the true ξ is moved to the new frame with the same β and ∇β as the connection,
     // so for a viscous law ∮ ξ' dt = ∮ A'·dα (up to interpolation of A' against exact ξ).
-    let model = ModelParams { drag_ratio: Some(2.0), frame: Some(geophase::physics::Frame::Mpc), ..Default::default() };
+    let model = ModelParams {
+        drag_ratio: Some(2.0),
+        frame: Some(geophase::physics::Frame::Mpc),
+        ..Default::default()
+    };
     let m = sampled(model, 5.0, 51);
     let gait = Circle::new(5.0, 1.0).unwrap();
     let mut st = SolverStats::default();
     let bvi = body_velocity_integral(&m, &gait, 200, &mut st).unwrap();
     let line = geophase::geometry::line_integral(m.connection(), &gait).unwrap();
     for r in 0..3 {
-        assert!((bvi[r] - line[r]).abs() < 2e-3 * line[0].abs().max(line[2].abs()), "{bvi:?} vs {line:?}");
+        assert!(
+            (bvi[r] - line[r]).abs() < 2e-3 * line[0].abs().max(line[2].abs()),
+            "{bvi:?} vs {line:?}"
+        );
     }
 }
 
@@ -95,8 +124,21 @@ fn c_elegans_drag_ratio_band_ends_are_the_runs_at_its_ends() {
     }
     let band = Band::new(&vary, values, &results).unwrap();
     let at = |d: f64| {
-        let model = ModelParams { preset: Some("c-elegans".into()), drag_ratio: Some(d), ..Default::default() };
-        predict(&PredictParams { model, amplitude: 7.9, options: AnalysisOptions { grid: 21, ..Default::default() }, ..Default::default() }).unwrap()
+        let model = ModelParams {
+            preset: Some("c-elegans".into()),
+            drag_ratio: Some(d),
+            ..Default::default()
+        };
+        predict(&PredictParams {
+            model,
+            amplitude: 7.9,
+            options: AnalysisOptions {
+                grid: 21,
+                ..Default::default()
+            },
+            ..Default::default()
+        })
+        .unwrap()
     };
     let (lo, hi) = (at(1.5), at(2.5));
     assert_eq!(band.geometric.bl.min, lo.geometric.bl);
@@ -113,7 +155,12 @@ fn track_angle_of_a_pure_lateral_and_an_oblique_motion() {
 
 #[test]
 fn full_contact_swimmers_have_contact_fraction_one() {
-    let s = ModelParams { drag_ratio: Some(2.0), ..Default::default() }.build().unwrap();
+    let s = ModelParams {
+        drag_ratio: Some(2.0),
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
     let f = mean_contact_fraction(&s, &Circle::new(6.0, 0.0).unwrap(), 32).unwrap();
     assert_eq!((f.mean, f.min, f.max), (1.0, 1.0, 1.0));
 }
@@ -124,18 +171,39 @@ fn sidewinder_preset_puts_a_third_of_the_body_on_the_ground_on_average() {
     // derived from that mean for an infinite body; on the 1.5-wave body the phase average over
     // the animal's gait comes within 1 percentage point of it (the fraction swings ±11 points).
     let b = geophase::geometry::offset_for_mean_contact(15.0, 0.34);
-    let s = ModelParams { preset: Some("sidewinder".into()), contact_b: Some(b), ..Default::default() }.build().unwrap();
+    let s = ModelParams {
+        preset: Some("sidewinder".into()),
+        contact_b: Some(b),
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
     let f = mean_contact_fraction(&s, &Circle::new(8.2, 0.0).unwrap(), 360).unwrap();
     assert!((f.mean - 0.34).abs() < 0.01, "{f:?}");
     assert!(f.min < f.mean && f.mean < f.max);
     // As printed (b = 0.5), 34 % is the cycle's minimum and the mean is about 49 %.
-    let printed = ModelParams { preset: Some("sidewinder".into()), contact_b: Some(0.5), ..Default::default() }.build().unwrap();
+    let printed = ModelParams {
+        preset: Some("sidewinder".into()),
+        contact_b: Some(0.5),
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
     let f = mean_contact_fraction(&printed, &Circle::new(8.2, 0.0).unwrap(), 360).unwrap();
-    assert!((f.min - 0.334).abs() < 0.01 && (f.mean - 0.49).abs() < 0.01, "{f:?}");
+    assert!(
+        (f.min - 0.334).abs() < 0.01 && (f.mean - 0.49).abs() < 0.01,
+        "{f:?}"
+    );
 }
 
 fn directional(m: &SampledModel, k: usize) -> geophase::physics::DirectionalField {
-    geophase::physics::DirectionalField::sample(&m.swimmer, *m.grid(), k, geophase::physics::Representation::LocalCubic).unwrap()
+    geophase::physics::DirectionalField::sample(
+        &m.swimmer,
+        *m.grid(),
+        k,
+        geophase::physics::Representation::LocalCubic,
+    )
+    .unwrap()
 }
 
 #[test]
@@ -143,17 +211,27 @@ fn for_a_viscous_law_the_directional_connection_is_the_linear_one() {
     // A linear law's directional field stores ξ(α, e₁), ξ(α, e₂) from the same continuation
     // solves as the connection's exact columns, and both are interpolated by the same bicubic:
     // ξ(α, α̇) = A(α) α̇ at any shape and velocity, to rounding (1e-10 of |ξ|).
-    let model = ModelParams { drag_ratio: Some(1.8), waves: Some(1.2), ..Default::default() };
+    let model = ModelParams {
+        drag_ratio: Some(1.8),
+        waves: Some(1.2),
+        ..Default::default()
+    };
     let m = sampled(model, 5.0, 21);
     let f = directional(&m, 8);
     assert_eq!(f.directions(), 2);
-    for (k, alpha) in [[0.3, -4.1], [2.2, 2.9], [-5.5, 0.7], [0.0, 0.0]].into_iter().enumerate() {
+    for (k, alpha) in [[0.3, -4.1], [2.2, 2.9], [-5.5, 0.7], [0.0, 0.0]]
+        .into_iter()
+        .enumerate()
+    {
         let a = m.connection().at(alpha);
         for v in [[1.0, 0.0], [0.3, -0.8], [-2.0, 1.5]] {
             let lin = [0, 1, 2].map(|r| a[r][0] * v[0] + a[r][1] * v[1]);
             let dir = f.at(alpha, v);
             let scale = lin.iter().fold(1e-300f64, |s, x| s.max(x.abs()));
-            assert!((0..3).all(|r| (lin[r] - dir[r]).abs() <= 1e-10 * scale), "{k}: {lin:?} {dir:?}");
+            assert!(
+                (0..3).all(|r| (lin[r] - dir[r]).abs() <= 1e-10 * scale),
+                "{k}: {lin:?} {dir:?}"
+            );
         }
     }
 }
@@ -164,17 +242,26 @@ fn for_an_odd_law_reversing_the_gait_reverses_the_directional_prediction() {
     // as the negative of k, so the reversed circle (same shapes, opposite velocities) gives
     // exactly the opposite line integral, to rounding. The true body-velocity integral of the
     // reversed gait agrees with it within the representation error (a few %).
-    let model = ModelParams { preset: Some("sandfish".into()), ..Default::default() };
+    let model = ModelParams {
+        preset: Some("sandfish".into()),
+        ..Default::default()
+    };
     let m = sampled(model, 4.3, 31);
     let f = directional(&m, 16);
     let gait = Circle::new(4.3, 0.5).unwrap();
     let fwd = geophase::geometry::directional_integral(&m, &f, &gait, 200).unwrap();
     let back = geophase::geometry::directional_integral(&m, &f, &gait.reversed(), 200).unwrap();
     let scale = fwd[0].hypot(fwd[1]);
-    assert!((0..3).all(|r| (fwd[r] + back[r]).abs() < 1e-9 * scale), "{fwd:?} {back:?}");
+    assert!(
+        (0..3).all(|r| (fwd[r] + back[r]).abs() < 1e-9 * scale),
+        "{fwd:?} {back:?}"
+    );
     let mut st = SolverStats::default();
     let bvi = body_velocity_integral(&m, &gait.reversed(), 200, &mut st).unwrap();
-    assert!((bvi[0] - back[0]).hypot(bvi[1] - back[1]) < 0.05 * scale, "{bvi:?} {back:?}");
+    assert!(
+        (bvi[0] - back[0]).hypot(bvi[1] - back[1]) < 0.05 * scale,
+        "{bvi:?} {back:?}"
+    );
 }
 
 #[test]
@@ -187,7 +274,10 @@ fn the_family_height_function_integrates_to_the_directional_line_integral() {
     // at least about as h when the grid is refined (1.6× from 41 to 81 nodes over the same
     // range; measured 3.5–4.2×, second order) and be small on the finer grid (< 1.5 %; measured
     // 0.1–0.7 %).
-    let model = ModelParams { preset: Some("sandfish".into()), ..Default::default() };
+    let model = ModelParams {
+        preset: Some("sandfish".into()),
+        ..Default::default()
+    };
     let gaps = |m: usize| {
         let s = sampled(model.clone(), 5.0, m);
         let f = directional(&s, 16);
@@ -199,8 +289,14 @@ fn the_family_height_function_integrates_to_the_directional_line_integral() {
                 let area = h.integrate(&gait).unwrap();
                 let line = geophase::geometry::directional_integral(&s, &f, &gait, 400).unwrap();
                 let scale = line[0].hypot(line[1]).max(line[2].abs());
-                let gap = (0..3).map(|r| (area[r] - line[r]).abs()).fold(0.0, f64::max) / scale;
-                eprintln!("grid {m}, c = {centre}, ρ = {rho}: area {area:?} line {line:?} gap {:.2}%", 100.0 * gap);
+                let gap = (0..3)
+                    .map(|r| (area[r] - line[r]).abs())
+                    .fold(0.0, f64::max)
+                    / scale;
+                eprintln!(
+                    "grid {m}, c = {centre}, ρ = {rho}: area {area:?} line {line:?} gap {:.2}%",
+                    100.0 * gap
+                );
                 out.push(gap);
             }
         }
@@ -208,7 +304,10 @@ fn the_family_height_function_integrates_to_the_directional_line_integral() {
     };
     let (coarse, fine) = (gaps(41), gaps(81));
     for (c, f) in coarse.iter().zip(&fine) {
-        assert!(*f < 0.015 && (c / f > 1.6 || *c < 2e-3), "gap {c} on 41 nodes, {f} on 81");
+        assert!(
+            *f < 0.015 && (c / f > 1.6 || *c < 2e-3),
+            "gap {c} on 41 nodes, {f} on 81"
+        );
     }
 }
 
@@ -217,7 +316,10 @@ fn sandfish_directional_prediction_recovers_the_body_velocity_integral_and_rft()
     // The bar: the directional line integral within 2 % (as a vector) of the
     // body-velocity integral with the true ξ, and within 3 % of direct RFT in length, where the
     // linear connection is 22 % short (README table). Grid 41, the default K, local cubic.
-    let model = ModelParams { preset: Some("sandfish".into()), ..Default::default() };
+    let model = ModelParams {
+        preset: Some("sandfish".into()),
+        ..Default::default()
+    };
     let m = sampled(model, 4.3, 41);
     let gait = Circle::new(4.3, 0.0).unwrap();
     let mut st = SolverStats::default();
@@ -226,10 +328,22 @@ fn sandfish_directional_prediction_recovers_the_body_velocity_integral_and_rft()
     let apart = (d.directional.dx - bvi.dx).hypot(d.directional.dy - bvi.dy);
     eprintln!("sandfish: {d:?}");
     assert!(apart < 0.02 * bvi.bl, "{:?} vs {bvi:?}", d.directional);
-    assert!(rel(d.directional.bl, d.rft_start_mean.bl) < 0.03, "{:?} vs {:?}", d.directional, d.rft_start_mean);
-    assert!(d.linear_curl.vector_error > 0.1, "the linear connection is well short: {:?}", d.linear_curl);
+    assert!(
+        rel(d.directional.bl, d.rft_start_mean.bl) < 0.03,
+        "{:?} vs {:?}",
+        d.directional,
+        d.rft_start_mean
+    );
+    assert!(
+        d.linear_curl.vector_error > 0.1,
+        "the linear connection is well short: {:?}",
+        d.linear_curl
+    );
     let fam = d.family.expect("a circle has a family");
-    assert!((fam.curl.dx - fam.line.dx).abs() < 0.02 * fam.line.bl, "{fam:?}");
+    assert!(
+        (fam.curl.dx - fam.line.dx).abs() < 0.02 * fam.line.bl,
+        "{fam:?}"
+    );
     assert!(d.cost.ratio > 0.0 && d.track.is_none());
 }
 
@@ -238,27 +352,59 @@ fn the_measured_track_angle_is_a_property_of_the_motion_in_the_world() {
     // φ is measured on the body in the world, so turning and shifting the whole picture (the
     // initial placement of the body) leaves it unchanged, to rounding.
     let gait = Circle::new(8.2, 0.0).unwrap();
-    let s = ModelParams { preset: Some("sidewinder".into()), ..Default::default() }.build().unwrap();
+    let s = ModelParams {
+        preset: Some("sidewinder".into()),
+        ..Default::default()
+    }
+    .build()
+    .unwrap();
     let mut st = SolverStats::default();
     let traj = geophase::physics::simulate(&s, &gait, 200, &mut st).unwrap();
     let body = geophase::geometry::world_body(&s, &gait, &traj.poses, 3).unwrap();
     let t = geophase::geometry::measure_track(&body);
     let (sn, cs) = 1.1f64.sin_cos();
     let moved = geophase::geometry::WorldBody {
-        positions: body.positions.iter().map(|p| p.iter().map(|q| [cs * q[0] - sn * q[1] + 3.0, sn * q[0] + cs * q[1] - 1.0]).collect()).collect(),
+        positions: body
+            .positions
+            .iter()
+            .map(|p| {
+                p.iter()
+                    .map(|q| [cs * q[0] - sn * q[1] + 3.0, sn * q[0] + cs * q[1] - 1.0])
+                    .collect()
+            })
+            .collect(),
         ..body.clone()
     };
     let u = geophase::geometry::measure_track(&moved);
     let com = |b: &geophase::geometry::WorldBody, k: usize| {
         let w: f64 = b.weights.iter().sum();
-        [0, 1].map(|c| b.positions[k].iter().zip(&b.weights).map(|(p, w)| w * p[c]).sum::<f64>() / w)
+        [0, 1].map(|c| {
+            b.positions[k]
+                .iter()
+                .zip(&b.weights)
+                .map(|(p, w)| w * p[c])
+                .sum::<f64>()
+                / w
+        })
     };
     let (a, b) = (com(&body, 0), com(&body, 200));
-    eprintln!("sidewinder track from contact patches: {t:?}; centre of mass per cycle {:.4} BL", (b[0] - a[0]).hypot(b[1] - a[1]));
+    eprintln!(
+        "sidewinder track from contact patches: {t:?}; centre of mass per cycle {:.4} BL",
+        (b[0] - a[0]).hypot(b[1] - a[1])
+    );
     assert!(t.tracks >= 2 && t.static_points > 0, "{t:?}");
     assert!((0.0..=90.0).contains(&t.angle));
-    assert!((t.angle - u.angle).abs() < 1e-9 && t.tracks == u.tracks && t.static_points == u.static_points, "{t:?} {u:?}");
-    assert!(((u.track_axis - t.track_axis - 1.1f64.to_degrees()).rem_euclid(180.0)).min((t.track_axis + 1.1f64.to_degrees() - u.track_axis).rem_euclid(180.0)) < 1e-6);
+    assert!(
+        (t.angle - u.angle).abs() < 1e-9
+            && t.tracks == u.tracks
+            && t.static_points == u.static_points,
+        "{t:?} {u:?}"
+    );
+    assert!(
+        ((u.track_axis - t.track_axis - 1.1f64.to_degrees()).rem_euclid(180.0))
+            .min((t.track_axis + 1.1f64.to_degrees() - u.track_axis).rem_euclid(180.0))
+            < 1e-6
+    );
 }
 
 #[test]
@@ -270,9 +416,15 @@ fn the_sidewinder_on_a_finer_grid_fills_its_few_masked_nodes_and_reports_the_sha
     // the filled share), far below its 7 % gap to direct RFT.
     let at = |grid: usize| {
         predict(&PredictParams {
-            model: ModelParams { preset: Some("sidewinder".into()), ..Default::default() },
+            model: ModelParams {
+                preset: Some("sidewinder".into()),
+                ..Default::default()
+            },
             amplitude: 8.2,
-            options: AnalysisOptions { grid, ..Default::default() },
+            options: AnalysisOptions {
+                grid,
+                ..Default::default()
+            },
             ..Default::default()
         })
         .unwrap()
@@ -280,5 +432,10 @@ fn the_sidewinder_on_a_finer_grid_fills_its_few_masked_nodes_and_reports_the_sha
     let (coarse, fine) = (at(51), at(61));
     assert!(fine.masked > 0.0 && fine.masked <= 0.02, "{}", fine.masked);
     let rel = (fine.geometric.bl - coarse.geometric.bl).abs() / coarse.geometric.bl;
-    assert!(rel < 0.03, "{} against {}", fine.geometric.bl, coarse.geometric.bl);
+    assert!(
+        rel < 0.03,
+        "{} against {}",
+        fine.geometric.bl,
+        coarse.geometric.bl
+    );
 }

@@ -20,27 +20,40 @@
 use geophase::geometry::Grid;
 use geophase::geometry::{DEFAULT_GRID, RANGE_MARGIN};
 use geophase::physics::local_connection;
-use geophase::physics::ConnectionField;
-use geophase::physics::Swimmer;
-use geophase::physics::ModelParams;
 use geophase::physics::presets;
+use geophase::physics::ConnectionField;
+use geophase::physics::ModelParams;
 use geophase::physics::SolverStats;
 use geophase::physics::Substrate;
+use geophase::physics::Swimmer;
 use serde_json::{json, Value};
 
-const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/reference/connection_presets.json");
+const FILE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../tests/reference/connection_presets.json"
+);
 /// Saved nodes: every `STRIDE`-th along both axes.
 const STRIDE: usize = 2;
 const TOLERANCE: f64 = 1e-8;
 
 /// One preset's swimmer and default grid.
 fn setup(name: &str) -> (Swimmer, Grid) {
-    let preset = presets().iter().find(|p| p.name == name).expect("preset exists");
+    let preset = presets()
+        .iter()
+        .find(|p| p.name == name)
+        .expect("preset exists");
     // The baseline was recorded before the sidewinder's contact offset was derived from the
     // paper's 34 % mean contact: it holds the model with the printed b = 0.5.
     let contact_b = (name == "sidewinder").then_some(0.5);
-    let swimmer = ModelParams { preset: Some(name.into()), contact_b, ..Default::default() }.build().expect("preset builds");
-    let grid = Grid::symmetric(RANGE_MARGIN * preset.amplitude, DEFAULT_GRID).expect("default grid");
+    let swimmer = ModelParams {
+        preset: Some(name.into()),
+        contact_b,
+        ..Default::default()
+    }
+    .build()
+    .expect("preset builds");
+    let grid =
+        Grid::symmetric(RANGE_MARGIN * preset.amplitude, DEFAULT_GRID).expect("default grid");
     (swimmer, grid)
 }
 
@@ -53,8 +66,13 @@ fn sample_cold(name: &str) -> (Grid, Vec<([f64; 6], u64)>) {
     for &w1 in &axis {
         for &w2 in &axis {
             let mut st = SolverStats::default();
-            let a = local_connection(&swimmer, [w1, w2], &mut st).expect("connection").a;
-            out.push(([a[0][0], a[0][1], a[1][0], a[1][1], a[2][0], a[2][1]], st.failures));
+            let a = local_connection(&swimmer, [w1, w2], &mut st)
+                .expect("connection")
+                .a;
+            out.push((
+                [a[0][0], a[0][1], a[1][0], a[1][1], a[2][0], a[2][1]],
+                st.failures,
+            ));
         }
     }
     (grid, out)
@@ -65,8 +83,10 @@ fn write_reference() {
     for p in presets() {
         let (grid, nodes) = sample_cold(p.name);
         let m = grid.m();
-        let failed: Vec<[usize; 2]> =
-            (0..m * m).filter(|&k| nodes[k].1 > 0).map(|k| [k / m, k % m]).collect();
+        let failed: Vec<[usize; 2]> = (0..m * m)
+            .filter(|&k| nodes[k].1 > 0)
+            .map(|k| [k / m, k % m])
+            .collect();
         let saved: Vec<Value> = (0..m * m)
             .filter(|&k| (k / m) % STRIDE == 0 && (k % m) % STRIDE == 0)
             .map(|k| json!([k / m, k % m, nodes[k].0]))
@@ -83,7 +103,11 @@ fn write_reference() {
         );
     }
     std::fs::create_dir_all(std::path::Path::new(FILE).parent().expect("dir")).expect("mkdir");
-    std::fs::write(FILE, serde_json::to_string(&Value::Object(all)).expect("json")).expect("write reference");
+    std::fs::write(
+        FILE,
+        serde_json::to_string(&Value::Object(all)).expect("json"),
+    )
+    .expect("write reference");
 }
 
 #[test]
@@ -98,28 +122,67 @@ fn connection_matches_the_pre_speed_baseline_on_every_preset_grid() {
         let r = &reference[p.name];
         let (swimmer, grid) = setup(p.name);
         let mut stats = SolverStats::default();
-        let (field, report) = ConnectionField::sample_with_report(&swimmer, grid, &mut stats, &mut |_, _| {}).expect("grid");
+        let (field, report) =
+            ConnectionField::sample_with_report(&swimmer, grid, &mut stats, &mut |_, _| {})
+                .expect("grid");
         let m = grid.m();
         assert_eq!(r["m"].as_u64(), Some(m as u64), "{}", p.name);
-        assert!((r["range"].as_f64().expect("range") - grid.bounds().1).abs() < 1e-12, "{}", p.name);
-        let was_failed: Vec<[usize; 2]> = serde_json::from_value(r["failed_nodes"].clone()).expect("failed");
+        assert!(
+            (r["range"].as_f64().expect("range") - grid.bounds().1).abs() < 1e-12,
+            "{}",
+            p.name
+        );
+        let was_failed: Vec<[usize; 2]> =
+            serde_json::from_value(r["failed_nodes"].clone()).expect("failed");
         let now_failed: Vec<[usize; 2]> = report.failed.iter().map(|&k| [k / m, k % m]).collect();
-        assert_eq!(field.masked(), report.failed, "{}: failed nodes are exactly the masked ones", p.name);
-        assert!(now_failed.len() <= was_failed.len(), "{}: failures grew: {now_failed:?} (baseline {was_failed:?})", p.name);
-        assert!(stats.failures <= r["failed_solves"].as_u64().expect("count"), "{}: {} failed solves", p.name, stats.failures);
+        assert_eq!(
+            field.masked(),
+            report.failed,
+            "{}: failed nodes are exactly the masked ones",
+            p.name
+        );
+        assert!(
+            now_failed.len() <= was_failed.len(),
+            "{}: failures grew: {now_failed:?} (baseline {was_failed:?})",
+            p.name
+        );
+        assert!(
+            stats.failures <= r["failed_solves"].as_u64().expect("count"),
+            "{}: {} failed solves",
+            p.name,
+            stats.failures
+        );
         let mut worst = 0.0f64;
         for node in r["nodes"].as_array().expect("nodes") {
-            let (i, j) = (node[0].as_u64().expect("i") as usize, node[1].as_u64().expect("j") as usize);
+            let (i, j) = (
+                node[0].as_u64().expect("i") as usize,
+                node[1].as_u64().expect("j") as usize,
+            );
             let k = i * m + j;
-            if was_failed.contains(&[i, j]) || report.failed.contains(&k) || report.ambiguous.contains(&k) {
+            if was_failed.contains(&[i, j])
+                || report.failed.contains(&k)
+                || report.ambiguous.contains(&k)
+            {
                 continue;
             }
             let want: [f64; 6] = serde_json::from_value(node[2].clone()).expect("entries");
             let e = &field.entries;
             let got = [0, 1, 2, 3, 4, 5].map(|n| e[n / 2][n % 2].values()[k]);
-            let scale = want.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
-            let err = want.iter().zip(&got).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale;
-            assert!(err <= TOLERANCE, "{} node ({i}, {j}): {got:?} vs {want:?} (rel {err:.2e})", p.name);
+            let scale = want
+                .iter()
+                .fold(0.0f64, |a, v| a.max(v.abs()))
+                .max(f64::MIN_POSITIVE);
+            let err = want
+                .iter()
+                .zip(&got)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+                / scale;
+            assert!(
+                err <= TOLERANCE,
+                "{} node ({i}, {j}): {got:?} vs {want:?} (rel {err:.2e})",
+                p.name
+            );
             worst = worst.max(err);
         }
         eprintln!(
@@ -145,7 +208,12 @@ fn connection_matches_the_pre_speed_baseline_on_every_preset_grid() {
 #[test]
 fn halved_regression_of_odd_laws_equals_the_full_one() {
     for name in ["sandfish", "sidewinder"] {
-        let swimmer = ModelParams { preset: Some(name.into()), ..Default::default() }.build().expect("preset");
+        let swimmer = ModelParams {
+            preset: Some(name.into()),
+            ..Default::default()
+        }
+        .build()
+        .expect("preset");
         assert!(swimmer.law().is_odd(), "{name} uses an odd law");
         let k = swimmer.directions();
         let dirs: Vec<[f64; 2]> = (0..k)
@@ -157,9 +225,15 @@ fn halved_regression_of_odd_laws_equals_the_full_one() {
         for alpha in [[3.0, -2.0], [-1.5, 4.0]] {
             let mut halved_stats = SolverStats::default();
             let halved = local_connection(&swimmer, alpha, &mut halved_stats).expect("connection");
-            assert_eq!(halved_stats.solves as usize, k / 2, "{name}: half of the directions solved");
+            assert_eq!(
+                halved_stats.solves as usize,
+                k / 2,
+                "{name}: half of the directions solved"
+            );
             let mut st = SolverStats::default();
-            let xis = swimmer.body_velocities(alpha, &dirs, &mut st).expect("solves");
+            let xis = swimmer
+                .body_velocities(alpha, &dirs, &mut st)
+                .expect("solves");
             assert_eq!(st.failures, 0);
             let mut full = [[0.0; 2]; 3];
             for (dir, xi) in dirs.iter().zip(&xis) {
@@ -173,7 +247,12 @@ fn halved_regression_of_odd_laws_equals_the_full_one() {
             for r in 0..3 {
                 for c in 0..2 {
                     let err = (halved.a[r][c] - full[r][c]).abs() / scale;
-                    assert!(err < 1e-9, "{name} {alpha:?} A[{r}][{c}]: {} vs {} ({err:.1e})", halved.a[r][c], full[r][c]);
+                    assert!(
+                        err < 1e-9,
+                        "{name} {alpha:?} A[{r}][{c}]: {} vs {} ({err:.1e})",
+                        halved.a[r][c],
+                        full[r][c]
+                    );
                 }
             }
         }
@@ -185,7 +264,11 @@ fn halved_regression_of_odd_laws_equals_the_full_one() {
 /// returned with viscous numbers.
 #[test]
 fn a_grid_where_most_solves_fail_is_refused_naming_the_parameter() {
-    let params = ModelParams { substrate: Some(Substrate::GranularSubsurface), depth: Some(1e308), ..Default::default() };
+    let params = ModelParams {
+        substrate: Some(Substrate::GranularSubsurface),
+        depth: Some(1e308),
+        ..Default::default()
+    };
     let swimmer = match params.build() {
         Ok(s) => s,
         // A catalogue range on depth refusing 1e308 up front is just as good.
@@ -193,6 +276,10 @@ fn a_grid_where_most_solves_fail_is_refused_naming_the_parameter() {
     };
     let grid = Grid::symmetric(6.0, 11).expect("grid");
     let mut st = SolverStats::default();
-    let err = ConnectionField::sample(&swimmer, grid, &mut st, &mut |_, _| {}).expect_err("refused");
-    assert!(err.is_input_error() && err.to_string().contains("`depth`"), "{err}");
+    let err =
+        ConnectionField::sample(&swimmer, grid, &mut st, &mut |_, _| {}).expect_err("refused");
+    assert!(
+        err.is_input_error() && err.to_string().contains("`depth`"),
+        "{err}"
+    );
 }

@@ -24,9 +24,9 @@
 //! pose per cycle in the posture frame, [`simulate`]) and the page's `Analysis` puts it in the
 //! requested frame (`rft(gait, net)`: conjugated by β(α₀) for mpc, main text "mpc").
 
+use super::assembly::{bands_of, worker_model, worker_result};
 use super::geometry::gait_of;
 use super::physics::{height_object, keys, predict_params};
-use super::assembly::{bands_of, worker_model, worker_result};
 use super::{from_js, from_json, js_error, to_js, to_json};
 use crate::geometry::budget::Work;
 use crate::geometry::curves::{curve_series, Curve, CurveParams};
@@ -76,7 +76,9 @@ fn grid_params_json(json: serde_json::Value) -> Result<(GridParams, Grid), JsErr
 fn curve_params(json: serde_json::Value) -> Result<CurveParams, JsError> {
     let p = super::geometry::curve_params(json)?;
     if !p.drag_ratios.is_empty() {
-        return Err(JsError::new("invalid parameter `drag_ratios`: one pooled grid serves one model (leave it out)"));
+        return Err(JsError::new(
+            "invalid parameter `drag_ratios`: one pooled grid serves one model (leave it out)",
+        ));
     }
     Ok(p)
 }
@@ -97,7 +99,11 @@ fn planned(command: &str, json: &serde_json::Value) -> Result<(Grid, Work, bool)
             let p = curve_params(json)?;
             (p.sample_grid(), p.work(), p.options.force)
         }
-        other => return Err(JsError::new(&format!("invalid command `{other}`: expected height, predict or curve"))),
+        other => {
+            return Err(JsError::new(&format!(
+                "invalid command `{other}`: expected height, predict or curve"
+            )))
+        }
     };
     Ok((grid.map_err(js_error)?, work.map_err(js_error)?, force))
 }
@@ -113,7 +119,9 @@ pub fn plan(command: &str, params: JsValue) -> Result<JsValue, JsError> {
     work.check(force).map_err(js_error)?;
     let model = keys(&["mpc", "force"]);
     let mut sample: serde_json::Map<String, serde_json::Value> = match json {
-        serde_json::Value::Object(obj) => obj.into_iter().filter(|(k, _)| model.contains(k)).collect(),
+        serde_json::Value::Object(obj) => {
+            obj.into_iter().filter(|(k, _)| model.contains(k)).collect()
+        }
         _ => Default::default(),
     };
     sample.insert("range".into(), grid.bounds().1.into());
@@ -138,7 +146,9 @@ pub fn sampled_rows(params: JsValue) -> Result<Vec<u32>, JsError> {
 pub fn connection_rows(params: JsValue, start: usize, end: usize) -> Result<JsValue, JsError> {
     let (swimmer, grid) = worker_model(params)?;
     let mut stats = SolverStats::default();
-    let rows = ConnectionField::sample_rows(&swimmer, &grid, start..end, &mut stats, &mut |_, _| {}).map_err(js_error)?;
+    let rows =
+        ConnectionField::sample_rows(&swimmer, &grid, start..end, &mut stats, &mut |_, _| {})
+            .map_err(js_error)?;
     let fields = vec![
         ("start", JsValue::from(start as u32)),
         ("end", JsValue::from(end as u32)),
@@ -168,7 +178,9 @@ pub fn rft_net(params: JsValue) -> Result<JsValue, JsError> {
     let swimmer = p.model.build().map_err(js_error)?;
     let gait = p.gait.build().map_err(js_error)?;
     let mut stats = SolverStats::default();
-    let net = simulate(&swimmer, gait.as_ref(), p.steps, &mut stats).map_err(js_error)?.net;
+    let net = simulate(&swimmer, gait.as_ref(), p.steps, &mut stats)
+        .map_err(js_error)?
+        .net;
     #[derive(Serialize)]
     struct Out {
         net: [f64; 3],
@@ -187,10 +199,20 @@ pub struct Analysis {
 
 impl Analysis {
     /// The analysis of a checked field (the mpc gauge solved for frame `mpc`).
-    pub(super) fn from_parts(swimmer: Swimmer, sampled: (ConnectionField, SampleReport), stats: SolverStats, mpc: &MpcParams) -> Result<Analysis, JsError> {
+    pub(super) fn from_parts(
+        swimmer: Swimmer,
+        sampled: (ConnectionField, SampleReport),
+        stats: SolverStats,
+        mpc: &MpcParams,
+    ) -> Result<Analysis, JsError> {
         let frame = swimmer.frame();
-        let model = SampledModel::from_parts(swimmer, frame, sampled, stats, mpc).map_err(js_error)?;
-        Ok(Analysis { curl: model.height(false), total: model.height(true), model })
+        let model =
+            SampledModel::from_parts(swimmer, frame, sampled, stats, mpc).map_err(js_error)?;
+        Ok(Analysis {
+            curl: model.height(false),
+            total: model.height(true),
+            model,
+        })
     }
 }
 
@@ -222,7 +244,9 @@ impl Analysis {
     pub fn integrate(&self, gait: JsValue, bracket: bool) -> Result<JsValue, JsError> {
         let gait = gait_of(gait)?;
         let field = if bracket { &self.total } else { &self.curl };
-        to_js(&Displacement::from(field.integrate(gait.as_ref()).map_err(js_error)?))
+        to_js(&Displacement::from(
+            field.integrate(gait.as_ref()).map_err(js_error)?,
+        ))
     }
 
     /// `geometric(gait, bracket)` → `{geometric, masked}`: `integrate`'s `{dx, dy, dtheta, bl}`
@@ -238,8 +262,14 @@ impl Analysis {
             masked: f64,
         }
         let out = match field.integrate_unmasked(gait.as_ref()).map_err(js_error)? {
-            Ok(d) => Out { geometric: Some(d.into()), masked: 0.0 },
-            Err(share) => Out { geometric: None, masked: share },
+            Ok(d) => Out {
+                geometric: Some(d.into()),
+                masked: 0.0,
+            },
+            Err(share) => Out {
+                geometric: None,
+                masked: share,
+            },
         };
         to_js(&out)
     }
@@ -247,7 +277,9 @@ impl Analysis {
     /// `rft(gait, net)` → `{dx, dy, dtheta, bl}`: a worker's `rft_net` in the analysis frame.
     pub fn rft(&self, gait: JsValue, net: Vec<f64>) -> Result<JsValue, JsError> {
         let gait = gait_of(gait)?;
-        let net: [f64; 3] = net.try_into().map_err(|_| JsError::new("invalid net pose: expected [dx, dy, dtheta]"))?;
+        let net: [f64; 3] = net
+            .try_into()
+            .map_err(|_| JsError::new("invalid net pose: expected [dx, dy, dtheta]"))?;
         let d = match &self.model.mpc {
             Some(m) => conjugate(m.beta_at(gait.shape(0.0)), net),
             None => net,
@@ -258,18 +290,42 @@ impl Analysis {
     /// `in_frame(animation, amplitude, offset)` → the `animation` result of that circle with
     /// `positions`, `poses` and `net` in the analysis frame: a copy for mean and head, the mpc
     /// frame's (`animation::in_mpc_frame`) for mpc, so the animation ends at the table's Δ.
-    pub fn in_frame(&self, animation: JsValue, amplitude: f64, offset: f64) -> Result<JsValue, JsError> {
-        let get = |k: &str| Reflect::get(&animation, &k.into()).map_err(|_| JsError::new(&format!("invalid animation: no `{k}`")));
-        let array = |k: &str| -> Result<Vec<f64>, JsError> {
-            Ok(get(k)?.dyn_into::<Float64Array>().map_err(|_| JsError::new(&format!("invalid animation: `{k}` is not a Float64Array")))?.to_vec())
+    pub fn in_frame(
+        &self,
+        animation: JsValue,
+        amplitude: f64,
+        offset: f64,
+    ) -> Result<JsValue, JsError> {
+        let get = |k: &str| {
+            Reflect::get(&animation, &k.into())
+                .map_err(|_| JsError::new(&format!("invalid animation: no `{k}`")))
         };
-        let steps = get("steps")?.as_f64().filter(|s| s.fract() == 0.0 && *s >= 1.0).ok_or_else(|| JsError::new("invalid animation: `steps`"))? as usize;
+        let array = |k: &str| -> Result<Vec<f64>, JsError> {
+            Ok(get(k)?
+                .dyn_into::<Float64Array>()
+                .map_err(|_| {
+                    JsError::new(&format!("invalid animation: `{k}` is not a Float64Array"))
+                })?
+                .to_vec())
+        };
+        let steps = get("steps")?
+            .as_f64()
+            .filter(|s| s.fract() == 0.0 && *s >= 1.0)
+            .ok_or_else(|| JsError::new("invalid animation: `steps`"))?
+            as usize;
         let (mut positions, mut poses) = (array("positions")?, array("poses")?);
         let out = js_sys::Object::assign(&js_sys::Object::new(), &animation.unchecked_into());
-        let Some(mpc) = &self.model.mpc else { return Ok(out.into()) };
+        let Some(mpc) = &self.model.mpc else {
+            return Ok(out.into());
+        };
         let gait = crate::geometry::gait::Circle::new(amplitude, offset).map_err(js_error)?;
-        let net = super::animation::in_mpc_frame(mpc, &gait, steps, &mut positions, &mut poses).map_err(js_error)?;
-        let set = |k: &str, v: JsValue| Reflect::set(&out, &k.into(), &v).map(|_| ()).map_err(|_| JsError::new("internal error: cannot build the animation"));
+        let net = super::animation::in_mpc_frame(mpc, &gait, steps, &mut positions, &mut poses)
+            .map_err(js_error)?;
+        let set = |k: &str, v: JsValue| {
+            Reflect::set(&out, &k.into(), &v)
+                .map(|_| ())
+                .map_err(|_| JsError::new("internal error: cannot build the animation"))
+        };
         set("positions", Float64Array::from(positions.as_slice()).into())?;
         set("poses", Float64Array::from(poses.as_slice()).into())?;
         set("net", to_js(&Displacement::from(net))?)?;
@@ -287,6 +343,9 @@ impl Analysis {
     pub fn curve(&self, params: JsValue) -> Result<JsValue, JsError> {
         let p = curve_params(to_json(params)?)?;
         let series = curve_series(&self.model, &p, None).map_err(js_error)?;
-        to_js(&Curve { kind: p.kind, series: vec![series] })
+        to_js(&Curve {
+            kind: p.kind,
+            series: vec![series],
+        })
     }
 }

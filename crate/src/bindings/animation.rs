@@ -7,11 +7,11 @@
 use super::physics::keys;
 use super::{from_js, js_error, to_js};
 use crate::geometry::gait::{Circle, Gait};
+use crate::geometry::minimum_perturbation::Mpc;
 use crate::geometry::predict::{Displacement, PredictParams};
-use crate::physics::ModelParams;
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
-use crate::geometry::minimum_perturbation::Mpc;
+use crate::physics::ModelParams;
 use crate::se2::{compose, inverse};
 use js_sys::{Float64Array, Object, Reflect};
 use serde::Deserialize;
@@ -30,7 +30,12 @@ struct AnimationParams {
 impl Default for AnimationParams {
     fn default() -> Self {
         let p = PredictParams::default();
-        AnimationParams { model: p.model, amplitude: p.amplitude, offset: p.offset, steps: p.options.steps }
+        AnimationParams {
+            model: p.model,
+            amplitude: p.amplitude,
+            offset: p.offset,
+            steps: p.options.steps,
+        }
     }
 }
 
@@ -48,7 +53,12 @@ pub(crate) struct Frames {
 }
 
 /// Simulates one cycle of the circle gait and places the posture at every step.
-pub(crate) fn frames(model: &ModelParams, amplitude: f64, offset: f64, steps: usize) -> crate::Result<Frames> {
+pub(crate) fn frames(
+    model: &ModelParams,
+    amplitude: f64,
+    offset: f64,
+    steps: usize,
+) -> crate::Result<Frames> {
     let swimmer = model.build()?;
     let gait = Circle::new(amplitude, offset)?;
     let mut stats = SolverStats::default();
@@ -67,7 +77,14 @@ pub(crate) fn frames(model: &ModelParams, amplitude: f64, offset: f64, steps: us
         contact.extend(swimmer.contact(alpha, &posture)?.iter().map(|c| c.contact));
         poses.extend(g);
     }
-    Ok(Frames { nodes, positions, contact, poses, net: trajectory.net, stats })
+    Ok(Frames {
+        nodes,
+        positions,
+        contact,
+        poses,
+        net: trajectory.net,
+        stats,
+    })
 }
 
 /// An `animation` result re-expressed for the mpc body frame g'(t) = β(α₀)⁻¹ · g(t) · β(α(t))
@@ -75,14 +92,29 @@ pub(crate) fn frames(model: &ModelParams, amplitude: f64, offset: f64, steps: us
 /// conjugated net pose `predict` reports in mpc: the poses change, the body does not move
 /// differently, only the world is placed by β(α₀)⁻¹. α(t_n) is the circle's shape at
 /// t_n = n T / steps, as in [`frames`]. Returns the new net pose.
-pub(crate) fn in_mpc_frame(mpc: &Mpc, gait: &Circle, steps: usize, positions: &mut [f64], poses: &mut [f64]) -> crate::Result<[f64; 3]> {
+pub(crate) fn in_mpc_frame(
+    mpc: &Mpc,
+    gait: &Circle,
+    steps: usize,
+    positions: &mut [f64],
+    poses: &mut [f64],
+) -> crate::Result<[f64; 3]> {
     if steps == 0 || poses.len() != 3 * (steps + 1) || positions.len() % (2 * (steps + 1)) != 0 {
-        return Err(crate::Error::param("animation", "poses and positions do not match its steps"));
+        return Err(crate::Error::param(
+            "animation",
+            "poses and positions do not match its steps",
+        ));
     }
     let h = gait.period() / steps as f64;
     let place = inverse(mpc.beta_at(gait.shape(0.0)));
     for (n, pose) in poses.chunks_exact_mut(3).enumerate() {
-        let g = compose(place, compose([pose[0], pose[1], pose[2]], mpc.beta_at(gait.shape(n as f64 * h))));
+        let g = compose(
+            place,
+            compose(
+                [pose[0], pose[1], pose[2]],
+                mpc.beta_at(gait.shape(n as f64 * h)),
+            ),
+        );
         pose.copy_from_slice(&g);
     }
     for p in positions.chunks_exact_mut(2) {
@@ -112,7 +144,11 @@ pub fn animation(params: JsValue) -> Result<JsValue, JsError> {
     let obj = Object::new();
     set(&obj, "steps", &JsValue::from(p.steps as u32))?;
     set(&obj, "nodes", &JsValue::from(f.nodes as u32))?;
-    set(&obj, "positions", &Float64Array::from(f.positions.as_slice()))?;
+    set(
+        &obj,
+        "positions",
+        &Float64Array::from(f.positions.as_slice()),
+    )?;
     set(&obj, "contact", &Float64Array::from(f.contact.as_slice()))?;
     set(&obj, "poses", &Float64Array::from(f.poses.as_slice()))?;
     set(&obj, "net", &to_js(&Displacement::from(f.net))?)?;
@@ -123,17 +159,34 @@ pub fn animation(params: JsValue) -> Result<JsValue, JsError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use wasm_bindgen_test::wasm_bindgen_test;
     use crate::geometry::predict::predict;
+    use wasm_bindgen_test::wasm_bindgen_test;
 
     #[wasm_bindgen_test]
     fn the_last_frame_sits_at_the_direct_rft_net_pose() {
-        let model = ModelParams { drag_ratio: Some(2.0), ..Default::default() };
+        let model = ModelParams {
+            drag_ratio: Some(2.0),
+            ..Default::default()
+        };
         let f = frames(&model, 6.0, 0.0, 100).unwrap();
-        let options = crate::geometry::options::AnalysisOptions { grid: 11, steps: 100, ..Default::default() };
-        let p = predict(&PredictParams { model, options, ..Default::default() }).unwrap();
+        let options = crate::geometry::options::AnalysisOptions {
+            grid: 11,
+            steps: 100,
+            ..Default::default()
+        };
+        let p = predict(&PredictParams {
+            model,
+            options,
+            ..Default::default()
+        })
+        .unwrap();
         // Same integrator, same steps: the net pose is the predict rft result to rounding.
-        assert!((f.net[0] - p.rft.dx).abs() < 1e-12 && (f.net[1] - p.rft.dy).abs() < 1e-12, "{:?} {:?}", f.net, p.rft);
+        assert!(
+            (f.net[0] - p.rft.dx).abs() < 1e-12 && (f.net[1] - p.rft.dy).abs() < 1e-12,
+            "{:?} {:?}",
+            f.net,
+            p.rft
+        );
         let last = &f.poses[f.poses.len() - 3..];
         assert_eq!(last, &f.net);
         assert_eq!(f.positions.len(), 101 * f.nodes * 2);

@@ -30,7 +30,11 @@ use wasm_bindgen::prelude::*;
 fn probes_array(probes: &[Probe]) -> Float64Array {
     let flat: Vec<f64> = probes
         .iter()
-        .flat_map(|p| std::iter::once(p.node as f64).chain(p.a).chain([f64::from(u8::from(p.failed))]))
+        .flat_map(|p| {
+            std::iter::once(p.node as f64)
+                .chain(p.a)
+                .chain([f64::from(u8::from(p.failed))])
+        })
         .collect();
     Float64Array::from(flat.as_slice())
 }
@@ -46,14 +50,22 @@ fn probes_of(value: &JsValue, what: &str) -> Result<Vec<Probe>, JsError> {
         .map_err(|_| JsError::new(&format!("invalid {what}: `probes` is not a Float64Array")))?;
     let flat = flat.to_vec();
     if flat.len() % Probe::ENTRIES != 0 {
-        return Err(JsError::new(&format!("invalid {what}: `probes` is not a whole number of probes")));
+        return Err(JsError::new(&format!(
+            "invalid {what}: `probes` is not a whole number of probes"
+        )));
     }
     flat.chunks_exact(Probe::ENTRIES)
         .map(|c| {
             let node = Some(c[0])
                 .filter(|v| v.fract() == 0.0 && *v >= 0.0)
-                .ok_or_else(|| JsError::new(&format!("invalid {what}: a probe node is not an index")))?;
-            Ok(Probe { node: node as usize, a: [c[1], c[2], c[3], c[4], c[5], c[6]], failed: c[7] != 0.0 })
+                .ok_or_else(|| {
+                    JsError::new(&format!("invalid {what}: a probe node is not an index"))
+                })?;
+            Ok(Probe {
+                node: node as usize,
+                a: [c[1], c[2], c[3], c[4], c[5], c[6]],
+                failed: c[7] != 0.0,
+            })
         })
         .collect()
 }
@@ -69,7 +81,12 @@ fn stats_of(value: &JsValue, what: &str) -> Result<SolverStats, JsError> {
     }
     let s: Stats = serde_wasm_bindgen::from_value(field(value, what, "solver")?)
         .map_err(|e| JsError::new(&format!("invalid {what} solver: {e}")))?;
-    Ok(SolverStats { solves: s.solves, failures: s.failures, evaluations: s.evaluations, rejected: s.rejected })
+    Ok(SolverStats {
+        solves: s.solves,
+        failures: s.failures,
+        evaluations: s.evaluations,
+        rejected: s.rejected,
+    })
 }
 
 /// One `connection_rows` result.
@@ -84,7 +101,11 @@ fn band(value: &JsValue) -> Result<(ConnectionRows, SolverStats), JsError> {
     let values: Float64Array = field(value, "band", "values")?
         .dyn_into()
         .map_err(|_| JsError::new("invalid band: `values` is not a Float64Array"))?;
-    let rows = ConnectionRows { rows: index("start")?..index("end")?, values: values.to_vec(), probes: probes_of(value, "band")? };
+    let rows = ConnectionRows {
+        rows: index("start")?..index("end")?,
+        values: values.to_vec(),
+        probes: probes_of(value, "band")?,
+    };
     Ok((rows, stats_of(value, "band")?))
 }
 
@@ -111,11 +132,19 @@ pub(super) fn worker_model(params: JsValue) -> Result<(Swimmer, Grid), JsError> 
 
 /// A worker call's result: `fields`, then the `probes` (flat, [`probes_array`]) and the
 /// `solver` tally that [`bands_of`] and [`Assembly::feed`] read back.
-pub(super) fn worker_result(fields: Vec<(&str, JsValue)>, probes: &[Probe], stats: &SolverStats) -> Result<JsValue, JsError> {
+pub(super) fn worker_result(
+    fields: Vec<(&str, JsValue)>,
+    probes: &[Probe],
+    stats: &SolverStats,
+) -> Result<JsValue, JsError> {
     let obj = js_sys::Object::new();
-    let tail = [("probes", probes_array(probes).into()), ("solver", to_js(stats)?)];
+    let tail = [
+        ("probes", probes_array(probes).into()),
+        ("solver", to_js(stats)?),
+    ];
     for (k, v) in fields.into_iter().chain(tail) {
-        Reflect::set(&obj, &k.into(), &v).map_err(|_| JsError::new("internal error: cannot build the worker's result"))?;
+        Reflect::set(&obj, &k.into(), &v)
+            .map_err(|_| JsError::new("internal error: cannot build the worker's result"))?;
     }
     Ok(obj.into())
 }
@@ -155,12 +184,23 @@ impl Assembly {
         let field = ConnectionField::from_rows(&swimmer, grid, &rows).map_err(js_error)?;
         let failed = field.failed_nodes(&swimmer).map_err(js_error)?;
         let flood = Flood::new(&swimmer, &field, &probes);
-        Ok(Assembly { params, swimmer, field, failed, flood, stats })
+        Ok(Assembly {
+            params,
+            swimmer,
+            field,
+            failed,
+            flood,
+            stats,
+        })
     }
 
     /// The nodes whose cold solves the ambiguity search needs next (empty: complete).
     pub fn pending(&mut self) -> Vec<u32> {
-        self.flood.pending(&self.field).into_iter().map(|n| n as u32).collect()
+        self.flood
+            .pending(&self.field)
+            .into_iter()
+            .map(|n| n as u32)
+            .collect()
     }
 
     /// Hands back one `cold_probes` result.
@@ -174,8 +214,20 @@ impl Assembly {
 
     /// The [`Analysis`]; refused while nodes are pending.
     pub fn finish(self) -> Result<Analysis, JsError> {
-        let Assembly { params, swimmer, field, failed, flood, stats } = self;
+        let Assembly {
+            params,
+            swimmer,
+            field,
+            failed,
+            flood,
+            stats,
+        } = self;
         let ambiguous = flood.finish(&field).map_err(js_error)?;
-        Analysis::from_parts(swimmer, (field, SampleReport { failed, ambiguous }), stats, &params.mpc)
+        Analysis::from_parts(
+            swimmer,
+            (field, SampleReport { failed, ambiguous }),
+            stats,
+            &params.mpc,
+        )
     }
 }

@@ -19,18 +19,24 @@ struct GaitFile {
 /// `ellipse:a,b,phi`, an object `{kind, ...}`, or `gait_file: {name, text}` (one `w1 w2` pair
 /// per line, `#` comments) for a drawn or measured polyline.
 fn resolve_gait(json: &mut serde_json::Value) -> Result<(), JsError> {
-    let Some(obj) = json.as_object_mut() else { return Ok(()) };
+    let Some(obj) = json.as_object_mut() else {
+        return Ok(());
+    };
     let spec = match (obj.remove("gait_file"), obj.get("gait")) {
         (Some(file), _) => {
-            let f: GaitFile = serde_json::from_value(file)
-                .map_err(|e| JsError::new(&format!("invalid gait_file: expected {{name, text}}: {e}")))?;
+            let f: GaitFile = serde_json::from_value(file).map_err(|e| {
+                JsError::new(&format!("invalid gait_file: expected {{name, text}}: {e}"))
+            })?;
             Some(GaitSpec::from_points_text(&f.text, &f.name).map_err(js_error)?)
         }
-        (None, Some(serde_json::Value::String(text))) => Some(GaitSpec::parse(text).map_err(js_error)?),
+        (None, Some(serde_json::Value::String(text))) => {
+            Some(GaitSpec::parse(text).map_err(js_error)?)
+        }
         _ => None,
     };
     if let Some(spec) = spec {
-        let value = serde_json::to_value(spec).map_err(|e| JsError::new(&format!("internal error: {e}")))?;
+        let value = serde_json::to_value(spec)
+            .map_err(|e| JsError::new(&format!("internal error: {e}")))?;
         obj.insert("gait".into(), value);
     }
     Ok(())
@@ -46,13 +52,24 @@ pub fn gait_integral(params: JsValue) -> Result<JsValue, JsError> {
 }
 
 /// The `gait_integral` parameters, the gait resolved (a file's points parsed).
-pub(crate) fn gait_integral_params(mut json: serde_json::Value) -> Result<GaitIntegralParams, JsError> {
+pub(crate) fn gait_integral_params(
+    mut json: serde_json::Value,
+) -> Result<GaitIntegralParams, JsError> {
     resolve_gait(&mut json)?;
     from_json(json, &with_options(&["gait", "rft"]))
 }
 
 /// Keys of `curve` besides the model's and the shared options.
-pub(crate) const CURVE_KEYS: [&str; 8] = ["kind", "from", "to", "points", "amplitude", "offset", "drag_ratios", "rft"];
+pub(crate) const CURVE_KEYS: [&str; 8] = [
+    "kind",
+    "from",
+    "to",
+    "points",
+    "amplitude",
+    "offset",
+    "drag_ratios",
+    "rft",
+];
 
 /// The `curve` parameters.
 pub(crate) fn curve_params(json: serde_json::Value) -> Result<CurveParams, JsError> {
@@ -61,12 +78,25 @@ pub(crate) fn curve_params(json: serde_json::Value) -> Result<CurveParams, JsErr
 
 /// The `sweep` parameters.
 pub(crate) fn sweep_params(json: serde_json::Value) -> Result<SweepParams, JsError> {
-    from_json(json, &with_options(&["amplitudes", "offset", "sidewinding"]))
+    from_json(
+        json,
+        &with_options(&["amplitudes", "offset", "sidewinding"]),
+    )
 }
 
 /// The `optimize` parameters.
 pub(crate) fn optimize_params(json: serde_json::Value) -> Result<OptimizeParams, JsError> {
-    from_json(json, &with_options(&["objective", "order", "bound", "amplitude", "offset", "iterations"]))
+    from_json(
+        json,
+        &with_options(&[
+            "objective",
+            "order",
+            "bound",
+            "amplitude",
+            "offset",
+            "iterations",
+        ]),
+    )
 }
 
 /// `analysis_options()` → the defaults of the options every geometric call shares, `{grid,
@@ -86,7 +116,12 @@ pub fn analysis_options() -> Result<JsValue, JsError> {
         grid_nodes: (usize, usize),
     }
     let grid_nodes = crate::geometry::grid::GRID_NODES;
-    to_js(&Defaults { options: AnalysisOptions::default(), range_margin: RANGE_MARGIN, work_limit: WORK_LIMIT, grid_nodes })
+    to_js(&Defaults {
+        options: AnalysisOptions::default(),
+        range_margin: RANGE_MARGIN,
+        work_limit: WORK_LIMIT,
+        grid_nodes,
+    })
 }
 
 /// `sweep({..model, amplitudes, offset, sidewinding, grid, range, steps, bracket, mpc})` →
@@ -129,7 +164,10 @@ impl HeightField {
     #[wasm_bindgen(constructor)]
     pub fn new(params: JsValue) -> Result<HeightField, JsError> {
         let analysis = height_analysis(params)?;
-        Ok(HeightField { curl: analysis.height(false), total: analysis.height(true) })
+        Ok(HeightField {
+            curl: analysis.height(false),
+            total: analysis.height(true),
+        })
     }
 
     /// `integrate(gait, bracket)` → `{dx, dy, dtheta, bl}` per cycle: ∬ dA (or ∬ DA with
@@ -147,7 +185,8 @@ impl HeightField {
 pub(crate) fn gait_of(gait: JsValue) -> Result<Box<dyn crate::geometry::gait::Gait>, JsError> {
     let spec: GaitSpec = match gait.as_string() {
         Some(text) => GaitSpec::parse(&text).map_err(js_error)?,
-        None => serde_json::from_value(to_json(gait)?).map_err(|e| JsError::new(&format!("invalid gait: {e}")))?,
+        None => serde_json::from_value(to_json(gait)?)
+            .map_err(|e| JsError::new(&format!("invalid gait: {e}")))?,
     };
     spec.build().map_err(js_error)
 }

@@ -15,19 +15,30 @@ use wasm_bindgen::prelude::*;
 /// (a `Uint8Array` of the file's raw bytes, needed for zip archives and for telling binary
 /// files apart).
 fn file_inputs(files: &JsValue) -> Result<Vec<(String, Vec<u8>)>, JsError> {
-    let bad = |why: &str| JsError::new(&format!("invalid files: expected [{{name, text}} or {{name, bytes}}]: {why}"));
-    let list = files.dyn_ref::<Array>().ok_or_else(|| bad("not an array"))?;
+    let bad = |why: &str| {
+        JsError::new(&format!(
+            "invalid files: expected [{{name, text}} or {{name, bytes}}]: {why}"
+        ))
+    };
+    let list = files
+        .dyn_ref::<Array>()
+        .ok_or_else(|| bad("not an array"))?;
     let mut out = Vec::with_capacity(list.length() as usize);
     for (i, f) in list.iter().enumerate() {
-        let get = |key: &str| Reflect::get(&f, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
-        let name = get("name").as_string().ok_or_else(|| bad(&format!("file {} has no string `name`", i + 1)))?;
+        let get =
+            |key: &str| Reflect::get(&f, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+        let name = get("name")
+            .as_string()
+            .ok_or_else(|| bad(&format!("file {} has no string `name`", i + 1)))?;
         let (text, bytes) = (get("text"), get("bytes"));
         let data = if let Some(t) = text.as_string() {
             t.into_bytes()
         } else if let Some(b) = bytes.dyn_ref::<Uint8Array>() {
             b.to_vec()
         } else {
-            return Err(bad(&format!("{name}: neither a string `text` nor a Uint8Array `bytes`")));
+            return Err(bad(&format!(
+                "{name}: neither a string `text` nor a Uint8Array `bytes`"
+            )));
         };
         out.push((name, data));
     }
@@ -79,7 +90,10 @@ impl PcaReader {
     #[wasm_bindgen(constructor)]
     pub fn new(options: JsValue) -> Result<PcaReader, JsError> {
         let opts: PcaOptions = from_js(options, &field_names::<PcaOptions>())?;
-        Ok(PcaReader { inputs: Inputs::new(&opts).map_err(js_error)?, opts })
+        Ok(PcaReader {
+            inputs: Inputs::new(&opts).map_err(js_error)?,
+            opts,
+        })
     }
 
     /// Starts file `name`.
@@ -116,7 +130,12 @@ impl PcaReader {
 /// it before a full load so that a wrong file never replaces the current data.
 #[wasm_bindgen]
 pub fn midline_kind(name: &str, bytes: &[u8]) -> Result<String, JsError> {
-    let not = |what: &str| js_error(Error::NotMidline { file: name.to_string(), what: what.to_string() });
+    let not = |what: &str| {
+        js_error(Error::NotMidline {
+            file: name.to_string(),
+            what: what.to_string(),
+        })
+    };
     match sniff::kind(bytes) {
         Kind::Empty => Err(not("empty")),
         Kind::Foreign(what) => Err(not(what)),
@@ -128,7 +147,9 @@ pub fn midline_kind(name: &str, bytes: &[u8]) -> Result<String, JsError> {
             let text = match std::str::from_utf8(head) {
                 Ok(t) => t,
                 // A multi-byte character cut by the probe's end is still text.
-                Err(e) if e.error_len().is_none() => std::str::from_utf8(&head[..e.valid_up_to()]).unwrap_or(""),
+                Err(e) if e.error_len().is_none() => {
+                    std::str::from_utf8(&head[..e.valid_up_to()]).unwrap_or("")
+                }
                 Err(_) => return Err(not("binary data (or text that is not UTF-8)")),
             };
             Ok(Format::detect(name, text).name().into())

@@ -29,7 +29,11 @@ struct WorldParams {
 /// change per cycle of the mean frame in its start's body frame.
 #[wasm_bindgen]
 pub fn world_midlines(params: JsValue) -> Result<JsValue, JsError> {
-    let extra: Vec<String> = ["amplitude", "offset"].iter().map(|s| s.to_string()).chain(field_names::<WorldOptions>()).collect();
+    let extra: Vec<String> = ["amplitude", "offset"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(field_names::<WorldOptions>())
+        .collect();
     let p: WorldParams = from_js(params, &keys(&extra))?;
     let swimmer = p.model.build().map_err(js_error)?;
     let run = run_world(&swimmer, p.amplitude, p.offset, &p.options).map_err(js_error)?;
@@ -56,6 +60,16 @@ pub fn world_midlines(params: JsValue) -> Result<JsValue, JsError> {
 /// `{fitted: {PARAM: value}, interval, observed, rft, geometric, reachable, range, evaluations}`.
 #[wasm_bindgen]
 pub fn calibrate(params: JsValue) -> Result<JsValue, JsError> {
-    let p: CalibrateParams = from_js(params, &keys(&["fit", "range", "amplitude", "offset", "observed", "observed_sd"]))?;
+    let p: CalibrateParams = from_js(
+        params,
+        &keys(&[
+            "fit",
+            "range",
+            "amplitude",
+            "offset",
+            "observed",
+            "observed_sd",
+        ]),
+    )?;
     to_js(&fit(&p).map_err(js_error)?)
 }

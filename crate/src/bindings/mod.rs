@@ -12,8 +12,8 @@
 //! the page's canvases on the main thread, or to SVG).
 
 mod analysis;
-mod assembly;
 mod animation;
+mod assembly;
 mod geometry;
 mod kinematics;
 mod locomotion;
@@ -23,15 +23,16 @@ mod science;
 mod work;
 
 pub use analysis::{connection_rows, plan, rft_net, sampled_rows, Analysis};
-pub use assembly::{cold_probes, Assembly};
-pub use work::work;
-pub use kinematics::{example_csv, midline_kind, pca, preset_example, PcaReader};
-pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
-pub use physics::{connection, height, predict, presets, substrates};
 pub use animation::animation;
+pub use assembly::{cold_probes, Assembly};
+pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
+pub use kinematics::{example_csv, midline_kind, pca, preset_example, PcaReader};
+pub use physics::{connection, height, predict, presets, substrates};
 pub use plots::{
-    plot_body, plot_covariance, plot_curve, plot_density, plot_height, plot_modes, plot_optimum, plot_performance, plot_variance,
+    plot_body, plot_covariance, plot_curve, plot_density, plot_height, plot_modes, plot_optimum,
+    plot_performance, plot_variance,
 };
+pub use work::work;
 
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -53,17 +54,24 @@ pub(crate) fn to_json(value: JsValue) -> Result<serde_json::Value, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(serde_json::Value::Object(Default::default()));
     }
-    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("invalid parameters: {e}")))
+    serde_wasm_bindgen::from_value(value)
+        .map_err(|e| JsError::new(&format!("invalid parameters: {e}")))
 }
 
 /// Reads a parameter object, refusing keys outside `allowed` (typos must not silently fall
 /// back to defaults).
-pub(crate) fn from_js<T: DeserializeOwned>(value: JsValue, allowed: &[String]) -> Result<T, JsError> {
+pub(crate) fn from_js<T: DeserializeOwned>(
+    value: JsValue,
+    allowed: &[String],
+) -> Result<T, JsError> {
     from_json(to_json(value)?, allowed)
 }
 
 /// [`from_js`] for a value already converted to JSON.
-pub(crate) fn from_json<T: DeserializeOwned>(json: serde_json::Value, allowed: &[String]) -> Result<T, JsError> {
+pub(crate) fn from_json<T: DeserializeOwned>(
+    json: serde_json::Value,
+    allowed: &[String],
+) -> Result<T, JsError> {
     if let Some(obj) = json.as_object() {
         if let Some(key) = obj.keys().find(|k| !allowed.contains(k)) {
             return Err(JsError::new(&format!(
@@ -74,10 +82,12 @@ pub(crate) fn from_json<T: DeserializeOwned>(json: serde_json::Value, allowed: &
     } else {
         return Err(JsError::new("invalid parameters: expected an object"));
     }
-    serde_json::from_value(json.clone()).map_err(|e| JsError::new(&match culprit::<T>(&json, &e.to_string()) {
-        Some(key) => format!("invalid parameter `{key}`: {e}"),
-        None => format!("invalid parameters: {e}"),
-    }))
+    serde_json::from_value(json.clone()).map_err(|e| {
+        JsError::new(&match culprit::<T>(&json, &e.to_string()) {
+            Some(key) => format!("invalid parameter `{key}`: {e}"),
+            None => format!("invalid parameters: {e}"),
+        })
+    })
 }
 
 /// The key whose value `T` refuses with `error` (serde's messages name the type, not the key
@@ -164,8 +174,20 @@ mod tests {
     #[wasm_bindgen_test]
     fn field_names_lists_every_model_parameter_even_unset_options() {
         let names = field_names::<crate::physics::params::ModelParams>();
-        for key in ["substrate", "drag_ratio", "depth", "mu", "waves", "segments", "frame", "preset"] {
-            assert!(names.iter().any(|n| n == key), "{key} missing from {names:?}");
+        for key in [
+            "substrate",
+            "drag_ratio",
+            "depth",
+            "mu",
+            "waves",
+            "segments",
+            "frame",
+            "preset",
+        ] {
+            assert!(
+                names.iter().any(|n| n == key),
+                "{key} missing from {names:?}"
+            );
         }
     }
 }

@@ -1,11 +1,11 @@
 //! Exports for the physics panel: local connection, height functions, predictions.
 
 use super::{from_json, js_error, to_js, to_json};
-use crate::physics::connection::local_connection;
 use crate::geometry::maps::{sample_height, HeightMap, HeightParams};
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::predict::PredictParams;
 use crate::geometry::sampled::SampledModel;
+use crate::physics::connection::local_connection;
 use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::solve::SolverStats;
@@ -15,13 +15,22 @@ use wasm_bindgen::prelude::*;
 
 /// Keys a call accepts: every field of [`ModelParams`] plus the call's own `extra` keys.
 pub(crate) fn keys<S: AsRef<str>>(extra: &[S]) -> Vec<String> {
-    super::field_names::<ModelParams>().into_iter().chain(extra.iter().map(|k| k.as_ref().to_string())).collect()
+    super::field_names::<ModelParams>()
+        .into_iter()
+        .chain(extra.iter().map(|k| k.as_ref().to_string()))
+        .collect()
 }
 
 /// [`keys`] plus every field of the shared [`AnalysisOptions`].
 pub(crate) fn with_options(extra: &[&str]) -> Vec<String> {
     let options = super::field_names::<AnalysisOptions>();
-    keys(&options.iter().map(String::as_str).chain(extra.iter().copied()).collect::<Vec<_>>())
+    keys(
+        &options
+            .iter()
+            .map(String::as_str)
+            .chain(extra.iter().copied())
+            .collect::<Vec<_>>(),
+    )
 }
 
 /// `connection`'s parameters: the model and the shape.
@@ -57,7 +66,11 @@ pub fn connection(params: JsValue) -> Result<JsValue, JsError> {
         residual: f64,
         solver: SolverStats,
     }
-    to_js(&Out { a: lc.a, residual: lc.residual, solver: stats })
+    to_js(&Out {
+        a: lc.a,
+        residual: lc.residual,
+        solver: stats,
+    })
 }
 
 /// Reads `{..model, range, grid, mpc}` and samples the connection on that grid (shared by
@@ -122,7 +135,11 @@ pub(crate) fn height_object(analysis: &SampledModel) -> Result<JsValue, JsError>
     let conn = Object::new();
     for (r, row) in ["x", "y", "theta"].iter().enumerate() {
         for (c, col) in ["w1", "w2"].iter().enumerate() {
-            set(&conn, &format!("{row}_{col}"), &Float64Array::from(map.connection[r][c].as_slice()))?;
+            set(
+                &conn,
+                &format!("{row}_{col}"),
+                &Float64Array::from(map.connection[r][c].as_slice()),
+            )?;
         }
     }
     set(&obj, "connection", &conn.into())?;
@@ -130,11 +147,19 @@ pub(crate) fn height_object(analysis: &SampledModel) -> Result<JsValue, JsError>
         set(&obj, "beta", &xyz(beta)?.into())?;
         set(&obj, "mpc", &to_js(mpc)?)?;
     }
-    set(&obj, "residual", &Float64Array::from(map.residual.as_slice()))?;
+    set(
+        &obj,
+        "residual",
+        &Float64Array::from(map.residual.as_slice()),
+    )?;
     set(&obj, "frame", &to_js(&map.frame)?)?;
     set(&obj, "solver", &to_js(&map.solver)?)?;
     set(&obj, "masked_nodes", &to_js(&map.flagged.masked_nodes)?)?;
-    set(&obj, "ambiguous_nodes", &to_js(&map.flagged.ambiguous_nodes)?)?;
+    set(
+        &obj,
+        "ambiguous_nodes",
+        &to_js(&map.flagged.ambiguous_nodes)?,
+    )?;
     Ok(obj.into())
 }
 
@@ -171,7 +196,14 @@ pub fn substrates() -> Result<JsValue, JsError> {
         tolerance: f64,
     }
     let (min, max) = crate::geometry::grid::GRID_NODES;
-    to_js(&Catalogue { substrates: substrate::substrates(), body: BODY, mu: MU, default_base: DEFAULT_BASE, grid: Nodes { min, max }, tolerance: crate::physics::solve::TOLERANCE })
+    to_js(&Catalogue {
+        substrates: substrate::substrates(),
+        body: BODY,
+        mu: MU,
+        default_base: DEFAULT_BASE,
+        grid: Nodes { min, max },
+        tolerance: crate::physics::solve::TOLERANCE,
+    })
 }
 
 /// `presets()` → the paper's systems (Tables S1/S2): `[{name, description, params, waves,

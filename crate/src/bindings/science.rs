@@ -12,7 +12,9 @@ use super::{from_json, js_error, to_js, to_json};
 use crate::geometry::bands::{runs, Band, Vary};
 use crate::geometry::budget::Work;
 use crate::geometry::curves::{curve as curve_core, CurveParams};
-use crate::geometry::decomposition::{decompose as decompose_core, mean_residual, Decomposition, ErrorBudget};
+use crate::geometry::decomposition::{
+    decompose as decompose_core, mean_residual, Decomposition, ErrorBudget,
+};
 use crate::geometry::gait::Circle;
 use crate::geometry::predict::{predict as predict_core, Displacement, PredictParams};
 use crate::geometry::track::{mean_contact_fraction, ContactFraction, TrackAngles};
@@ -45,8 +47,13 @@ struct DecomposeOut {
 pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
     let p = predict_params(to_json(params)?)?;
     let gait = Circle::new(p.amplitude, p.offset).map_err(js_error)?;
-    crate::geometry::decomposition::decompose_work(&p).and_then(|w| w.check(p.options.force)).map_err(js_error)?;
-    let model = p.sample_grid().and_then(|grid| p.options.sample_on(&p.model, grid)).map_err(js_error)?;
+    crate::geometry::decomposition::decompose_work(&p)
+        .and_then(|w| w.check(p.options.force))
+        .map_err(js_error)?;
+    let model = p
+        .sample_grid()
+        .and_then(|grid| p.options.sample_on(&p.model, grid))
+        .map_err(js_error)?;
     let mut stats = model.stats;
     let d = decompose_core(&model, &gait, p.options.steps, &mut stats).map_err(js_error)?;
     let contact = mean_contact_fraction(&model.swimmer, &gait, GAIT_SAMPLES).map_err(js_error)?;
@@ -58,7 +65,12 @@ pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
         error_budget: d.budget(mean_residual(&model, &gait, GAIT_SAMPLES)),
         track_angle: sidewinding.then(|| {
             let measured = d.track.map_or(f64::NAN, |t| t.angle);
-            TrackAngles::of(&d.linear_curl.displacement(), &d.directional.displacement(), &d.rft_start_mean.displacement(), measured)
+            TrackAngles::of(
+                &d.linear_curl.displacement(),
+                &d.directional.displacement(),
+                &d.rft_start_mean.displacement(),
+                measured,
+            )
         }),
         decomposition: d,
         contact,
@@ -67,9 +79,13 @@ pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
 
 pub(crate) fn parse_vary(vary: Vec<String>) -> Result<Vec<Vary>, JsError> {
     if vary.is_empty() {
-        return Err(JsError::new("invalid parameter `vary`: give at least one NAME=lo:hi[:k]"));
+        return Err(JsError::new(
+            "invalid parameter `vary`: give at least one NAME=lo:hi[:k]",
+        ));
     }
-    vary.iter().map(|s| Vary::parse(s).map_err(js_error)).collect()
+    vary.iter()
+        .map(|s| Vary::parse(s).map_err(js_error))
+        .collect()
 }
 
 /// The runs of a band parsed, refused before any of them when their work together exceeds
@@ -126,8 +142,17 @@ pub fn curve_band(params: JsValue, vary: Vec<String>) -> Result<JsValue, JsError
     let work = |p: &CurveParams| Ok((p.work()?, p.options.force));
     for (v, p) in band_runs(to_json(params)?, &vary, &allowed, work)? {
         let c = curve_core(&p).map_err(js_error)?;
-        let series = c.series.first().ok_or_else(|| JsError::new("internal error: a curve without series"))?;
-        per_run.push(series.points.iter().map(|pt| (pt.x, pt.geometric, pt.rft)).collect());
+        let series = c
+            .series
+            .first()
+            .ok_or_else(|| JsError::new("internal error: a curve without series"))?;
+        per_run.push(
+            series
+                .points
+                .iter()
+                .map(|pt| (pt.x, pt.geometric, pt.rft))
+                .collect(),
+        );
         values.push(v);
     }
     let n = per_run.first().map_or(0, Vec::len);
@@ -135,7 +160,10 @@ pub fn curve_band(params: JsValue, vary: Vec<String>) -> Result<JsValue, JsError
     for k in 0..n {
         let results: Vec<_> = per_run.iter().map(|r| (r[k].1, r[k].2)).collect();
         let band = Band::new(&vary, values.clone(), &results).map_err(js_error)?;
-        points.push(CurveBandPoint { x: per_run[0][k].0, band });
+        points.push(CurveBandPoint {
+            x: per_run[0][k].0,
+            band,
+        });
     }
     #[derive(Serialize)]
     struct Out {
@@ -148,7 +176,8 @@ pub fn curve_band(params: JsValue, vary: Vec<String>) -> Result<JsValue, JsError
 /// x, lo, hi, color}], crosses: [{label, x, y, x_err, y_err, color}], width, height})` → SVG text.
 #[wasm_bindgen]
 pub fn svg_line(figure: JsValue) -> Result<String, JsError> {
-    let f: svg::LineFigure = serde_wasm_bindgen::from_value(figure).map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
+    let f: svg::LineFigure = serde_wasm_bindgen::from_value(figure)
+        .map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
     svg::line_figure(&f).map_err(|e| JsError::new(&format!("invalid figure: {e}")))
 }
 
@@ -156,6 +185,7 @@ pub fn svg_line(figure: JsValue) -> Result<String, JsError> {
 /// sequential, width, height})` → SVG text.
 #[wasm_bindgen]
 pub fn svg_map(figure: JsValue) -> Result<String, JsError> {
-    let f: svg::MapFigure = serde_wasm_bindgen::from_value(figure).map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
+    let f: svg::MapFigure = serde_wasm_bindgen::from_value(figure)
+        .map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
     svg::map_figure(&f).map_err(|e| JsError::new(&format!("invalid figure: {e}")))
 }

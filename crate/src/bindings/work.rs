@@ -14,7 +14,9 @@
 //! costliest measured rate and `summary` the sentence of the budget's refusal. Beyond the
 //! limit the estimate is still returned (`within` false); `force` is not read here.
 
-use super::geometry::{curve_params, gait_integral_params, optimize_params, sweep_params, CURVE_KEYS};
+use super::geometry::{
+    curve_params, gait_integral_params, optimize_params, sweep_params, CURVE_KEYS,
+};
 use super::physics::{height_params, predict_params, with_options, ConnectionParams, PREDICT_KEYS};
 use super::science::parse_vary;
 use super::{js_error, to_js, to_json};
@@ -24,12 +26,23 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// The commands `work` knows.
-const COMMANDS: [&str; 8] = ["connection", "height", "predict", "decompose", "sweep", "curve", "gait_integral", "optimize"];
+const COMMANDS: [&str; 8] = [
+    "connection",
+    "height",
+    "predict",
+    "decompose",
+    "sweep",
+    "curve",
+    "gait_integral",
+    "optimize",
+];
 
 /// The work of `command` with `json`, or the refusal that command gives before any solve.
 fn checked(command: &str, json: serde_json::Value) -> Result<Work, JsError> {
     let work = match command {
-        "connection" => return ConnectionParams::checked(json).map(|(swimmer, _)| Work::at_shape(&swimmer)),
+        "connection" => {
+            return ConnectionParams::checked(json).map(|(swimmer, _)| Work::at_shape(&swimmer))
+        }
         "height" => {
             let p = height_params(json)?;
             p.grid().and_then(|grid| Work::of_model(&p.model, &grid))
@@ -40,13 +53,20 @@ fn checked(command: &str, json: serde_json::Value) -> Result<Work, JsError> {
         "curve" => curve_params(json)?.work(),
         "gait_integral" => {
             let p = gait_integral_params(json)?;
-            p.sampled_on().and_then(|(_, grid)| Work::of_model(&p.model, &grid))
+            p.sampled_on()
+                .and_then(|(_, grid)| Work::of_model(&p.model, &grid))
         }
         "optimize" => {
             let p = optimize_params(json)?;
-            p.checked().and_then(|(_, _, grid)| Work::of_model(&p.model, &grid))
+            p.checked()
+                .and_then(|(_, _, grid)| Work::of_model(&p.model, &grid))
         }
-        other => return Err(JsError::new(&format!("invalid command `{other}`: expected one of {}", COMMANDS.join(", ")))),
+        other => {
+            return Err(JsError::new(&format!(
+                "invalid command `{other}`: expected one of {}",
+                COMMANDS.join(", ")
+            )))
+        }
     };
     work.map_err(js_error)
 }
@@ -56,10 +76,19 @@ fn band(command: &str, json: serde_json::Value, vary: Vec<String>) -> Result<Wor
     let allowed = match command {
         "predict" => with_options(&PREDICT_KEYS),
         "curve" => with_options(&CURVE_KEYS),
-        other => return Err(JsError::new(&format!("invalid command `{other}` with `vary`: a band is over predict or curve"))),
+        other => {
+            return Err(JsError::new(&format!(
+                "invalid command `{other}` with `vary`: a band is over predict or curve"
+            )))
+        }
     };
     let vary = parse_vary(vary)?;
-    runs(&json, &vary, &allowed).map_err(js_error)?.into_iter().try_fold(Work::default(), |w, (_, run)| Ok(w.plus(checked(command, run)?)))
+    runs(&json, &vary, &allowed)
+        .map_err(js_error)?
+        .into_iter()
+        .try_fold(Work::default(), |w, (_, run)| {
+            Ok(w.plus(checked(command, run)?))
+        })
 }
 
 /// `work(command, params, vary)` → `{grids, grid, directions, segments, estimate, limit,

@@ -37,7 +37,8 @@ pub struct Vary {
 impl Vary {
     /// Parses `NAME=lo:hi[:k]`.
     pub fn parse(spec: &str) -> Result<Vary> {
-        let bad = |why: &str| Error::param("vary", format!("`{spec}`: {why} (expected NAME=lo:hi[:k])"));
+        let bad =
+            |why: &str| Error::param("vary", format!("`{spec}`: {why} (expected NAME=lo:hi[:k])"));
         let (name, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
         let name = name.trim().replace('-', "_");
         if name.is_empty() {
@@ -47,14 +48,21 @@ impl Vary {
         if !(2..=3).contains(&parts.len()) {
             return Err(bad("need lo:hi or lo:hi:k"));
         }
-        let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(&format!("`{s}` is not a number")));
+        let num = |s: &str| {
+            s.trim()
+                .parse::<f64>()
+                .map_err(|_| bad(&format!("`{s}` is not a number")))
+        };
         let lo = require_finite("vary", num(parts[0])?)?;
         let hi = require_finite("vary", num(parts[1])?)?;
         if hi < lo {
             return Err(bad("hi < lo"));
         }
         let k = match parts.get(2) {
-            Some(s) => s.trim().parse::<usize>().map_err(|_| bad(&format!("`{s}` is not a count")))?,
+            Some(s) => s
+                .trim()
+                .parse::<usize>()
+                .map_err(|_| bad(&format!("`{s}` is not a count")))?,
             None => DEFAULT_SAMPLES,
         };
         let k = require_range("vary", k, if hi > lo { 2 } else { 1 }, MAX_RUNS)?;
@@ -67,24 +75,49 @@ impl Vary {
             return vec![self.lo];
         }
         (0..self.k)
-            .map(|i| if i + 1 == self.k { self.hi } else { self.lo + (self.hi - self.lo) * i as f64 / (self.k - 1) as f64 })
+            .map(|i| {
+                if i + 1 == self.k {
+                    self.hi
+                } else {
+                    self.lo + (self.hi - self.lo) * i as f64 / (self.k - 1) as f64
+                }
+            })
             .collect()
     }
 }
 
 /// Every combination of the sampled values (full factorial, first parameter slowest), each a
 /// copy of `base` with the values set. Names must be in `allowed` and appear once.
-pub fn runs(base: &serde_json::Value, vary: &[Vary], allowed: &[String]) -> Result<Vec<(Vec<f64>, serde_json::Value)>> {
-    let Some(obj) = base.as_object() else { return Err(Error::param("vary", "parameters must be an object")) };
+pub fn runs(
+    base: &serde_json::Value,
+    vary: &[Vary],
+    allowed: &[String],
+) -> Result<Vec<(Vec<f64>, serde_json::Value)>> {
+    let Some(obj) = base.as_object() else {
+        return Err(Error::param("vary", "parameters must be an object"));
+    };
     for (i, v) in vary.iter().enumerate() {
         if !allowed.contains(&v.name) {
-            return Err(Error::param("vary", format!("unknown parameter `{}` (one of: {})", v.name, allowed.join(", "))));
+            return Err(Error::param(
+                "vary",
+                format!(
+                    "unknown parameter `{}` (one of: {})",
+                    v.name,
+                    allowed.join(", ")
+                ),
+            ));
         }
         if vary[..i].iter().any(|w| w.name == v.name) {
-            return Err(Error::param("vary", format!("`{}` is varied twice", v.name)));
+            return Err(Error::param(
+                "vary",
+                format!("`{}` is varied twice", v.name),
+            ));
         }
     }
-    for v in vary.iter().filter(|v| INTEGER_PARAMS.contains(&v.name.as_str())) {
+    for v in vary
+        .iter()
+        .filter(|v| INTEGER_PARAMS.contains(&v.name.as_str()))
+    {
         if let Some(x) = v.values().into_iter().find(|x| x.fract() != 0.0) {
             return Err(Error::param(
                 "vary",
@@ -94,7 +127,10 @@ pub fn runs(base: &serde_json::Value, vary: &[Vary], allowed: &[String]) -> Resu
     }
     let total: usize = vary.iter().map(|v| v.k).product();
     if total > MAX_RUNS {
-        return Err(Error::param("vary", format!("{total} runs > {MAX_RUNS}; use fewer samples")));
+        return Err(Error::param(
+            "vary",
+            format!("{total} runs > {MAX_RUNS}; use fewer samples"),
+        ));
     }
     let values: Vec<Vec<f64>> = vary.iter().map(Vary::values).collect();
     let mut out = Vec::with_capacity(total);
@@ -147,13 +183,25 @@ impl Spread {
             return Err(Error::Internal("band of no values".into()));
         }
         if v.iter().any(|x| x.is_nan()) {
-            return Ok(Spread { min: f64::NAN, median: f64::NAN, max: f64::NAN });
+            return Ok(Spread {
+                min: f64::NAN,
+                median: f64::NAN,
+                max: f64::NAN,
+            });
         }
         let mut s = v.to_vec();
         s.sort_by(f64::total_cmp);
         let n = s.len();
-        let median = if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) };
-        Ok(Spread { min: s[0], median, max: s[n - 1] })
+        let median = if n % 2 == 1 {
+            s[n / 2]
+        } else {
+            0.5 * (s[n / 2 - 1] + s[n / 2])
+        };
+        Ok(Spread {
+            min: s[0],
+            median,
+            max: s[n - 1],
+        })
     }
 }
 
@@ -193,7 +241,11 @@ pub struct Band {
 
 impl Band {
     /// Summarises runs: `results[r]` = (geometric, rft) of run r with `values[r]`.
-    pub fn new(parameters: &[Vary], values: Vec<Vec<f64>>, results: &[(Displacement, Option<Displacement>)]) -> Result<Band> {
+    pub fn new(
+        parameters: &[Vary],
+        values: Vec<Vec<f64>>,
+        results: &[(Displacement, Option<Displacement>)],
+    ) -> Result<Band> {
         let geometric: Vec<Displacement> = results.iter().map(|r| r.0).collect();
         let rft: Option<Vec<Displacement>> = results.iter().map(|r| r.1).collect();
         Ok(Band {
@@ -214,8 +266,19 @@ mod tests {
         let v = Vary::parse("drag-ratio=1.5:2.5").unwrap();
         assert_eq!((v.name.as_str(), v.k), ("drag_ratio", DEFAULT_SAMPLES));
         assert_eq!(v.values(), vec![1.5, 2.0, 2.5]);
-        assert_eq!(Vary::parse("waves=0.3:0.9:4").unwrap().values().last(), Some(&0.9));
-        for bad in ["waves", "waves=1", "waves=2:1", "waves=a:b", "=1:2", "waves=1:2:1", "waves=1:2:x"] {
+        assert_eq!(
+            Vary::parse("waves=0.3:0.9:4").unwrap().values().last(),
+            Some(&0.9)
+        );
+        for bad in [
+            "waves",
+            "waves=1",
+            "waves=2:1",
+            "waves=a:b",
+            "=1:2",
+            "waves=1:2:1",
+            "waves=1:2:x",
+        ] {
             assert!(Vary::parse(bad).is_err(), "{bad}");
         }
     }
@@ -224,7 +287,10 @@ mod tests {
     fn runs_are_a_full_factorial_of_known_names() {
         let base = serde_json::json!({"preset": "c-elegans", "waves": 0.73});
         let allowed: Vec<String> = ["waves", "drag_ratio"].map(String::from).to_vec();
-        let vary = [Vary::parse("waves=0.6:0.8:2").unwrap(), Vary::parse("drag_ratio=1.5:2.5:3").unwrap()];
+        let vary = [
+            Vary::parse("waves=0.6:0.8:2").unwrap(),
+            Vary::parse("drag_ratio=1.5:2.5:3").unwrap(),
+        ];
         let r = runs(&base, &vary, &allowed).unwrap();
         assert_eq!(r.len(), 6);
         assert_eq!(r[5].0, vec![0.8, 2.5]);
@@ -238,18 +304,36 @@ mod tests {
     fn whole_values_vary_integer_parameters() {
         // grid = 5, 7 must reach the model as integers (serde refuses 5.0 for a usize).
         let allowed = vec!["grid".to_string()];
-        let r = runs(&serde_json::json!({}), &[Vary::parse("grid=5:7:2").unwrap()], &allowed).unwrap();
+        let r = runs(
+            &serde_json::json!({}),
+            &[Vary::parse("grid=5:7:2").unwrap()],
+            &allowed,
+        )
+        .unwrap();
         let grids: Vec<Option<u64>> = r.iter().map(|(_, p)| p["grid"].as_u64()).collect();
         assert_eq!(grids, vec![Some(5), Some(7)]);
         // A count sampled between whole numbers is refused naming the band, not as "expected usize".
-        let half = runs(&serde_json::json!({}), &[Vary::parse("grid=5:6:3").unwrap()], &allowed).unwrap_err().to_string();
-        assert!(half.contains("`vary`") && half.contains("`grid` takes whole numbers"), "{half}");
+        let half = runs(
+            &serde_json::json!({}),
+            &[Vary::parse("grid=5:6:3").unwrap()],
+            &allowed,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            half.contains("`vary`") && half.contains("`grid` takes whole numbers"),
+            "{half}"
+        );
     }
 
     #[test]
     fn dx_keeps_its_sign_where_bl_does_not() {
         // A backward and a forward run: bl = |Δ| is positive, the plotted Δx is not.
-        let e = BandEntry::of(&[Displacement::from([-0.2, 0.0, 0.0]), Displacement::from([0.1, 0.0, 0.0])]).unwrap();
+        let e = BandEntry::of(&[
+            Displacement::from([-0.2, 0.0, 0.0]),
+            Displacement::from([0.1, 0.0, 0.0]),
+        ])
+        .unwrap();
         assert_eq!((e.dx.min, e.dx.max), (-0.2, 0.1));
         assert_eq!((e.bl.min, e.bl.max), (0.1, 0.2));
     }

@@ -58,15 +58,33 @@ pub struct Work {
 impl Work {
     /// The work of sampling `swimmer`'s connection on `grid`.
     pub fn of(swimmer: &Swimmer, grid: &Grid) -> Work {
-        let (m, d, n) = (grid.m(), directions(swimmer).len(), swimmer.basis().segments());
-        let estimate = (m as u64 * m as u64).saturating_mul(d as u64).saturating_mul(n as u64);
-        Work { grids: 1, grid: m, directions: d, segments: n, estimate }
+        let (m, d, n) = (
+            grid.m(),
+            directions(swimmer).len(),
+            swimmer.basis().segments(),
+        );
+        let estimate = (m as u64 * m as u64)
+            .saturating_mul(d as u64)
+            .saturating_mul(n as u64);
+        Work {
+            grids: 1,
+            grid: m,
+            directions: d,
+            segments: n,
+            estimate,
+        }
     }
 
     /// The work of `swimmer`'s connection at one shape (`connection`: one node, D × N).
     pub fn at_shape(swimmer: &Swimmer) -> Work {
         let (d, n) = (directions(swimmer).len(), swimmer.basis().segments());
-        Work { grids: 1, grid: 1, directions: d, segments: n, estimate: d as u64 * n as u64 }
+        Work {
+            grids: 1,
+            grid: 1,
+            directions: d,
+            segments: n,
+            estimate: d as u64 * n as u64,
+        }
     }
 
     /// The work of sampling `model` on `grid` (builds the swimmer; no solve).
@@ -76,8 +94,16 @@ impl Work {
 
     /// Both runs' work together (the factors of the larger).
     pub fn plus(self, other: Work) -> Work {
-        let larger = if other.estimate > self.estimate { other } else { self };
-        Work { grids: self.grids + other.grids, estimate: self.estimate.saturating_add(other.estimate), ..larger }
+        let larger = if other.estimate > self.estimate {
+            other
+        } else {
+            self
+        };
+        Work {
+            grids: self.grids + other.grids,
+            estimate: self.estimate.saturating_add(other.estimate),
+            ..larger
+        }
     }
 
     /// True when the run fits the budget.
@@ -92,7 +118,11 @@ impl Work {
 
     /// The estimate with its factors and the time it stands for.
     pub fn summary(&self) -> String {
-        let grids = if self.grids > 1 { format!("{} grids of up to ", self.grids) } else { String::new() };
+        let grids = if self.grids > 1 {
+            format!("{} grids of up to ", self.grids)
+        } else {
+            String::new()
+        };
         format!(
             "{grids}{m}² grid nodes × {d} directions × {n} segments = {w:.2e} units of work (body-velocity solves × body nodes), up to {t} on one core",
             m = self.grid,
@@ -136,7 +166,12 @@ mod tests {
     use crate::physics::substrate::Substrate;
 
     fn swimmer(substrate: Substrate, directions: usize, segments: usize) -> Swimmer {
-        let p = ModelParams { substrate: Some(substrate), directions: Some(directions), segments: Some(segments), ..Default::default() };
+        let p = ModelParams {
+            substrate: Some(substrate),
+            directions: Some(directions),
+            segments: Some(segments),
+            ..Default::default()
+        };
         p.build().unwrap()
     }
 
@@ -146,23 +181,46 @@ mod tests {
         let grid = Grid::symmetric(8.0, 401).unwrap();
         let w = Work::of(&swimmer(Substrate::GranularSurface, 360, 2000), &grid);
         assert_eq!(w.estimate, 401 * 401 * 360 * 2000);
-        assert_eq!((w.grid, w.directions, w.segments, w.grids), (401, 360, 2000, 1));
+        assert_eq!(
+            (w.grid, w.directions, w.segments, w.grids),
+            (401, 360, 2000, 1)
+        );
         let v = Work::of(&swimmer(Substrate::Viscous, 360, 2000), &grid);
         assert_eq!(v.estimate, 401 * 401 * 2 * 2000);
         let both = w.plus(v);
-        assert_eq!((both.grids, both.estimate, both.directions), (2, w.estimate + v.estimate, 360));
+        assert_eq!(
+            (both.grids, both.estimate, both.directions),
+            (2, w.estimate + v.estimate, 360)
+        );
     }
 
     #[test]
     fn refuses_beyond_the_limit_with_the_estimate_unless_forced() {
-        let big = Work::of(&swimmer(Substrate::GranularSurface, 360, 2000), &Grid::symmetric(8.0, 401).unwrap());
+        let big = Work::of(
+            &swimmer(Substrate::GranularSurface, 360, 2000),
+            &Grid::symmetric(8.0, 401).unwrap(),
+        );
         let msg = big.check(false).unwrap_err().to_string();
-        for part in ["401² grid nodes", "360 directions", "2000 segments", "1.16e11", "5.0e7", "force: true", "--force", "days"] {
+        for part in [
+            "401² grid nodes",
+            "360 directions",
+            "2000 segments",
+            "1.16e11",
+            "5.0e7",
+            "force: true",
+            "--force",
+            "days",
+        ] {
             assert!(msg.contains(part), "{part} missing from: {msg}");
         }
         assert_eq!(big.check(true), Ok(()));
         // Every default run fits: a nonlinear law at K = 8, N = 100 up to a 249-node grid.
-        let default = |m: usize| Work::of(&swimmer(Substrate::GranularSurface, 8, 100), &Grid::symmetric(8.0, m).unwrap());
+        let default = |m: usize| {
+            Work::of(
+                &swimmer(Substrate::GranularSurface, 8, 100),
+                &Grid::symmetric(8.0, m).unwrap(),
+            )
+        };
         assert_eq!(default(249).check(false), Ok(()));
         assert!(default(251).check(false).is_err());
     }

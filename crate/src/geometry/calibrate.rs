@@ -48,7 +48,15 @@ pub struct CalibrateParams {
 
 impl Default for CalibrateParams {
     fn default() -> Self {
-        CalibrateParams { model: ModelParams::default(), fit: String::new(), range: None, amplitude: 0.0, offset: 0.0, observed: f64::NAN, observed_sd: 0.0 }
+        CalibrateParams {
+            model: ModelParams::default(),
+            fit: String::new(),
+            range: None,
+            amplitude: 0.0,
+            offset: 0.0,
+            observed: f64::NAN,
+            observed_sd: 0.0,
+        }
     }
 }
 
@@ -84,24 +92,51 @@ pub fn calibrate(p: &CalibrateParams) -> Result<Calibration> {
     let substrate = p.model.substrate();
     let spec = param_of(substrate, &p.fit).map_err(|_| {
         let keys: Vec<&str> = substrate.spec().params.iter().map(|q| q.key).collect();
-        Error::param("fit", format!("`{}` is not a parameter of {} (its parameters: {})", p.fit, substrate.name(), keys.join(", ")))
+        Error::param(
+            "fit",
+            format!(
+                "`{}` is not a parameter of {} (its parameters: {})",
+                p.fit,
+                substrate.name(),
+                keys.join(", ")
+            ),
+        )
     })?;
     if matches!(p.fit.as_str(), "segments" | "directions") {
-        return Err(Error::param("fit", format!("`{}` is a count, not a value to fit", p.fit)));
+        return Err(Error::param(
+            "fit",
+            format!("`{}` is a count, not a value to fit", p.fit),
+        ));
     }
     if !p.observed.is_finite() {
-        return Err(Error::param("observed", format!("must be a forward displacement per cycle in BL, got {}", p.observed)));
+        return Err(Error::param(
+            "observed",
+            format!(
+                "must be a forward displacement per cycle in BL, got {}",
+                p.observed
+            ),
+        ));
     }
     if !(p.observed_sd.is_finite() && p.observed_sd >= 0.0) {
-        return Err(Error::param("observed_sd", format!("must be ≥ 0, got {}", p.observed_sd)));
+        return Err(Error::param(
+            "observed_sd",
+            format!("must be ≥ 0, got {}", p.observed_sd),
+        ));
     }
     let gait = Circle::new(p.amplitude, p.offset)?;
-    let lowest = if spec.min_exclusive { spec.min + (spec.max - spec.min) * 1e-6 } else { spec.min };
+    let lowest = if spec.min_exclusive {
+        spec.min + (spec.max - spec.min) * 1e-6
+    } else {
+        spec.min
+    };
     let [lo, hi] = p.range.unwrap_or([lowest, spec.max]);
     spec.check(lo)?;
     spec.check(hi)?;
     if !(lo < hi) {
-        return Err(Error::param("range", format!("needs lo < hi, got {lo}:{hi}")));
+        return Err(Error::param(
+            "range",
+            format!("needs lo < hi, got {lo}:{hi}"),
+        ));
     }
     let mut evaluations = 0;
     let mut f = |x: f64| -> Result<f64> {
@@ -113,13 +148,22 @@ pub fn calibrate(p: &CalibrateParams) -> Result<Calibration> {
     let log = lo > 0.0 && hi / lo > 10.0;
     let at = |k: usize| {
         let u = k as f64 / (SAMPLES - 1) as f64;
-        if log { lo * (hi / lo).powf(u) } else { lo + u * (hi - lo) }
+        if log {
+            lo * (hi / lo).powf(u)
+        } else {
+            lo + u * (hi - lo)
+        }
     };
     let xs: Vec<f64> = (0..SAMPLES).map(at).collect();
     let ys: Vec<f64> = xs.iter().map(|&x| f(x)).collect::<Result<_>>()?;
-    let (ymin, ymax) = ys.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, &y| (a.0.min(y), a.1.max(y)));
+    let (ymin, ymax) = ys.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, &y| {
+        (a.0.min(y), a.1.max(y))
+    });
     let root = |target: f64, f: &mut dyn FnMut(f64) -> Result<f64>| -> Result<Option<f64>> {
-        let Some(k) = (0..SAMPLES - 1).find(|&k| (ys[k] - target) * (ys[k + 1] - target) <= 0.0) else { return Ok(None) };
+        let Some(k) = (0..SAMPLES - 1).find(|&k| (ys[k] - target) * (ys[k + 1] - target) <= 0.0)
+        else {
+            return Ok(None);
+        };
         let (mut a, mut b, mut fa, mut fb) = (xs[k], xs[k + 1], ys[k] - target, ys[k + 1] - target);
         let mut side = 0;
         for _ in 0..100 {
@@ -157,12 +201,25 @@ pub fn calibrate(p: &CalibrateParams) -> Result<Calibration> {
             ),
         )
     })?;
-    let edge = |target: f64| if (target - ys[0]).abs() < (target - ys[SAMPLES - 1]).abs() { lo } else { hi };
-    let bound = |t: f64, f: &mut dyn FnMut(f64) -> Result<f64>| -> Result<f64> { Ok(root(t, f)?.unwrap_or_else(|| edge(t))) };
+    let edge = |target: f64| {
+        if (target - ys[0]).abs() < (target - ys[SAMPLES - 1]).abs() {
+            lo
+        } else {
+            hi
+        }
+    };
+    let bound = |t: f64, f: &mut dyn FnMut(f64) -> Result<f64>| -> Result<f64> {
+        Ok(root(t, f)?.unwrap_or_else(|| edge(t)))
+    };
     let a = bound(p.observed - p.observed_sd, &mut f)?;
     let b = bound(p.observed + p.observed_sd, &mut f)?;
     let model = with(&p.model, &p.fit, value)?;
-    let prediction = predict(&PredictParams { model, amplitude: p.amplitude, offset: p.offset, ..Default::default() })?;
+    let prediction = predict(&PredictParams {
+        model,
+        amplitude: p.amplitude,
+        offset: p.offset,
+        ..Default::default()
+    })?;
     Ok(Calibration {
         fitted: [(p.fit.clone(), value)].into_iter().collect(),
         interval: [a.min(b), a.max(b)],
@@ -181,7 +238,10 @@ mod tests {
 
     fn worm(observed: f64) -> CalibrateParams {
         CalibrateParams {
-            model: ModelParams { waves: Some(0.73), ..Default::default() },
+            model: ModelParams {
+                waves: Some(0.73),
+                ..Default::default()
+            },
             fit: "drag_ratio".into(),
             amplitude: 7.9,
             observed,
@@ -192,8 +252,21 @@ mod tests {
 
     #[test]
     fn the_fit_recovers_the_drag_ratio_that_made_the_displacement() {
-        let swimmer = ModelParams { waves: Some(0.73), drag_ratio: Some(2.0), ..Default::default() }.build().unwrap();
-        let net = simulate(&swimmer, &Circle::new(7.9, 0.0).unwrap(), DEFAULT_STEPS, &mut SolverStats::default()).unwrap().net;
+        let swimmer = ModelParams {
+            waves: Some(0.73),
+            drag_ratio: Some(2.0),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
+        let net = simulate(
+            &swimmer,
+            &Circle::new(7.9, 0.0).unwrap(),
+            DEFAULT_STEPS,
+            &mut SolverStats::default(),
+        )
+        .unwrap()
+        .net;
         let c = calibrate(&worm(net[0])).unwrap();
         // Same integrator at the root: only the root finder's 1e-6 tolerance separates them.
         assert!((c.fitted["drag_ratio"] - 2.0).abs() < 1e-4, "{c:?}");
@@ -204,8 +277,16 @@ mod tests {
     #[test]
     fn an_unreachable_displacement_names_the_reachable_range() {
         let e = calibrate(&worm(5.0)).unwrap_err().to_string();
-        assert!(e.contains("cannot reach 5 BL") && e.contains("forward"), "{e}");
-        let e = calibrate(&CalibrateParams { fit: "depth".into(), ..worm(0.1) }).unwrap_err().to_string();
+        assert!(
+            e.contains("cannot reach 5 BL") && e.contains("forward"),
+            "{e}"
+        );
+        let e = calibrate(&CalibrateParams {
+            fit: "depth".into(),
+            ..worm(0.1)
+        })
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("not a parameter of viscous"), "{e}");
     }
 }

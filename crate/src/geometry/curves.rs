@@ -14,17 +14,17 @@
 //! series, so the geometric curve costs one sampling plus cheap boundary integrals. Units: BL
 //! and rad per cycle, in the model's frame (`mpc` included).
 
-use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::error::{require_finite, require_range, Error, Result};
-use crate::physics::simulate::require_steps;
 use crate::geometry::budget::Work;
 use crate::geometry::gait::Circle;
-use crate::geometry::height::HeightFunction;
-use crate::physics::params::ModelParams;
 use crate::geometry::grid::Grid;
+use crate::geometry::height::HeightFunction;
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::predict::Displacement;
 use crate::geometry::sampled::SampledModel;
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
+use crate::physics::params::ModelParams;
+use crate::physics::simulate::require_steps;
 use crate::physics::solve::SolverStats;
 use serde::{Deserialize, Serialize};
 
@@ -145,7 +145,10 @@ pub fn curve(params: &CurveParams) -> Result<Curve> {
         let analysis = SampledModel::new(&model, grid, &params.options.mpc)?;
         series.push(curve_series(&analysis, params, drag_ratio)?);
     }
-    Ok(Curve { kind: params.kind, series })
+    Ok(Curve {
+        kind: params.kind,
+        series,
+    })
 }
 
 impl CurveParams {
@@ -153,21 +156,42 @@ impl CurveParams {
     fn abscissae(&self) -> Result<(f64, f64, Vec<f64>)> {
         require_range("points", self.points, 2, 1000)?;
         let offset_kind = self.kind == CurveKind::Offset;
-        let from = require_finite("from", self.from.unwrap_or(if offset_kind { 0.0 } else { 1.0 }))?;
-        let to = require_finite("to", self.to.unwrap_or(if offset_kind { 4.0 } else { 12.0 }))?;
+        let from = require_finite(
+            "from",
+            self.from.unwrap_or(if offset_kind { 0.0 } else { 1.0 }),
+        )?;
+        let to = require_finite(
+            "to",
+            self.to.unwrap_or(if offset_kind { 4.0 } else { 12.0 }),
+        )?;
         let centre = require_finite("offset", self.offset)?;
         let kind = format!("{:?}", self.kind).to_lowercase();
         if to <= from {
-            return Err(Error::param("to", format!("{to} must be above `from` {from} for an {kind} curve")));
+            return Err(Error::param(
+                "to",
+                format!("{to} must be above `from` {from} for an {kind} curve"),
+            ));
         }
         if !offset_kind && from <= centre.abs() {
             return Err(Error::param("from", format!("{from} must exceed |`offset`| = {} (the gait radius is the amplitude minus |offset|)", centre.abs())));
         }
         if offset_kind && from.abs().max(to.abs()) >= self.amplitude {
-            let (name, x) = if from.abs() >= to.abs() { ("from", from) } else { ("to", to) };
-            return Err(Error::param(name, format!("offset {x} must be smaller in size than `amplitude` {}", self.amplitude)));
+            let (name, x) = if from.abs() >= to.abs() {
+                ("from", from)
+            } else {
+                ("to", to)
+            };
+            return Err(Error::param(
+                name,
+                format!(
+                    "offset {x} must be smaller in size than `amplitude` {}",
+                    self.amplitude
+                ),
+            ));
         }
-        let xs = (0..self.points).map(|k| from + (to - from) * k as f64 / (self.points - 1) as f64).collect();
+        let xs = (0..self.points)
+            .map(|k| from + (to - from) * k as f64 / (self.points - 1) as f64)
+            .collect();
         Ok((from, to, xs))
     }
 
@@ -176,14 +200,19 @@ impl CurveParams {
         if self.drag_ratios.is_empty() {
             return vec![(None, self.model.clone())];
         }
-        let m = |d: f64| ModelParams { drag_ratio: Some(d), ..self.model.clone() };
+        let m = |d: f64| ModelParams {
+            drag_ratio: Some(d),
+            ..self.model.clone()
+        };
         self.drag_ratios.iter().map(|&d| (Some(d), m(d))).collect()
     }
 
     /// The work of every series' grid together ([`Work`]; no solve).
     pub fn work(&self) -> Result<Work> {
         let grid = self.sample_grid()?;
-        self.models().iter().try_fold(Work::default(), |w, (_, m)| Ok(w.plus(Work::of_model(m, &grid)?)))
+        self.models().iter().try_fold(Work::default(), |w, (_, m)| {
+            Ok(w.plus(Work::of_model(m, &grid)?))
+        })
     }
 
     /// The one grid every series samples: `range`, or the margin × the largest gait.
@@ -193,13 +222,22 @@ impl CurveParams {
             require_steps(self.options.steps)?;
         }
         let (from, to, _) = self.abscissae()?;
-        let (what, extent) = if self.kind == CurveKind::Offset { ("amplitude", self.amplitude) } else { ("to", to) };
+        let (what, extent) = if self.kind == CurveKind::Offset {
+            ("amplitude", self.amplitude)
+        } else {
+            ("to", to)
+        };
         let grid = self.options.grid_for(what, extent)?;
         let basis = self.model.build()?.basis().clone();
         match self.kind {
             CurveKind::Offset => {
                 for x in [from, to] {
-                    require_uncoiled(&basis, circle_shapes(self.amplitude, x), "amplitude", self.amplitude)?;
+                    require_uncoiled(
+                        &basis,
+                        circle_shapes(self.amplitude, x),
+                        "amplitude",
+                        self.amplitude,
+                    )?;
                 }
             }
             _ => require_uncoiled(&basis, circle_shapes(to, self.offset), "to", to)?,
@@ -209,7 +247,11 @@ impl CurveParams {
 }
 
 /// One series of [`curve`] on an already sampled model (`drag_ratio` only labels it).
-pub fn curve_series(analysis: &SampledModel, params: &CurveParams, drag_ratio: Option<f64>) -> Result<CurveSeries> {
+pub fn curve_series(
+    analysis: &SampledModel,
+    params: &CurveParams,
+    drag_ratio: Option<f64>,
+) -> Result<CurveSeries> {
     let offset_kind = params.kind == CurveKind::Offset;
     let (from, to, xs) = params.abscissae()?;
     let centre = params.offset;
@@ -231,14 +273,36 @@ pub fn curve_series(analysis: &SampledModel, params: &CurveParams, drag_ratio: O
             true => Some(analysis.rft(&g, o.steps, &mut stats)?.into()),
             false => None,
         };
-        points.push(CurvePoint { x, geometric, rft, masked });
+        points.push(CurvePoint {
+            x,
+            geometric,
+            rft,
+            masked,
+        });
     }
-    let score = |d: &Displacement| if params.kind == CurveKind::Sidewinding { d.bl } else { d.dx };
+    let score = |d: &Displacement| {
+        if params.kind == CurveKind::Sidewinding {
+            d.bl
+        } else {
+            d.dx
+        }
+    };
     let optimum = match offset_kind || points.iter().all(|p| p.masked > 0.0) {
         true => None,
-        false => Some(locate_optimum(&height, &points, &score, (from, to), centre)?),
+        false => Some(locate_optimum(
+            &height,
+            &points,
+            &score,
+            (from, to),
+            centre,
+        )?),
     };
-    Ok(CurveSeries { drag_ratio, points, optimum, solver: stats })
+    Ok(CurveSeries {
+        drag_ratio,
+        points,
+        optimum,
+        solver: stats,
+    })
 }
 
 /// Golden-section search of the geometric score around the best sample; parabolic peak of
@@ -252,13 +316,20 @@ fn locate_optimum(
 ) -> Result<Optimum> {
     let finite = |v: f64| if v.is_finite() { v } else { f64::NEG_INFINITY };
     let best = |f: &dyn Fn(&CurvePoint) -> f64| {
-        (0..points.len()).max_by(|&a, &b| finite(f(&points[a])).total_cmp(&finite(f(&points[b])))).unwrap_or(0)
+        (0..points.len())
+            .max_by(|&a, &b| finite(f(&points[a])).total_cmp(&finite(f(&points[b]))))
+            .unwrap_or(0)
     };
     let k = best(&|p| score(&p.geometric));
-    let (mut a, mut b) = (points[k.saturating_sub(1)].x, points[(k + 1).min(points.len() - 1)].x);
+    let (mut a, mut b) = (
+        points[k.saturating_sub(1)].x,
+        points[(k + 1).min(points.len() - 1)].x,
+    );
     let eval = |x: f64| -> Result<f64> {
         let g = Circle::new(x.clamp(from, to), centre)?;
-        Ok(height.integrate_unmasked(&g)?.map_or(f64::NEG_INFINITY, |d| score(&d.into())))
+        Ok(height
+            .integrate_unmasked(&g)?
+            .map_or(f64::NEG_INFINITY, |d| score(&d.into())))
     };
     let phi = (5f64.sqrt() - 1.0) / 2.0;
     let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
@@ -292,5 +363,10 @@ fn locate_optimum(
             }
         }
     }
-    Ok(Optimum { x, value: eval(x)?, rft_x, rft_value })
+    Ok(Optimum {
+        x,
+        value: eval(x)?,
+        rft_x,
+        rft_value,
+    })
 }

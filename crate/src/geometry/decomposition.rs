@@ -37,12 +37,12 @@
 //! smooth gaits; one body-velocity solve per phase).
 
 use crate::error::Result;
+use crate::geometry::budget::Work;
+use crate::geometry::family::family_height;
 use crate::geometry::gait::{phases, Gait};
 use crate::geometry::height::exp_corrected;
-use crate::geometry::family::family_height;
 use crate::geometry::magnus::{magnus, start_average};
 use crate::geometry::patches::{measure as measure_track, world_body, MeasuredTrack, CYCLES};
-use crate::geometry::budget::Work;
 use crate::geometry::predict::{Displacement, PredictParams};
 use crate::geometry::sampled::SampledModel;
 use crate::physics::directional::{DirectionalField, Representation, DEFAULT_DIRECTIONS};
@@ -88,7 +88,12 @@ impl Estimate {
 
     /// The displacement without the comparison.
     pub fn displacement(&self) -> Displacement {
-        Displacement { dx: self.dx, dy: self.dy, dtheta: self.dtheta, bl: self.bl }
+        Displacement {
+            dx: self.dx,
+            dy: self.dy,
+            dtheta: self.dtheta,
+            bl: self.bl,
+        }
     }
 }
 
@@ -199,8 +204,18 @@ impl Decomposition {
         let noncommutativity_vector = apart(&self.body_velocity_integral, rft);
         let directional_vector = apart(&self.directional, &self.body_velocity_integral);
         let next_order_vector = apart(&self.next_order, rft);
-        let dominant = if ansatz_vector >= noncommutativity_vector { "ansatz" } else { "noncommutativity" };
-        let pct = |d: f64| if rft.bl > 0.0 { 100.0 * d / rft.bl } else { 0.0 };
+        let dominant = if ansatz_vector >= noncommutativity_vector {
+            "ansatz"
+        } else {
+            "noncommutativity"
+        };
+        let pct = |d: f64| {
+            if rft.bl > 0.0 {
+                100.0 * d / rft.bl
+            } else {
+                0.0
+            }
+        };
         let summary = format!(
             "against direct RFT averaged over the start phase: the linearity ansatz moves the prediction by {ansatz:+.3} BL in length ({:+.1}% of RFT; {ansatz_vector:.3} BL as a vector; mean residual {:.1}%), non-commutativity by {noncommutativity:+.3} BL ({:+.1}%; {noncommutativity_vector:.3} BL as a vector): {} dominates; the directional connection is {directional_vector:.3} BL from the body-velocity integral and its next-order estimate {next_order_vector:.3} BL from RFT",
             pct(ansatz),
@@ -208,43 +223,92 @@ impl Decomposition {
             pct(noncommutativity),
             if dominant == "ansatz" { "the ansatz" } else { "non-commutativity" },
         );
-        ErrorBudget { ansatz, noncommutativity, ansatz_vector, noncommutativity_vector, directional_vector, next_order_vector, ansatz_residual, dominant, summary }
+        ErrorBudget {
+            ansatz,
+            noncommutativity,
+            ansatz_vector,
+            noncommutativity_vector,
+            directional_vector,
+            next_order_vector,
+            ansatz_residual,
+            dominant,
+            summary,
+        }
     }
 }
 
 /// The estimates for `gait` on a sampled model (`steps` RK steps and quadrature phases), with
 /// the directional field sampled here ([`DEFAULT_DIRECTIONS`], local cubic).
-pub fn decompose(model: &SampledModel, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<Decomposition> {
-    let field = DirectionalField::sample(&model.swimmer, *model.grid(), DEFAULT_DIRECTIONS, Representation::LocalCubic)?;
+pub fn decompose(
+    model: &SampledModel,
+    gait: &dyn Gait,
+    steps: usize,
+    stats: &mut SolverStats,
+) -> Result<Decomposition> {
+    let field = DirectionalField::sample(
+        &model.swimmer,
+        *model.grid(),
+        DEFAULT_DIRECTIONS,
+        Representation::LocalCubic,
+    )?;
     stats.merge(field.stats);
     decompose_with(model, &field, gait, steps, stats)
 }
 
 /// [`decompose`] with a directional field already sampled on the model's grid.
-pub fn decompose_with(model: &SampledModel, field: &DirectionalField, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<Decomposition> {
+pub fn decompose_with(
+    model: &SampledModel,
+    field: &DirectionalField,
+    gait: &dyn Gait,
+    steps: usize,
+    stats: &mut SolverStats,
+) -> Result<Decomposition> {
     let curl = model.height(false).integrate(gait)?;
     let total = model.height(true).integrate(gait)?;
     let h = gait.period() / crate::physics::simulate::require_steps(steps)? as f64;
-    let bvi = sum(&frame_velocities(model, gait, steps, &mut |a, v| model.swimmer.body_velocity(a, v, stats))?, h);
+    let bvi = sum(
+        &frame_velocities(model, gait, steps, &mut |a, v| {
+            model.swimmer.body_velocity(a, v, stats)
+        })?,
+        h,
+    );
     let dir_xi = directional_velocities(model, field, gait, steps)?;
     let trajectory = simulate(&model.swimmer, gait, steps, stats)?;
-    let offset = |k: usize| model.mpc.as_ref().map_or([0.0; 3], |m| m.beta_at(gait.shape(k as f64 * h)));
+    let offset = |k: usize| {
+        model
+            .mpc
+            .as_ref()
+            .map_or([0.0; 3], |m| m.beta_at(gait.shape(k as f64 * h)))
+    };
     let rft = crate::se2::conjugate(offset(0), trajectory.net);
     let (mean, spread) = start_average(&trajectory.poses, trajectory.net, &offset);
     let e = |d: [f64; 3]| Estimate::new(d, mean);
     let samples = phases(gait, steps);
-    let mean_error = samples.iter().map(|&t| field.error.at(gait.shape(t))).sum::<f64>() / steps as f64;
+    let mean_error = samples
+        .iter()
+        .map(|&t| field.error.at(gait.shape(t)))
+        .sum::<f64>()
+        / steps as f64;
     let linear_solves = model.stats.solves;
     let directional = sum(&dir_xi, h);
     let family = match (&model.mpc, circle_centre(gait, &samples)) {
         (None, Some(centre)) => {
             let curl = family_height(field, centre)?.integrate(gait)?;
-            Some(FamilyCheck { centre, curl: curl.into(), line: directional.into() })
+            Some(FamilyCheck {
+                centre,
+                curl: curl.into(),
+                line: directional.into(),
+            })
         }
         _ => None,
     };
     let track = match model.swimmer.contact_model() {
-        Some(_) => Some(measure_track(&world_body(&model.swimmer, gait, &trajectory.poses, CYCLES)?)),
+        Some(_) => Some(measure_track(&world_body(
+            &model.swimmer,
+            gait,
+            &trajectory.poses,
+            CYCLES,
+        )?)),
         None => None,
     };
     Ok(Decomposition {
@@ -263,7 +327,11 @@ pub fn decompose_with(model: &SampledModel, field: &DirectionalField, gait: &dyn
             representation: field.representation(),
             linear_solves,
             directional_solves: field.stats.solves,
-            ratio: if linear_solves > 0 { field.stats.solves as f64 / linear_solves as f64 } else { f64::NAN },
+            ratio: if linear_solves > 0 {
+                field.stats.solves as f64 / linear_solves as f64
+            } else {
+                f64::NAN
+            },
             mean_error,
             filled: field.filled,
             masked_nodes: field.failed.len(),
@@ -278,9 +346,17 @@ pub fn decompose_with(model: &SampledModel, field: &DirectionalField, gait: &dyn
 fn circle_centre(gait: &dyn Gait, samples: &[f64]) -> Option<[f64; 2]> {
     let n = samples.len() as f64;
     let pts: Vec<[f64; 2]> = samples.iter().map(|&t| gait.shape(t)).collect();
-    let c = [pts.iter().map(|p| p[0]).sum::<f64>() / n, pts.iter().map(|p| p[1]).sum::<f64>() / n];
-    let r: Vec<f64> = pts.iter().map(|p| (p[0] - c[0]).hypot(p[1] - c[1])).collect();
-    let (lo, hi) = r.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    let c = [
+        pts.iter().map(|p| p[0]).sum::<f64>() / n,
+        pts.iter().map(|p| p[1]).sum::<f64>() / n,
+    ];
+    let r: Vec<f64> = pts
+        .iter()
+        .map(|p| (p[0] - c[0]).hypot(p[1] - c[1]))
+        .collect();
+    let (lo, hi) = r
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
     (hi > 0.0 && hi - lo <= 1e-9 * hi).then_some(c)
 }
 
@@ -290,27 +366,57 @@ fn circle_centre(gait: &dyn Gait, samples: &[f64]) -> Option<[f64; 2]> {
 pub fn decompose_work(p: &PredictParams) -> Result<Work> {
     let swimmer = p.model.build()?;
     let grid = p.sample_grid()?;
-    let k = if swimmer.law().is_linear() { 2 } else { DEFAULT_DIRECTIONS };
+    let k = if swimmer.law().is_linear() {
+        2
+    } else {
+        DEFAULT_DIRECTIONS
+    };
     let (m, n) = (grid.m() as u64, swimmer.basis().segments());
-    let directional = Work { grids: 1, grid: grid.m(), directions: k, segments: n, estimate: (m * m).saturating_mul(k as u64).saturating_mul(n as u64) };
+    let directional = Work {
+        grids: 1,
+        grid: grid.m(),
+        directions: k,
+        segments: n,
+        estimate: (m * m).saturating_mul(k as u64).saturating_mul(n as u64),
+    };
     Ok(p.work()?.plus(directional))
 }
 
 /// ∮ ξ(α(t), α̇(t)) dt in the model's frame, by the periodic trapezoid rule over `steps` phases.
-pub fn body_velocity_integral(model: &SampledModel, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<[f64; 3]> {
+pub fn body_velocity_integral(
+    model: &SampledModel,
+    gait: &dyn Gait,
+    steps: usize,
+    stats: &mut SolverStats,
+) -> Result<[f64; 3]> {
     crate::physics::simulate::require_steps(steps)?;
-    let xi = frame_velocities(model, gait, steps, &mut |a, v| model.swimmer.body_velocity(a, v, stats))?;
+    let xi = frame_velocities(model, gait, steps, &mut |a, v| {
+        model.swimmer.body_velocity(a, v, stats)
+    })?;
     Ok(sum(&xi, gait.period() / steps as f64))
 }
 
 /// ∮ ξ dt with ξ from the directional field (no solves), in the model's frame; refused where the
 /// gait reads a node where the field's solves failed.
-pub fn directional_integral(model: &SampledModel, field: &DirectionalField, gait: &dyn Gait, steps: usize) -> Result<[f64; 3]> {
+pub fn directional_integral(
+    model: &SampledModel,
+    field: &DirectionalField,
+    gait: &dyn Gait,
+    steps: usize,
+) -> Result<[f64; 3]> {
     crate::physics::simulate::require_steps(steps)?;
-    Ok(sum(&directional_velocities(model, field, gait, steps)?, gait.period() / steps as f64))
+    Ok(sum(
+        &directional_velocities(model, field, gait, steps)?,
+        gait.period() / steps as f64,
+    ))
 }
 
-fn directional_velocities(model: &SampledModel, field: &DirectionalField, gait: &dyn Gait, steps: usize) -> Result<Vec<[f64; 3]>> {
+fn directional_velocities(
+    model: &SampledModel,
+    field: &DirectionalField,
+    gait: &dyn Gait,
+    steps: usize,
+) -> Result<Vec<[f64; 3]>> {
     let mut check = |a: [f64; 2], v: [f64; 2]| {
         if !field.grid().contains(a) {
             return Err(crate::Error::OutOfGrid(format!("point ({:.4}, {:.4}) of the gait is outside the directional field's grid; enlarge `range`", a[0], a[1])));
@@ -345,7 +451,11 @@ fn frame_velocities(
     steps: usize,
     xi_of: &mut dyn FnMut([f64; 2], [f64; 2]) -> Result<[f64; 3]>,
 ) -> Result<Vec<[f64; 3]>> {
-    let grads = model.mpc.as_ref().map(|m| m.beta.each_ref().map(|b| [b.derivative(0), b.derivative(1)]));
+    let grads = model.mpc.as_ref().map(|m| {
+        m.beta
+            .each_ref()
+            .map(|b| [b.derivative(0), b.derivative(1)])
+    });
     phases(gait, steps)
         .into_iter()
         .map(|t| {
@@ -354,7 +464,9 @@ fn frame_velocities(
             Ok(match (&model.mpc, &grads) {
                 (Some(m), Some(g)) => {
                     let beta = m.beta_at(alpha);
-                    let rate = g.each_ref().map(|d| d[0].at(alpha) * alpha_dot[0] + d[1].at(alpha) * alpha_dot[1]);
+                    let rate = g
+                        .each_ref()
+                        .map(|d| d[0].at(alpha) * alpha_dot[0] + d[1].at(alpha) * alpha_dot[1]);
                     to_offset_frame(xi, beta, rate)
                 }
                 _ => xi,
@@ -376,7 +488,11 @@ fn to_offset_frame(xi: [f64; 3], beta: [f64; 3], rate: [f64; 3]) -> [f64; 3] {
 pub fn mean_residual(model: &SampledModel, gait: &dyn Gait, samples: usize) -> f64 {
     let samples = samples.max(1);
     let field = &model.base.residual;
-    phases(gait, samples).iter().map(|&t| field.at(gait.shape(t))).sum::<f64>() / samples as f64
+    phases(gait, samples)
+        .iter()
+        .map(|&t| field.at(gait.shape(t)))
+        .sum::<f64>()
+        / samples as f64
 }
 
 #[cfg(test)]
@@ -385,12 +501,22 @@ mod tests {
 
     #[test]
     fn identity_offset_leaves_the_velocity_unchanged() {
-        assert_eq!(to_offset_frame([1.0, 2.0, 3.0], [0.0; 3], [0.0; 3]), [1.0, 2.0, 3.0]);
+        assert_eq!(
+            to_offset_frame([1.0, 2.0, 3.0], [0.0; 3], [0.0; 3]),
+            [1.0, 2.0, 3.0]
+        );
     }
 
     #[test]
     fn a_quarter_turned_frame_sees_forward_motion_as_rightward() {
-        let v = to_offset_frame([1.0, 0.0, 0.0], [0.0, 0.0, std::f64::consts::FRAC_PI_2], [0.0; 3]);
-        assert!((v[0]).abs() < 1e-15 && (v[1] + 1.0).abs() < 1e-15 && v[2] == 0.0, "{v:?}");
+        let v = to_offset_frame(
+            [1.0, 0.0, 0.0],
+            [0.0, 0.0, std::f64::consts::FRAC_PI_2],
+            [0.0; 3],
+        );
+        assert!(
+            (v[0]).abs() < 1e-15 && (v[1] + 1.0).abs() < 1e-15 && v[2] == 0.0,
+            "{v:?}"
+        );
     }
 }

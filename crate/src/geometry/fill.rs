@@ -55,7 +55,11 @@ pub fn fill_masked(field: &ScalarField) -> Result<ScalarField> {
         let fills: Vec<(usize, f64)> = open
             .iter()
             .filter_map(|&k| {
-                let known: Vec<f64> = neighbours(k).into_iter().map(|n| v[n]).filter(|x| !x.is_nan()).collect();
+                let known: Vec<f64> = neighbours(k)
+                    .into_iter()
+                    .map(|n| v[n])
+                    .filter(|x| !x.is_nan())
+                    .collect();
                 (!known.is_empty()).then(|| (k, known.iter().sum::<f64>() / known.len() as f64))
             })
             .collect();
@@ -90,7 +94,11 @@ mod tests {
         let grid = Grid::symmetric(4.0, 21).unwrap();
         let exact = ScalarField::from_fn(grid, |a, b| 0.3 * a - 1.7 * b + 2.0);
         let holed = ScalarField::from_fn_indexed(grid, |i, j| {
-            if (8..11).contains(&i) && (5..9).contains(&j) { f64::NAN } else { exact.values()[i * 21 + j] }
+            if (8..11).contains(&i) && (5..9).contains(&j) {
+                f64::NAN
+            } else {
+                exact.values()[i * 21 + j]
+            }
         });
         let filled = fill_masked(&holed).unwrap();
         for (a, b) in filled.values().iter().zip(exact.values()) {

@@ -53,9 +53,16 @@ impl Circle {
         let r = require_positive("amplitude", amplitude)?;
         let xc = require_finite("offset", offset)?;
         if xc.abs() >= r {
-            return Err(Error::param("offset", format!("|offset| must be < amplitude ({r}), got {xc}")));
+            return Err(Error::param(
+                "offset",
+                format!("|offset| must be < amplitude ({r}), got {xc}"),
+            ));
         }
-        Ok(Circle { amplitude: r, offset: xc, direction: 1.0 })
+        Ok(Circle {
+            amplitude: r,
+            offset: xc,
+            direction: 1.0,
+        })
     }
 
     /// The same path run backwards (a tail-to-head wave).
@@ -106,15 +113,26 @@ pub struct Ellipse {
 impl Ellipse {
     /// w = c + R(φ)(a sin t, b cos t); negative `a` or `b` reverse the direction.
     pub fn new(center: [f64; 2], a: f64, b: f64, angle: f64) -> Result<Self> {
-        for (name, v) in [("center", center[0]), ("center", center[1]), ("angle", angle)] {
+        for (name, v) in [
+            ("center", center[0]),
+            ("center", center[1]),
+            ("angle", angle),
+        ] {
             require_finite(name, v)?;
         }
         for (name, v) in [("a", a), ("b", b)] {
             if !v.is_finite() || v == 0.0 {
-                return Err(Error::param(name, format!("semi-axis must be finite and non-zero, got {v}")));
+                return Err(Error::param(
+                    name,
+                    format!("semi-axis must be finite and non-zero, got {v}"),
+                ));
             }
         }
-        Ok(Ellipse { center, semi: [a, b], angle })
+        Ok(Ellipse {
+            center,
+            semi: [a, b],
+            angle,
+        })
     }
 
     fn rotate(&self, v: [f64; 2]) -> [f64; 2] {
@@ -157,7 +175,10 @@ impl Fourier {
                 format!("need 1..={MAX_FOURIER_ORDER} cos and sin terms of equal count"),
             ));
         }
-        let all = center.iter().chain(cos.iter().flatten()).chain(sin.iter().flatten());
+        let all = center
+            .iter()
+            .chain(cos.iter().flatten())
+            .chain(sin.iter().flatten());
         if !all.into_iter().all(|v| v.is_finite()) {
             return Err(Error::param("fourier", "coefficients must be finite"));
         }
@@ -222,7 +243,10 @@ impl Polyline {
             points.pop();
         }
         if points.len() < 3 {
-            return Err(Error::param("gait", "a closed polyline needs at least 3 distinct points"));
+            return Err(Error::param(
+                "gait",
+                "a closed polyline needs at least 3 distinct points",
+            ));
         }
         let n = points.len();
         let mut knots = vec![0.0];
@@ -238,7 +262,11 @@ impl Polyline {
     /// Segment index and fraction at phase t.
     fn segment(&self, t: f64) -> (usize, f64) {
         let t = t.rem_euclid(TAU);
-        let k = self.knots.partition_point(|&k| k <= t).clamp(1, self.points.len()) - 1;
+        let k = self
+            .knots
+            .partition_point(|&k| k <= t)
+            .clamp(1, self.points.len())
+            - 1;
         (k, (t - self.knots[k]) / (self.knots[k + 1] - self.knots[k]))
     }
 }
@@ -267,7 +295,10 @@ impl Gait for Polyline {
 pub fn signed_area(gait: &dyn Gait) -> f64 {
     if let Some(v) = gait.vertices() {
         let n = v.len();
-        return 0.5 * (0..n).map(|k| v[k][0] * v[(k + 1) % n][1] - v[(k + 1) % n][0] * v[k][1]).sum::<f64>();
+        return 0.5
+            * (0..n)
+                .map(|k| v[k][0] * v[(k + 1) % n][1] - v[(k + 1) % n][0] * v[k][1])
+                .sum::<f64>();
     }
     let h = gait.period() / AREA_SAMPLES as f64;
     phases(gait, AREA_SAMPLES)
@@ -298,10 +329,18 @@ pub fn distances(a: &dyn Gait, b: &dyn Gait) -> (f64, f64) {
     let pb: Vec<[f64; 2]> = (0..n).map(|k| b.shape(TAU * k as f64 / n as f64)).collect();
     let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
     let rms = (0..n)
-        .map(|s| ((0..n).map(|k| d(pa[(k + s) % n], pb[k]).powi(2)).sum::<f64>() / n as f64).sqrt())
+        .map(|s| {
+            ((0..n)
+                .map(|k| d(pa[(k + s) % n], pb[k]).powi(2))
+                .sum::<f64>()
+                / n as f64)
+                .sqrt()
+        })
         .fold(f64::INFINITY, f64::min);
     let one_way = |x: &[[f64; 2]], y: &[[f64; 2]]| {
-        x.iter().map(|&p| y.iter().map(|&q| d(p, q)).fold(f64::INFINITY, f64::min)).fold(0.0, f64::max)
+        x.iter()
+            .map(|&p| y.iter().map(|&q| d(p, q)).fold(f64::INFINITY, f64::min))
+            .fold(0.0, f64::max)
     };
     (rms, one_way(&pa, &pb).max(one_way(&pb, &pa)))
 }
@@ -338,9 +377,21 @@ mod tests {
 
     #[test]
     fn new_gaits_have_consistent_velocity_and_area() {
-        let f = Fourier::new([0.5, 0.0], vec![[0.3, 2.0], [0.1, 0.0]], vec![[2.0, 0.2], [0.0, 0.3]]).unwrap();
+        let f = Fourier::new(
+            [0.5, 0.0],
+            vec![[0.3, 2.0], [0.1, 0.0]],
+            vec![[2.0, 0.2], [0.0, 0.3]],
+        )
+        .unwrap();
         let e = Ellipse::new([1.0, -1.0], 3.0, 1.0, 0.4).unwrap();
-        let p = Polyline::new(vec![[0.0, 0.0], [0.0, 2.0], [1.0, 1.0], [2.0, 2.0], [2.0, 0.0]]).unwrap();
+        let p = Polyline::new(vec![
+            [0.0, 0.0],
+            [0.0, 2.0],
+            [1.0, 1.0],
+            [2.0, 2.0],
+            [2.0, 0.0],
+        ])
+        .unwrap();
         let gaits: [&dyn Gait; 3] = [&f, &e, &p];
         for g in gaits {
             for t in [0.3, 2.0, 5.1] {
@@ -352,7 +403,10 @@ mod tests {
             }
         }
         assert!((signed_area(&e) + 3.0 * std::f64::consts::PI).abs() < 1e-10);
-        assert!((signed_area(&p) + 3.0).abs() < 1e-12, "non-convex polygon, clockwise");
+        assert!(
+            (signed_area(&p) + 3.0).abs() < 1e-12,
+            "non-convex polygon, clockwise"
+        );
         assert_eq!(orientation(&Circle::new(2.0, 0.0).unwrap()), "clockwise");
         let c = Circle::new(3.0, 1.0).unwrap();
         let fc = Fourier::from_circle(&c, 2).unwrap();

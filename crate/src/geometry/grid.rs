@@ -35,7 +35,10 @@ impl Grid {
     pub fn symmetric(range: f64, m: usize) -> Result<Self> {
         let r = require_positive("range", range)?;
         if r > MAX_RANGE {
-            return Err(Error::param("range", format!("must be at most {MAX_RANGE:.3e} (the node spacing overflows), got {r:e}")));
+            return Err(Error::param(
+                "range",
+                format!("must be at most {MAX_RANGE:.3e} (the node spacing overflows), got {r:e}"),
+            ));
         }
         require_range("grid", m, GRID_NODES.0, GRID_NODES.1)?;
         Ok(Grid { lo: -r, hi: r, m })
@@ -63,7 +66,9 @@ impl Grid {
 
     /// Node coordinates of one axis.
     pub fn axis(&self) -> Vec<f64> {
-        (0..self.m).map(|i| self.lo + i as f64 * self.step()).collect()
+        (0..self.m)
+            .map(|i| self.lo + i as f64 * self.step())
+            .collect()
     }
 
     /// True when `p` lies in the grid (with a rounding allowance).
@@ -96,7 +101,13 @@ impl Grid {
     pub fn stencil(&self, p: [f64; 2]) -> Stencil {
         let (i, ti) = self.locate(p[0]);
         let (j, tj) = self.locate(p[1]);
-        Stencil { i, j, wi: weights(ti), wj: weights(tj), part: weight_integrals(ti) }
+        Stencil {
+            i,
+            j,
+            wi: weights(ti),
+            wj: weights(tj),
+            part: weight_integrals(ti),
+        }
     }
 }
 
@@ -159,7 +170,11 @@ impl ScalarField {
                 values.len()
             )));
         }
-        Ok(ScalarField { grid, values, primitive: OnceLock::new() })
+        Ok(ScalarField {
+            grid,
+            values,
+            primitive: OnceLock::new(),
+        })
     }
 
     /// Samples `f(w1, w2)` at every node.
@@ -167,13 +182,24 @@ impl ScalarField {
         let axis = grid.axis();
         let values = axis.iter().flat_map(|&a| axis.iter().map(move |&b| (a, b)));
         let values = values.map(|(a, b)| f(a, b)).collect();
-        ScalarField { grid, values, primitive: OnceLock::new() }
+        ScalarField {
+            grid,
+            values,
+            primitive: OnceLock::new(),
+        }
     }
 
     /// Samples `f(i, j)` at every node by index.
     pub fn from_fn_indexed(grid: Grid, f: impl Fn(usize, usize) -> f64) -> Self {
-        let values = (0..grid.m).flat_map(|i| (0..grid.m).map(move |j| (i, j))).map(|(i, j)| f(i, j)).collect();
-        ScalarField { grid, values, primitive: OnceLock::new() }
+        let values = (0..grid.m)
+            .flat_map(|i| (0..grid.m).map(move |j| (i, j)))
+            .map(|(i, j)| f(i, j))
+            .collect();
+        ScalarField {
+            grid,
+            values,
+            primitive: OnceLock::new(),
+        }
     }
 
     /// The grid.
@@ -202,7 +228,13 @@ impl ScalarField {
         let (j0, j1, aj) = ext(j);
         let at = |a: isize, b: isize| self.values[(a * m + b) as usize];
         // 2 f(edge) − f(neighbour) in each extrapolated direction.
-        let fi = |b: isize| if ai != 0.0 { 2.0 * at(i0, b) - at(i1, b) } else { at(i0, b) };
+        let fi = |b: isize| {
+            if ai != 0.0 {
+                2.0 * at(i0, b) - at(i1, b)
+            } else {
+                at(i0, b)
+            }
+        };
         if aj != 0.0 {
             2.0 * fi(j0) - fi(j1)
         } else {
@@ -233,7 +265,9 @@ impl ScalarField {
     /// Interpolant at a prepared stencil.
     pub fn at_stencil(&self, s: &Stencil) -> f64 {
         let blk = self.block(s.i, s.j);
-        (0..4).map(|a| s.wi[a] * (0..4).map(|b| s.wj[b] * blk[a][b]).sum::<f64>()).sum()
+        (0..4)
+            .map(|a| s.wi[a] * (0..4).map(|b| s.wj[b] * blk[a][b]).sum::<f64>())
+            .sum()
     }
 
     /// The interpolant at `p` (clamped to the grid).
@@ -256,7 +290,9 @@ impl ScalarField {
         let row = &table[s.i * (self.grid.m + 2)..];
         let whole: f64 = (0..4).map(|b| s.wj[b] * row[s.j + b]).sum();
         let blk = self.block(s.i, s.j).map(|r| r.map(unmasked));
-        let cell: f64 = (0..4).map(|a| s.part[a] * (0..4).map(|b| s.wj[b] * blk[a][b]).sum::<f64>()).sum();
+        let cell: f64 = (0..4)
+            .map(|a| s.part[a] * (0..4).map(|b| s.wj[b] * blk[a][b]).sum::<f64>())
+            .sum();
         self.grid.step() * (whole + cell)
     }
 
@@ -271,7 +307,9 @@ impl ScalarField {
             for i in 0..m {
                 table[i * (m + 2) + jj] = acc;
                 let c = i as isize;
-                acc += (0..4).map(|a| full[a] * unmasked(self.node(c + a as isize - 1, col))).sum::<f64>();
+                acc += (0..4)
+                    .map(|a| full[a] * unmasked(self.node(c + a as isize - 1, col)))
+                    .sum::<f64>();
             }
         }
         table
@@ -298,7 +336,11 @@ impl ScalarField {
                 };
             }
         }
-        ScalarField { grid: self.grid, values: out, primitive: OnceLock::new() }
+        ScalarField {
+            grid: self.grid,
+            values: out,
+            primitive: OnceLock::new(),
+        }
     }
 
     /// `self − other` node by node.
@@ -308,14 +350,27 @@ impl ScalarField {
 
     /// `f(self, other)` node by node (both on the same grid).
     pub fn zip(&self, other: &ScalarField, f: impl Fn(f64, f64) -> f64) -> ScalarField {
-        let values = self.values.iter().zip(&other.values).map(|(&a, &b)| f(a, b)).collect();
-        ScalarField { grid: self.grid, values, primitive: OnceLock::new() }
+        let values = self
+            .values
+            .iter()
+            .zip(&other.values)
+            .map(|(&a, &b)| f(a, b))
+            .collect();
+        ScalarField {
+            grid: self.grid,
+            values,
+            primitive: OnceLock::new(),
+        }
     }
 
     /// `f(value)` node by node.
     pub fn map(&self, f: impl Fn(f64) -> f64) -> ScalarField {
         let values = self.values.iter().map(|&a| f(a)).collect();
-        ScalarField { grid: self.grid, values, primitive: OnceLock::new() }
+        ScalarField {
+            grid: self.grid,
+            values,
+            primitive: OnceLock::new(),
+        }
     }
 }
 
@@ -333,7 +388,11 @@ mod tests {
             assert_relative_eq!(lin.at(p), 1.0 + 2.0 * p[0] - 3.0 * p[1], epsilon = 1e-12);
         }
         let p = [0.37, -0.52];
-        assert_relative_eq!(quad.at(p), p[0] * p[0] - p[0] * p[1] + 0.5 * p[1] * p[1], epsilon = 1e-12);
+        assert_relative_eq!(
+            quad.at(p),
+            p[0] * p[0] - p[0] * p[1] + 0.5 * p[1] * p[1],
+            epsilon = 1e-12
+        );
     }
 
     #[test]

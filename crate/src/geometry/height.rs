@@ -33,11 +33,11 @@
 //! [`exp_corrected`] is the SI's e^{ξ̄T}: the displacement reached by moving with the constant
 //! cycle-averaged body velocity ξ̄ = Δ_GM / T for one period.
 
-use crate::physics::connection::ConnectionField;
 use crate::error::{Error, Result};
 use crate::geometry::fill::{fill_masked, MAX_FILLED_SHARE};
 use crate::geometry::gait::{phases, Gait};
 use crate::geometry::grid::{Grid, ScalarField};
+use crate::physics::connection::ConnectionField;
 use crate::se2::{bracket, exp};
 
 /// 4-point Gauss–Legendre nodes on [0, 1] and weights (summing to 1).
@@ -77,7 +77,12 @@ impl HeightFunction {
         let n = curl.components[0].values().len();
         let br: Vec<[f64; 3]> = (0..n).map(|k| bracket(col(0, k), col(1, k))).collect();
         let components = [0, 1, 2].map(|r| {
-            let v = curl.components[r].values().iter().zip(&br).map(|(c, b)| c + b[r]).collect();
+            let v = curl.components[r]
+                .values()
+                .iter()
+                .zip(&br)
+                .map(|(c, b)| c + b[r])
+                .collect();
             // Same grid and length by construction, so `new` cannot fail; fall back to dA anyway.
             ScalarField::new(*curl.grid(), v).unwrap_or_else(|_| curl.components[r].clone())
         });
@@ -113,7 +118,10 @@ impl HeightFunction {
 
     /// The integral over the field with its masked nodes filled and the masked share, when that
     /// share is at most [`crate::geometry::MAX_FILLED_SHARE`]; else the share as `Err`.
-    pub fn integrate_filled(&self, gait: &dyn Gait) -> Result<std::result::Result<([f64; 3], f64), f64>> {
+    pub fn integrate_filled(
+        &self,
+        gait: &dyn Gait,
+    ) -> Result<std::result::Result<([f64; 3], f64), f64>> {
         let share = self.masked_fraction(gait)?;
         if share > MAX_FILLED_SHARE {
             return Ok(Err(share));
@@ -128,13 +136,18 @@ impl HeightFunction {
     /// Every component with its NaN nodes filled ([`fill_masked`]).
     fn filled(&self) -> Result<HeightFunction> {
         let [a, b, c] = &self.components;
-        Ok(HeightFunction { components: [fill_masked(a)?, fill_masked(b)?, fill_masked(c)?] })
+        Ok(HeightFunction {
+            components: [fill_masked(a)?, fill_masked(b)?, fill_masked(c)?],
+        })
     }
 
     /// [`HeightFunction::integrate`], with the masked share ([`HeightFunction::masked_fraction`])
     /// as `Err` instead of a refusal when the gait reads a masked node, for families of gaits
     /// (curves, sweeps) where the others still count and for the page's read-out.
-    pub fn integrate_unmasked(&self, gait: &dyn Gait) -> Result<std::result::Result<[f64; 3], f64>> {
+    pub fn integrate_unmasked(
+        &self,
+        gait: &dyn Gait,
+    ) -> Result<std::result::Result<[f64; 3], f64>> {
         let share = self.masked_fraction(gait)?;
         if share > 0.0 {
             return Ok(Err(share));
@@ -161,18 +174,33 @@ impl HeightFunction {
             return Ok(0.0);
         }
         let near = |i: usize, j: usize| {
-            let (lo, hi) = (|x: usize| x.saturating_sub(1), |x: usize| (x + 1).min(m - 1));
+            let (lo, hi) = (
+                |x: usize| x.saturating_sub(1),
+                |x: usize| (x + 1).min(m - 1),
+            );
             (lo(i)..=hi(i)).any(|a| (lo(j)..=hi(j)).any(|b| nan(a * m + b)))
         };
         let chi = ScalarField::from_fn_indexed(grid, |i, j| if near(i, j) { 1.0 } else { 0.0 });
         let one = ScalarField::from_fn_indexed(grid, |_, _| 1.0);
         let both = boundary_integral(&grid, gait, &|p: [f64; 2], d: [f64; 2]| {
             let s = grid.stencil(p);
-            [chi.row_primitive_stencil(&s) * d[1], one.row_primitive_stencil(&s) * d[1], 0.0]
+            [
+                chi.row_primitive_stencil(&s) * d[1],
+                one.row_primitive_stencil(&s) * d[1],
+                0.0,
+            ]
         })?;
-        let fraction = if both[1] != 0.0 { (both[0] / both[1]).clamp(0.0, 1.0) } else { 0.0 };
+        let fraction = if both[1] != 0.0 {
+            (both[0] / both[1]).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         // The parts of χ outside the gait cancel only to rounding (~10⁻¹⁵ of the row integrals).
-        Ok(if fraction < MASK_ROUNDING { 0.0 } else { fraction })
+        Ok(if fraction < MASK_ROUNDING {
+            0.0
+        } else {
+            fraction
+        })
     }
 }
 
@@ -293,7 +321,9 @@ mod tests {
         // A_x = (−w2, w1)/2 has curl 1; A_y = (0, 3 w1) has curl 3. The serpenoid circle runs
         // clockwise, so the signed integral is −curl·πρ².
         let grid = Grid::symmetric(4.0, 41).unwrap();
-        let field = field_from(grid, |a, b| [[-b / 2.0, a / 2.0], [0.0, 3.0 * a], [0.0, 0.0]]);
+        let field = field_from(grid, |a, b| {
+            [[-b / 2.0, a / 2.0], [0.0, 3.0 * a], [0.0, 0.0]]
+        });
         let hf = HeightFunction::curl(&field);
         let gait = Circle::new(3.5, 1.0).unwrap();
         let area = PI * 2.5 * 2.5;
@@ -312,12 +342,18 @@ mod tests {
         let mismatch = |m: usize| {
             let grid = Grid::symmetric(3.0, m).unwrap();
             let field = field_from(grid, |a, b| {
-                [[(a * b).sin(), (a - b).cos()], [a * a * b, -b * b], [0.1 * a, 0.2 * b * a]]
+                [
+                    [(a * b).sin(), (a - b).cos()],
+                    [a * a * b, -b * b],
+                    [0.1 * a, 0.2 * b * a],
+                ]
             });
             let gait = Circle::new(2.5, 0.5).unwrap();
             let s = HeightFunction::curl(&field).integrate(&gait).unwrap();
             let l = line_integral(&field, &gait).unwrap();
-            (0..3).map(|r| (s[r] - l[r]).abs() / l[r].abs().max(1.0)).fold(0.0, f64::max)
+            (0..3)
+                .map(|r| (s[r] - l[r]).abs() / l[r].abs().max(1.0))
+                .fold(0.0, f64::max)
         };
         let (coarse, fine) = (mismatch(61), mismatch(121));
         assert!(coarse < 1e-2 && fine < coarse / 3.0, "{coarse} {fine}");
@@ -341,18 +377,32 @@ mod tests {
         let with_nan = |w: [f64; 2]| {
             field_from(grid, move |a, b| {
                 let hole = (a - w[0]).abs() < 1e-9 && (b - w[1]).abs() < 1e-9;
-                if hole { [[f64::NAN; 2]; 3] } else { [[-b / 2.0, a / 2.0], [0.0, 0.0], [0.0, 0.0]] }
+                if hole {
+                    [[f64::NAN; 2]; 3]
+                } else {
+                    [[-b / 2.0, a / 2.0], [0.0, 0.0], [0.0, 0.0]]
+                }
             })
         };
         let outside = HeightFunction::curl(&with_nan([-3.8, 0.0]));
         assert_eq!(outside.masked_fraction(&gait).unwrap(), 0.0);
-        assert_relative_eq!(outside.integrate(&gait).unwrap()[0], -PI * 4.0, max_relative = 1e-9);
+        assert_relative_eq!(
+            outside.integrate(&gait).unwrap()[0],
+            -PI * 4.0,
+            max_relative = 1e-9
+        );
         let inside = HeightFunction::curl(&with_nan([0.6, 0.4]));
         let f = inside.masked_fraction(&gait).unwrap();
         assert!(f > 0.0 && f < 0.2, "{f}");
-        assert!(matches!(inside.integrate(&gait), Err(Error::Parameter { .. })));
+        assert!(matches!(
+            inside.integrate(&gait),
+            Err(Error::Parameter { .. })
+        ));
         // The family form says the same without refusing: the share where integrate refuses.
         assert_eq!(inside.integrate_unmasked(&gait).unwrap(), Err(f));
-        assert_eq!(outside.integrate_unmasked(&gait).unwrap(), Ok(outside.integrate(&gait).unwrap()));
+        assert_eq!(
+            outside.integrate_unmasked(&gait).unwrap(),
+            Ok(outside.integrate(&gait).unwrap())
+        );
     }
 }

@@ -9,17 +9,19 @@
 //! Units: x, y in BL, θ in rad per cycle; w dimensionless (κλ_s). Field arrays are row-major,
 //! index i·m + j with i the w1 index, on `axis` for both w1 and w2.
 
-use crate::physics::body::Frame;
 use crate::error::{Error, Result};
-use crate::geometry::minimum_perturbation::MpcStats;
-use crate::geometry::gait::{orientation, phases, signed_area, Circle, Ellipse, Fourier, Gait, Polyline};
+use crate::geometry::gait::{
+    orientation, phases, signed_area, Circle, Ellipse, Fourier, Gait, Polyline,
+};
 use crate::geometry::grid::{Grid, ScalarField};
 use crate::geometry::height::{exp_corrected, line_integral};
-use crate::physics::params::ModelParams;
-use crate::physics::solve::SolverStats;
+use crate::geometry::minimum_perturbation::MpcStats;
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::predict::Displacement;
 use crate::geometry::sampled::{FlaggedNodes, SampledModel};
+use crate::physics::body::Frame;
+use crate::physics::params::ModelParams;
+use crate::physics::solve::SolverStats;
 use serde::{Deserialize, Serialize};
 
 /// A gait description, as JSON (`{"kind": "ellipse", "a": 6, "b": 3, "phi": 0.3}`) or parsed
@@ -41,7 +43,11 @@ pub enum GaitSpec {
         center: [f64; 2],
     },
     /// Fourier series, `cos[k-1]`, `sin[k-1]` the (w1, w2) coefficients of harmonic k.
-    Fourier { center: [f64; 2], cos: Vec<[f64; 2]>, sin: Vec<[f64; 2]> },
+    Fourier {
+        center: [f64; 2],
+        cos: Vec<[f64; 2]>,
+        sin: Vec<[f64; 2]>,
+    },
     /// Closed polygon through the points, in order.
     Polyline { points: Vec<[f64; 2]> },
 }
@@ -62,20 +68,34 @@ impl GaitSpec {
             .filter(|s| !s.trim().is_empty())
             .map(|s| match s.trim().parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(Error::param("gait", format!("`{s}` is not a finite number"))),
+                _ => Err(Error::param(
+                    "gait",
+                    format!("`{s}` is not a finite number"),
+                )),
             })
             .collect::<Result<_>>()?;
         let want = |n: usize| -> Result<()> {
             if nums.len() == n {
                 Ok(())
             } else {
-                Err(Error::param("gait", format!("`{kind}` takes {n} numbers, got `{args}`")))
+                Err(Error::param(
+                    "gait",
+                    format!("`{kind}` takes {n} numbers, got `{args}`"),
+                ))
             }
         };
         match kind {
             "circle" => want(1).map(|_| GaitSpec::Circle { amplitude: nums[0] }),
-            "offset" => want(2).map(|_| GaitSpec::Offset { amplitude: nums[0], offset: nums[1] }),
-            "ellipse" => want(3).map(|_| GaitSpec::Ellipse { a: nums[0], b: nums[1], phi: nums[2], center: [0.0; 2] }),
+            "offset" => want(2).map(|_| GaitSpec::Offset {
+                amplitude: nums[0],
+                offset: nums[1],
+            }),
+            "ellipse" => want(3).map(|_| GaitSpec::Ellipse {
+                a: nums[0],
+                b: nums[1],
+                phi: nums[2],
+                center: [0.0; 2],
+            }),
             other => Err(Error::param(
                 "gait",
                 format!("unknown gait `{other}` (circle:r | offset:r,xc | ellipse:a,b,phi | FILE)"),
@@ -92,7 +112,10 @@ impl GaitSpec {
             if line.is_empty() {
                 continue;
             }
-            let cols: Vec<&str> = line.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).collect();
+            let cols: Vec<&str> = line
+                .split(|c: char| c == ',' || c.is_whitespace())
+                .filter(|s| !s.is_empty())
+                .collect();
             let parsed: Option<Vec<f64>> = cols.iter().map(|c| c.parse().ok()).collect();
             match parsed {
                 Some(v) if v.len() >= 2 => points.push([v[0], v[1]]),
@@ -106,7 +129,10 @@ impl GaitSpec {
                 }
             }
         }
-        Polyline::new(points.clone()).map_err(|e| Error::Data { file: file.into(), message: e.to_string() })?;
+        Polyline::new(points.clone()).map_err(|e| Error::Data {
+            file: file.into(),
+            message: e.to_string(),
+        })?;
         Ok(GaitSpec::Polyline { points })
     }
 
@@ -115,8 +141,12 @@ impl GaitSpec {
         Ok(match self {
             GaitSpec::Circle { amplitude } => Box::new(Circle::new(*amplitude, 0.0)?),
             GaitSpec::Offset { amplitude, offset } => Box::new(Circle::new(*amplitude, *offset)?),
-            GaitSpec::Ellipse { a, b, phi, center } => Box::new(Ellipse::new(*center, *a, *b, *phi)?),
-            GaitSpec::Fourier { center, cos, sin } => Box::new(Fourier::new(*center, cos.clone(), sin.clone())?),
+            GaitSpec::Ellipse { a, b, phi, center } => {
+                Box::new(Ellipse::new(*center, *a, *b, *phi)?)
+            }
+            GaitSpec::Fourier { center, cos, sin } => {
+                Box::new(Fourier::new(*center, cos.clone(), sin.clone())?)
+            }
             GaitSpec::Polyline { points } => Box::new(Polyline::new(points.clone())?),
         })
     }
@@ -205,7 +235,11 @@ pub fn gait_integral(params: &GaitIntegralParams) -> Result<GaitIntegral> {
     let line = line_integral(analysis.connection(), gait.as_ref())?;
     let mut stats = analysis.stats;
     let rft = match params.rft {
-        true => Some(analysis.rft(gait.as_ref(), params.options.steps, &mut stats)?.into()),
+        true => Some(
+            analysis
+                .rft(gait.as_ref(), params.options.steps, &mut stats)?
+                .into(),
+        ),
         false => None,
     };
     Ok(GaitIntegral {
@@ -269,7 +303,9 @@ pub fn sample_height(params: &HeightParams) -> Result<SampledModel> {
 impl HeightParams {
     /// The grid of the map: `range` is required.
     pub fn grid(&self) -> Result<Grid> {
-        let range = self.options.range.ok_or_else(|| Error::param("range", "a height map needs the grid half-width `range`"))?;
+        let range = self.options.range.ok_or_else(|| {
+            Error::param("range", "a height map needs the grid half-width `range`")
+        })?;
         Grid::symmetric(range, self.options.grid)
     }
 }

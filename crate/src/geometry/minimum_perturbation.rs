@@ -29,9 +29,9 @@
 //! own initial frame is g'(0)⁻¹ g'(T) = β(α₀)⁻¹ · Δ_base · β(α₀) ([`crate::se2::conjugate`]).
 //! Units: β_x, β_y in BL, β_θ in rad; fields are row-major like every [`ScalarField`].
 
-use crate::physics::connection::ConnectionField;
 use crate::error::{require_positive, require_range, Error, Result};
 use crate::geometry::grid::{Grid, ScalarField};
+use crate::physics::connection::ConnectionField;
 use serde::{Deserialize, Serialize};
 use sparse::Block5;
 
@@ -49,7 +49,10 @@ pub struct MpcParams {
 
 impl Default for MpcParams {
     fn default() -> Self {
-        MpcParams { tolerance: 1e-10, max_iterations: 20_000 }
+        MpcParams {
+            tolerance: 1e-10,
+            max_iterations: 20_000,
+        }
     }
 }
 
@@ -96,16 +99,32 @@ struct Edge {
 
 fn edges(grid: &Grid) -> Vec<Edge> {
     let (m, h) = (grid.m(), grid.step());
-    let edge_weight = |k: usize| if k == 0 || k == m - 1 { h * h / 2.0 } else { h * h };
+    let edge_weight = |k: usize| {
+        if k == 0 || k == m - 1 {
+            h * h / 2.0
+        } else {
+            h * h
+        }
+    };
     let mut out = Vec::with_capacity(2 * m * (m - 1));
     for i in 0..m {
         for j in 0..m {
             let n0 = i * m + j;
             if i + 1 < m {
-                out.push(Edge { n0, n1: n0 + m, dir: 0, w: edge_weight(j) });
+                out.push(Edge {
+                    n0,
+                    n1: n0 + m,
+                    dir: 0,
+                    w: edge_weight(j),
+                });
             }
             if j + 1 < m {
-                out.push(Edge { n0, n1: n0 + 1, dir: 1, w: edge_weight(i) });
+                out.push(Edge {
+                    n0,
+                    n1: n0 + 1,
+                    dir: 1,
+                    w: edge_weight(i),
+                });
             }
         }
     }
@@ -208,13 +227,18 @@ pub fn minimum_perturbation(field: &ConnectionField, params: &MpcParams) -> Resu
         let ly = [t / 2.0, -1.0 / h, t / 2.0, 1.0 / h];
         sys.add_edge(e.n0, e.n1, e.dir, &outer(e.w, &[lx, ly], 4));
         let (cx, cy) = (avg(ax[e.dir], e), avg(ay[e.dir], e));
-        for (k, node) in [2 * e.n0, 2 * e.n0 + 1, 2 * e.n1, 2 * e.n1 + 1].into_iter().enumerate() {
+        for (k, node) in [2 * e.n0, 2 * e.n0 + 1, 2 * e.n1, 2 * e.n1 + 1]
+            .into_iter()
+            .enumerate()
+        {
             rhs[node] -= e.w * (lx[k] * cx + ly[k] * cy);
         }
     }
     let (bxy, it_xy, res_xy) = pcg(&sys, &rhs, params);
     if !bxy.iter().chain(&bth).all(|v| v.is_finite()) {
-        return Err(Error::Internal("mpc solve produced non-finite values".into()));
+        return Err(Error::Internal(
+            "mpc solve produced non-finite values".into(),
+        ));
     }
     let beta = [
         ScalarField::new(grid, bxy.iter().step_by(2).copied().collect())?,
@@ -229,7 +253,11 @@ pub fn minimum_perturbation(field: &ConnectionField, params: &MpcParams) -> Resu
         norm_before: norms(field),
         norm_after: norms(&connection),
     };
-    Ok(Mpc { beta, connection, stats })
+    Ok(Mpc {
+        beta,
+        connection,
+        stats,
+    })
 }
 
 /// w Σ_r l_r l_rᵀ as a row-major k × k matrix, for coefficient rows of length k.
@@ -247,10 +275,16 @@ fn outer<const K: usize>(w: f64, rows: &[[f64; K]], k: usize) -> Vec<f64> {
 
 /// The connection in the frame offset by β from the base frame (exact formula of the module
 /// doc, with ∇β by central differences).
-pub fn gauge_transform(field: &ConnectionField, beta: &[ScalarField; 3]) -> Result<ConnectionField> {
+pub fn gauge_transform(
+    field: &ConnectionField,
+    beta: &[ScalarField; 3],
+) -> Result<ConnectionField> {
     let grid = *field.grid();
     if beta.iter().any(|b| b.grid() != &grid) {
-        return Err(Error::param("beta", "β must be sampled on the connection's grid"));
+        return Err(Error::param(
+            "beta",
+            "β must be sampled on the connection's grid",
+        ));
     }
     let n = grid.m() * grid.m();
     let grads = beta.each_ref().map(|b| [b.derivative(0), b.derivative(1)]);
@@ -258,7 +292,11 @@ pub fn gauge_transform(field: &ConnectionField, beta: &[ScalarField; 3]) -> Resu
     let mut out = vec![vec![0.0; n]; 6];
     for c in 0..2 {
         let (axc, ayc, atc) = (entry(field, 0, c), entry(field, 1, c), entry(field, 2, c));
-        let (gx, gy, gt) = (grads[0][c].values(), grads[1][c].values(), grads[2][c].values());
+        let (gx, gy, gt) = (
+            grads[0][c].values(),
+            grads[1][c].values(),
+            grads[2][c].values(),
+        );
         for k in 0..n {
             let ux = axc[k] - by[k] * atc[k] + gx[k];
             let uy = ayc[k] + bx[k] * atc[k] + gy[k];
@@ -269,7 +307,13 @@ pub fn gauge_transform(field: &ConnectionField, beta: &[ScalarField; 3]) -> Resu
         }
     }
     let mut f = out.into_iter().map(|v| ScalarField::new(grid, v));
-    let mut next = || f.next().unwrap_or_else(|| Err(Error::Internal("field count".into())));
+    let mut next = || {
+        f.next()
+            .unwrap_or_else(|| Err(Error::Internal("field count".into())))
+    };
     let entries = [[next()?, next()?], [next()?, next()?], [next()?, next()?]];
-    Ok(ConnectionField { entries, residual: field.residual.clone() })
+    Ok(ConnectionField {
+        entries,
+        residual: field.residual.clone(),
+    })
 }

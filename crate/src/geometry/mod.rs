@@ -30,9 +30,9 @@ pub(crate) mod calibrate;
 pub(crate) mod curves;
 pub(crate) mod decomposition;
 pub(crate) mod family;
+pub(crate) mod fill;
 pub(crate) mod gait;
 pub(crate) mod grid;
-pub(crate) mod fill;
 pub(crate) mod height;
 pub(crate) mod magnus;
 pub(crate) mod maps;
@@ -46,22 +46,32 @@ pub(crate) mod sweep;
 pub(crate) mod track;
 
 pub use bands::{runs, Band, BandEntry, Spread, Vary};
-pub use fill::MAX_FILLED_SHARE;
-pub use calibrate::{calibrate, CalibrateParams, Calibration};
 pub use budget::{Work, COSTLIEST_SECONDS_PER_UNIT, WORK_LIMIT};
-pub use curves::{curve, curve_series, Curve, CurveKind, CurvePoint, CurveSeries, CurveParams, Optimum};
-pub use decomposition::{body_velocity_integral, decompose, decompose_with, decompose_work, directional_integral, mean_residual, Decomposition, DirectionalCost, ErrorBudget, Estimate};
-pub use magnus::{magnus, magnus_from, start_average};
+pub use calibrate::{calibrate, CalibrateParams, Calibration};
+pub use curves::{
+    curve, curve_series, Curve, CurveKind, CurveParams, CurvePoint, CurveSeries, Optimum,
+};
+pub use decomposition::{
+    body_velocity_integral, decompose, decompose_with, decompose_work, directional_integral,
+    mean_residual, Decomposition, DirectionalCost, ErrorBudget, Estimate,
+};
 pub use family::{family_connection, family_height};
+pub use fill::MAX_FILLED_SHARE;
 pub use gait::{signed_area, Circle, Ellipse, Fourier, Gait, Polyline};
 pub use grid::{Grid, ScalarField};
 pub use height::{exp_corrected, line_integral, HeightFunction};
-pub use maps::{gait_integral, height_map, GaitIntegral, GaitIntegralParams, GaitSpec, HeightMap, HeightParams};
+pub use magnus::{magnus, magnus_from, start_average};
+pub use maps::{
+    gait_integral, height_map, GaitIntegral, GaitIntegralParams, GaitSpec, HeightMap, HeightParams,
+};
 pub use minimum_perturbation::{minimum_perturbation, Mpc, MpcParams};
 pub use optimize::{optimize, Objective, Optimization, OptimizeParams};
-pub use patches::{measure as measure_track, world_body, MeasuredTrack, WorldBody};
 pub use options::{AnalysisOptions, DEFAULT_GRID, RANGE_MARGIN};
+pub use patches::{measure as measure_track, world_body, MeasuredTrack, WorldBody};
 pub use predict::{predict, predict_on, Displacement, PredictParams, Prediction};
 pub use sampled::{FlaggedNodes, SampledModel};
 pub use sweep::{sweep, Sweep, SweepParams};
-pub use track::{mean_contact_fraction, no_slip_displacement, offset_for_mean_contact, track_angle, ContactFraction, TrackAngles};
+pub use track::{
+    mean_contact_fraction, no_slip_displacement, offset_for_mean_contact, track_angle,
+    ContactFraction, TrackAngles,
+};

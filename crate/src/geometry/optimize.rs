@@ -26,18 +26,18 @@
 //! value, its fraction of the optimum, and its distance from the optimum (RMS over the phase,
 //! minimised over phase shifts, and Hausdorff), in units of w (κλ_s).
 
-use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::error::{require_positive, require_range, Error, Result};
 use crate::geometry::gait::{distances, phases, Circle, Fourier, Gait};
 use crate::geometry::grid::Grid;
 use crate::geometry::height::HeightFunction;
-use crate::physics::simulate::require_steps;
-use crate::physics::params::ModelParams;
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::predict::Displacement;
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
+use crate::physics::params::ModelParams;
+use crate::physics::simulate::require_steps;
+use bfgs::bfgs;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
-use bfgs::bfgs;
 
 mod bfgs;
 
@@ -212,7 +212,12 @@ fn radius(p: &[f64], phi: f64) -> f64 {
 
 /// J(p) and its soap-bubble gradient for row `row`; None if the gait leaves the grid or
 /// r(φ) stops being positive.
-fn value_and_gradient(height: &HeightFunction, row: usize, p: &[f64], d: f64) -> Option<(f64, Vec<f64>)> {
+fn value_and_gradient(
+    height: &HeightFunction,
+    row: usize,
+    p: &[f64],
+    d: f64,
+) -> Option<(f64, Vec<f64>)> {
     let f = to_fourier(p, d).ok()?;
     let dt = TAU / SAMPLES as f64;
     let comp = &height.components[row];
@@ -243,7 +248,10 @@ fn value_and_gradient(height: &HeightFunction, row: usize, p: &[f64], d: f64) ->
 /// Scales the gait into the disc |α| ≤ bound (about the origin, which keeps it star-shaped).
 fn project(p: &mut [f64], d: f64, bound: f64) {
     let Ok(f) = to_fourier(p, d) else { return };
-    let r = phases(&f, SAMPLES).iter().map(|&t| f.shape(t)).fold(0.0, |m: f64, w| m.max(w[0].hypot(w[1])));
+    let r = phases(&f, SAMPLES)
+        .iter()
+        .map(|&t| f.shape(t))
+        .fold(0.0, |m: f64, w| m.max(w[0].hypot(w[1])));
     if r > bound {
         p.iter_mut().for_each(|v| *v *= bound / r);
     }
@@ -310,7 +318,10 @@ pub fn ascend(
     let mut p = vec![0.0; 3 + 2 * (order.max(1) - 1)];
     p[..3].copy_from_slice(&[start.center[0], start.center[1], start.radius]);
     project(&mut p, d, bound);
-    let scale = height.components[row].values().iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+    let scale = height.components[row]
+        .values()
+        .iter()
+        .fold(0.0, |m: f64, v| m.max(v.abs()));
     let mut used = 0;
     for stage in 0..4 {
         let mu = 10.0 * scale.max(1e-12) * 10f64.powi(stage);
@@ -338,20 +349,42 @@ pub fn optimize(params: &OptimizeParams) -> Result<Optimization> {
             Ok((a, score(&Circle::new(a, 0.0)?)?))
         })
         .collect::<Result<_>>()?;
-    let (amplitude, value) = scan.iter().copied().fold((bound, f64::MIN), |b, s| if s.1 > b.1 { s } else { b });
+    let (amplitude, value) =
+        scan.iter()
+            .copied()
+            .fold((bound, f64::MIN), |b, s| if s.1 > b.1 { s } else { b });
     let best_circle = CircleScore { amplitude, value };
-    let mut starts = vec![Start { center: [0.0; 2], radius: amplitude, reverse: false }];
+    let mut starts = vec![Start {
+        center: [0.0; 2],
+        radius: amplitude,
+        reverse: false,
+    }];
     let shift = bound / 3.0;
     for reverse in [false, true] {
         for s in [shift, -shift] {
-            let center = if params.objective == Objective::Y { [0.0, s] } else { [s, 0.0] };
-            starts.push(Start { center, radius: 2.0 * bound / 3.0 - 1e-9, reverse });
+            let center = if params.objective == Objective::Y {
+                [0.0, s]
+            } else {
+                [s, 0.0]
+            };
+            starts.push(Start {
+                center,
+                radius: 2.0 * bound / 3.0 - 1e-9,
+                reverse,
+            });
         }
     }
     let mut best: Option<(Fourier, f64, usize)> = None;
     for s in &starts {
         // A start may poke out of the grid by rounding; skip it rather than fail.
-        let Ok(r) = ascend(&height, params.objective, params.order, *s, bound, params.iterations) else {
+        let Ok(r) = ascend(
+            &height,
+            params.objective,
+            params.order,
+            *s,
+            bound,
+            params.iterations,
+        ) else {
             continue;
         };
         if best.as_ref().is_none_or(|b| r.1 > b.1) {
@@ -366,11 +399,20 @@ pub fn optimize(params: &OptimizeParams) -> Result<Optimization> {
     Ok(Optimization {
         objective: params.objective,
         path: phases(&opt, 120).iter().map(|&t| opt.shape(t)).collect(),
-        optimum: ScoredGait { center: opt.center, cos: opt.cos.clone(), sin: opt.sin.clone(), value },
+        optimum: ScoredGait {
+            center: opt.center,
+            cos: opt.cos.clone(),
+            sin: opt.sin.clone(),
+            value,
+        },
         optimum_rft,
         best_circle,
         animal_value,
-        animal_fraction: if value != 0.0 { animal_value / value } else { 0.0 },
+        animal_fraction: if value != 0.0 {
+            animal_value / value
+        } else {
+            0.0
+        },
         distance_rms,
         distance_hausdorff,
         iterations,

@@ -42,7 +42,14 @@ pub struct AnalysisOptions {
 
 impl Default for AnalysisOptions {
     fn default() -> Self {
-        AnalysisOptions { grid: DEFAULT_GRID, range: None, steps: DEFAULT_STEPS, bracket: false, mpc: MpcParams::default(), force: false }
+        AnalysisOptions {
+            grid: DEFAULT_GRID,
+            range: None,
+            steps: DEFAULT_STEPS,
+            bracket: false,
+            mpc: MpcParams::default(),
+            force: false,
+        }
     }
 }
 
@@ -58,7 +65,9 @@ impl AnalysisOptions {
         let range = match self.range {
             // A gait beyond the given range would only be refused after the grid is sampled.
             Some(r) if extent > r => {
-                return Err(Error::OutOfGrid(format!("`{what}` {extent} reaches beyond the grid [-{r}, {r}]²; enlarge `range`")));
+                return Err(Error::OutOfGrid(format!(
+                    "`{what}` {extent} reaches beyond the grid [-{r}, {r}]²; enlarge `range`"
+                )));
             }
             Some(r) => require_finite("range", r)?,
             None => {
@@ -92,16 +101,32 @@ mod tests {
         // 1.2 × 1e308 exceeds f64::MAX / 2, so 2R / (m − 1) would be inf and the nodes NaN.
         let o = AnalysisOptions::default();
         let e = o.grid_for("amplitude", 1e308).unwrap_err().to_string();
-        assert!(e.starts_with("invalid parameter `amplitude`: 1e308 is beyond a grid"), "{e}");
+        assert!(
+            e.starts_with("invalid parameter `amplitude`: 1e308 is beyond a grid"),
+            "{e}"
+        );
         assert!(o.grid_for("amplitude", MAX_RANGE / RANGE_MARGIN).is_ok());
-        let given = AnalysisOptions { range: Some(f64::MAX), ..Default::default() };
-        assert!(given.grid_for("amplitude", 1.0).unwrap_err().to_string().starts_with("invalid parameter `range`: must be at most"));
+        let given = AnalysisOptions {
+            range: Some(f64::MAX),
+            ..Default::default()
+        };
+        assert!(given
+            .grid_for("amplitude", 1.0)
+            .unwrap_err()
+            .to_string()
+            .starts_with("invalid parameter `range`: must be at most"));
     }
 
     #[test]
     fn a_gait_beyond_the_given_range_is_refused_before_sampling() {
-        let o = AnalysisOptions { range: Some(4.0), ..Default::default() };
-        assert!(matches!(o.grid_for("amplitude", 8.0), Err(crate::Error::OutOfGrid(_))));
+        let o = AnalysisOptions {
+            range: Some(4.0),
+            ..Default::default()
+        };
+        assert!(matches!(
+            o.grid_for("amplitude", 8.0),
+            Err(crate::Error::OutOfGrid(_))
+        ));
         assert!(o.grid_for("amplitude", 4.0).is_ok());
     }
 }

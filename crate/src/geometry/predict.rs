@@ -19,15 +19,15 @@
 use crate::error::Result;
 use crate::geometry::budget::Work;
 use crate::geometry::gait::Circle;
+use crate::geometry::grid::Grid;
 use crate::geometry::height::exp_corrected;
 use crate::geometry::minimum_perturbation::MpcStats;
-use crate::geometry::grid::Grid;
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::sampled::{FlaggedNodes, SampledModel};
 use crate::physics::body::Frame;
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::require_steps;
-use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::physics::solve::SolverStats;
 use serde::{Deserialize, Serialize};
 
@@ -74,7 +74,12 @@ pub struct Displacement {
 
 impl From<[f64; 3]> for Displacement {
     fn from(d: [f64; 3]) -> Self {
-        Displacement { dx: d[0], dy: d[1], dtheta: d[2], bl: d[0].hypot(d[1]) }
+        Displacement {
+            dx: d[0],
+            dy: d[1],
+            dtheta: d[2],
+            bl: d[0].hypot(d[1]),
+        }
     }
 }
 
@@ -111,7 +116,9 @@ pub struct Prediction {
 
 /// Geometric and direct-RFT displacement for one gait.
 pub fn predict(params: &PredictParams) -> Result<Prediction> {
-    let analysis = params.options.sample_on(&params.model, params.sample_grid()?)?;
+    let analysis = params
+        .options
+        .sample_on(&params.model, params.sample_grid()?)?;
     predict_on(&analysis, params)
 }
 
@@ -124,7 +131,12 @@ impl PredictParams {
         require_steps(self.options.steps)?;
         let grid = self.options.grid_for("amplitude", self.amplitude)?;
         let swimmer = self.model.build()?;
-        require_uncoiled(swimmer.basis(), circle_shapes(self.amplitude, self.offset), "amplitude", self.amplitude)?;
+        require_uncoiled(
+            swimmer.basis(),
+            circle_shapes(self.amplitude, self.offset),
+            "amplitude",
+            self.amplitude,
+        )?;
         Ok(grid)
     }
 
@@ -163,9 +175,15 @@ mod tests {
     #[test]
     fn isotropic_drag_gives_no_net_motion() {
         let p = PredictParams {
-            model: ModelParams { drag_ratio: Some(1.0), ..Default::default() },
+            model: ModelParams {
+                drag_ratio: Some(1.0),
+                ..Default::default()
+            },
             amplitude: 6.0,
-            options: AnalysisOptions { grid: 21, ..Default::default() },
+            options: AnalysisOptions {
+                grid: 21,
+                ..Default::default()
+            },
             ..Default::default()
         };
         let r = predict(&p).unwrap();
@@ -176,7 +194,10 @@ mod tests {
     #[test]
     fn forward_gait_moves_forward_and_gm_tracks_rft() {
         let p = PredictParams {
-            model: ModelParams { drag_ratio: Some(2.0), ..Default::default() },
+            model: ModelParams {
+                drag_ratio: Some(2.0),
+                ..Default::default()
+            },
             amplitude: 6.0,
             ..Default::default()
         };

@@ -59,7 +59,8 @@ impl SampledModel {
     /// [`SampledModel::new`] for a swimmer already built.
     pub fn from_swimmer(swimmer: Swimmer, grid: Grid, mpc: &MpcParams) -> Result<Self> {
         let mut stats = SolverStats::default();
-        let (base, report) = ConnectionField::sample_with_report(&swimmer, grid, &mut stats, &mut |_, _| {})?;
+        let (base, report) =
+            ConnectionField::sample_with_report(&swimmer, grid, &mut stats, &mut |_, _| {})?;
         let frame = swimmer.frame();
         Self::from_parts(swimmer, frame, (base, report), stats, mpc)
     }
@@ -77,7 +78,14 @@ impl SampledModel {
             Frame::Mpc => Some(minimum_perturbation(&base, mpc)?),
             _ => None,
         };
-        Ok(SampledModel { swimmer, frame, base, mpc, stats, report })
+        Ok(SampledModel {
+            swimmer,
+            frame,
+            base,
+            mpc,
+            stats,
+            report,
+        })
     }
 
     /// The grid.
@@ -88,8 +96,16 @@ impl SampledModel {
     /// The failed and ambiguous nodes as coordinates.
     pub fn flagged(&self) -> FlaggedNodes {
         let axis = self.grid().axis();
-        let at = |nodes: &[usize]| nodes.iter().map(|&k| [axis[k / axis.len()], axis[k % axis.len()]]).collect();
-        FlaggedNodes { masked_nodes: at(&self.report.failed), ambiguous_nodes: at(&self.report.ambiguous) }
+        let at = |nodes: &[usize]| {
+            nodes
+                .iter()
+                .map(|&k| [axis[k / axis.len()], axis[k % axis.len()]])
+                .collect()
+        };
+        FlaggedNodes {
+            masked_nodes: at(&self.report.failed),
+            ambiguous_nodes: at(&self.report.ambiguous),
+        }
     }
 
     /// A in the requested frame.
@@ -115,4 +131,3 @@ impl SampledModel {
         })
     }
 }
-

@@ -7,12 +7,12 @@
 //! with its masked share instead of refusing the whole sweep. Units as in predict:
 //! BL and rad per cycle in the model's frame.
 
-use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::error::{Error, Result};
 use crate::geometry::curves::{curve, CurveKind, CurveParams, Optimum};
 use crate::geometry::height::exp_corrected;
 use crate::geometry::options::AnalysisOptions;
 use crate::geometry::predict::Prediction;
+use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::physics::params::ModelParams;
 use crate::physics::solve::SolverStats;
 use serde::{Deserialize, Serialize};
@@ -48,16 +48,30 @@ impl SweepParams {
             return Err(Error::param("amplitudes", "needs at least two amplitudes"));
         };
         if n > MAX_AMPLITUDES {
-            return Err(Error::param("amplitudes", format!("at most {MAX_AMPLITUDES} values, got {n}")));
+            return Err(Error::param(
+                "amplitudes",
+                format!("at most {MAX_AMPLITUDES} values, got {n}"),
+            ));
         }
         let step = (to - from) / (n.max(2) - 1) as f64;
-        if n < 2 || a.iter().enumerate().any(|(i, &x)| (x - (from + i as f64 * step)).abs() > 1e-9 * (1.0 + to.abs())) {
-            return Err(Error::param("amplitudes", format!("needs at least two ascending, evenly spaced values, got {a:?}")));
+        if n < 2
+            || a.iter()
+                .enumerate()
+                .any(|(i, &x)| (x - (from + i as f64 * step)).abs() > 1e-9 * (1.0 + to.abs()))
+        {
+            return Err(Error::param(
+                "amplitudes",
+                format!("needs at least two ascending, evenly spaced values, got {a:?}"),
+            ));
         }
         // The curve checks its largest gait too, but under the name `to`.
         let basis = self.model.build()?.basis().clone();
         require_uncoiled(&basis, circle_shapes(to, self.offset), "amplitudes", to)?;
-        let kind = if self.sidewinding { CurveKind::Sidewinding } else { CurveKind::Amplitude };
+        let kind = if self.sidewinding {
+            CurveKind::Sidewinding
+        } else {
+            CurveKind::Amplitude
+        };
         Ok(CurveParams {
             model: self.model.clone(),
             kind,
@@ -94,7 +108,9 @@ pub fn sweep(params: &SweepParams) -> Result<Sweep> {
         .points
         .iter()
         .map(|p| {
-            let rft = p.rft.ok_or_else(|| Error::Internal("sweep: missing direct RFT".into()))?;
+            let rft = p
+                .rft
+                .ok_or_else(|| Error::Internal("sweep: missing direct RFT".into()))?;
             let g = p.geometric;
             Ok(Prediction {
                 amplitude: p.x,
@@ -111,5 +127,9 @@ pub fn sweep(params: &SweepParams) -> Result<Sweep> {
             })
         })
         .collect::<Result<_>>()?;
-    Ok(Sweep { points, solver: series.solver, optimum: series.optimum })
+    Ok(Sweep {
+        points,
+        solver: series.solver,
+        optimum: series.optimum,
+    })
 }

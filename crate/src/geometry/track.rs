@@ -51,8 +51,18 @@ pub struct TrackAngles {
 
 impl TrackAngles {
     /// φ of the three estimates and the measured one.
-    pub fn of(geometric: &Displacement, directional: &Displacement, rft: &Displacement, measured: f64) -> Self {
-        TrackAngles { geometric: track_angle(geometric), directional: track_angle(directional), rft: track_angle(rft), measured }
+    pub fn of(
+        geometric: &Displacement,
+        directional: &Displacement,
+        rft: &Displacement,
+        measured: f64,
+    ) -> Self {
+        TrackAngles {
+            geometric: track_angle(geometric),
+            directional: track_angle(directional),
+            rft: track_angle(rft),
+            measured,
+        }
     }
 }
 
@@ -65,9 +75,16 @@ pub fn offset_for_mean_contact(a: f64, fraction: f64) -> f64 {
 
 /// Mean and range of the contact fraction ∫ c ds over `samples` phases of `gait` (all 1 for a
 /// swimmer in full contact).
-pub fn mean_contact_fraction(swimmer: &Swimmer, gait: &dyn Gait, samples: usize) -> Result<ContactFraction> {
+pub fn mean_contact_fraction(
+    swimmer: &Swimmer,
+    gait: &dyn Gait,
+    samples: usize,
+) -> Result<ContactFraction> {
     require_range("samples", samples, 1, 100_000)?;
-    let f: Vec<f64> = phases(gait, samples).iter().map(|&t| swimmer.contact_fraction(gait.shape(t))).collect::<Result<_>>()?;
+    let f: Vec<f64> = phases(gait, samples)
+        .iter()
+        .map(|&t| swimmer.contact_fraction(gait.shape(t)))
+        .collect::<Result<_>>()?;
     Ok(ContactFraction {
         mean: f.iter().sum::<f64>() / samples as f64,
         min: f.iter().copied().fold(f64::INFINITY, f64::min),

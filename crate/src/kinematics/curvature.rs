@@ -48,7 +48,11 @@ impl Curvature {
         unwrap(theta);
         for j in 1..n - 1 {
             let ds = 0.5 * (len[j - 1] + len[j]);
-            kappa[j] = if ds > 0.0 { (theta[j] - theta[j - 1]) / ds } else { 0.0 };
+            kappa[j] = if ds > 0.0 {
+                (theta[j] - theta[j - 1]) / ds
+            } else {
+                0.0
+            };
         }
         if n >= 4 {
             kappa[0] = 2.0 * kappa[1] - kappa[2];
@@ -112,7 +116,13 @@ impl ZeroCrossings {
                 }
             }
             let k = kappa[j];
-            let new = if k > eps { 1 } else if k < -eps { -1 } else { state };
+            let new = if k > eps {
+                1
+            } else if k < -eps {
+                -1
+            } else {
+                state
+            };
             if new != state {
                 if state != 0 {
                     if let Some(z) = zero {

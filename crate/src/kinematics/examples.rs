@@ -30,7 +30,12 @@ pub fn preset_example(name: &str) -> Result<ExampleOptions> {
         .iter()
         .copied()
         .find(|a| a.0 == name)
-        .ok_or_else(|| crate::Error::param("example", format!("no built-in example for preset `{name}`")))?;
+        .ok_or_else(|| {
+            crate::Error::param(
+                "example",
+                format!("no built-in example for preset `{name}`"),
+            )
+        })?;
     Ok(ExampleOptions {
         trials,
         cycles,
@@ -60,7 +65,10 @@ mod tests {
 
     #[test]
     fn every_preset_has_an_example_whose_pca_finds_its_waves() {
-        let names: Vec<&str> = crate::physics::presets::presets().iter().map(|p| p.name).collect();
+        let names: Vec<&str> = crate::physics::presets::presets()
+            .iter()
+            .map(|p| p.name)
+            .collect();
         assert_eq!(names, example_names());
         for name in names {
             let csv = preset_example_csv(name).unwrap();
@@ -70,7 +78,11 @@ mod tests {
             assert!(two > 0.9, "{name}: {two}");
             // The sine fit of mode 1 recovers n: a 2 % tolerance, the fit's resolution at 100 points.
             let n = preset(name).unwrap().waves;
-            assert!((r.fit[0].waves - n).abs() < 0.02 * n.max(1.0), "{name}: {} vs {n}", r.fit[0].waves);
+            assert!(
+                (r.fit[0].waves - n).abs() < 0.02 * n.max(1.0),
+                "{name}: {} vs {n}",
+                r.fit[0].waves
+            );
         }
     }
 }

@@ -54,7 +54,10 @@ pub fn read_files<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> R
 }
 
 /// [`read_files`], plus the [`FileFacts`]: [`Inputs`] fed each file as one chunk.
-pub fn load_files<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> Result<(Vec<Trial>, FileFacts)> {
+pub fn load_files<B: AsRef<[u8]>>(
+    files: &[(String, B)],
+    opts: &PcaOptions,
+) -> Result<(Vec<Trial>, FileFacts)> {
     Inputs::whole(files, opts).map(|i| (i.trials, i.facts))
 }
 
@@ -97,7 +100,10 @@ impl Inputs {
     /// Starts file `name`.
     pub fn begin(&mut self, name: &str) -> Result<()> {
         if let Some(open) = self.names.last().filter(|_| self.current.is_some()) {
-            return Err(Error::param("files", format!("{name} begun before {open} ended")));
+            return Err(Error::param(
+                "files",
+                format!("{name} begun before {open} ended"),
+            ));
         }
         self.current = Some(Reader::new(name, self.format, &self.ro));
         self.names.push(name.to_string());
@@ -106,20 +112,29 @@ impl Inputs {
 
     /// The next chunk of the current file.
     pub fn push(&mut self, chunk: &[u8]) -> Result<()> {
-        self.current.as_mut().ok_or_else(|| Error::param("files", "bytes pushed before a file was begun"))?.push(chunk);
+        self.current
+            .as_mut()
+            .ok_or_else(|| Error::param("files", "bytes pushed before a file was begun"))?
+            .push(chunk);
         Ok(())
     }
 
     /// Ends the current file: its trials join those of the files before.
     pub fn end(&mut self) -> Result<()> {
-        let reader = self.current.take().ok_or_else(|| Error::param("files", "a file ended that was not begun"))?;
+        let reader = self
+            .current
+            .take()
+            .ok_or_else(|| Error::param("files", "a file ended that was not begun"))?;
         for mut loaded in reader.finish()? {
             if let Some(nodes) = &self.ro.nodes {
                 midline::select_nodes(&mut loaded, nodes)?;
             }
             midline::check_point_counts(&loaded.trials)?;
             self.facts.sources.push(Source {
-                file: loaded.trials.first().map_or_else(|| self.names.last().cloned().unwrap_or_default(), |t| t.file.clone()),
+                file: loaded.trials.first().map_or_else(
+                    || self.names.last().cloned().unwrap_or_default(),
+                    |t| t.file.clone(),
+                ),
                 format: loaded.format.name().to_string(),
                 units: loaded.units.clone(),
                 fps: loaded.fps,
@@ -138,7 +153,10 @@ impl Inputs {
     /// The files read, their trials and facts; refuses a file still open and no file at all.
     pub fn finish(self) -> Result<(Vec<String>, Vec<Trial>, FileFacts)> {
         if self.current.is_some() {
-            return Err(Error::param("files", format!("{} did not end", self.names.join(", "))));
+            return Err(Error::param(
+                "files",
+                format!("{} did not end", self.names.join(", ")),
+            ));
         }
         if self.names.is_empty() {
             return Err(Error::param("files", "no input file"));

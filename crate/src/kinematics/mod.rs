@@ -17,6 +17,7 @@
 //! Layout: frame-major arrays, N values per frame; lengths in file units, κλ_s dimensionless.
 
 pub(crate) mod curvature;
+pub(crate) mod examples;
 mod loading;
 pub mod midline;
 pub mod observe;
@@ -26,7 +27,6 @@ mod pooling;
 pub(crate) mod report;
 pub(crate) mod resample;
 pub(crate) mod smoothing;
-pub(crate) mod examples;
 pub(crate) mod synthetic;
 pub(crate) mod template;
 
@@ -34,11 +34,13 @@ pub use curvature::{curvature, ZeroCrossings};
 pub use examples::{example_names, preset_example, preset_example_csv};
 pub use pca::{wrap, ModeFit, Pca};
 pub use report::{
-    analyze, analyze_inputs, analyze_motion, TrialMotion, analyze_trials, curvatures, load_files, pool, read_files, Counts, FileFacts, Inputs, PcaOptions,
-    PcaReport,
-    Pooled, TrialCurvature,
+    analyze, analyze_inputs, analyze_motion, analyze_trials, curvatures, load_files, pool,
+    read_files, Counts, FileFacts, Inputs, PcaOptions, PcaReport, Pooled, TrialCurvature,
+    TrialMotion,
 };
 pub use resample::{resample, Spline};
 pub use smoothing::{Smoother, SmoothingReport};
 pub use synthetic::{example_csv, serpenoid, serpenoid_midlines, ExampleOptions, SplitMix};
-pub use template::{circle_fit, density, segment_cycles, summarise, Cycle, Density, MeanSd, Template};
+pub use template::{
+    circle_fit, density, segment_cycles, summarise, Cycle, Density, MeanSd, Template,
+};

@@ -174,11 +174,17 @@ pub struct Motion {
 /// Within [`FIXED`] × L of the first in every frame?
 fn fixed(v: impl Iterator<Item = [f64; 2]> + Clone, l: f64) -> bool {
     let first = v.clone().next();
-    first.is_some_and(|a| v.into_iter().all(|b| (b[0] - a[0]).hypot(b[1] - a[1]) <= FIXED * l))
+    first.is_some_and(|a| {
+        v.into_iter()
+            .all(|b| (b[0] - a[0]).hypot(b[1] - a[1]) <= FIXED * l)
+    })
 }
 
 fn classify(m: &TrialMotion, l: f64) -> &'static str {
-    let angles_fixed = |a: &[f64]| a.iter().all(|t| (crate::kinematics::pca::wrap(t - a[0])).abs() <= FIXED);
+    let angles_fixed = |a: &[f64]| {
+        a.iter()
+            .all(|t| (crate::kinematics::pca::wrap(t - a[0])).abs() <= FIXED)
+    };
     let th: Vec<f64> = m.poses.iter().map(|p| p[2]).collect();
     if fixed(m.poses.iter().map(|p| [p[0], p[1]]), l) && angles_fixed(&th) {
         "centred"
@@ -247,7 +253,13 @@ pub fn observe(motions: &[TrialMotion]) -> Motion {
         unwrap(&mut th);
         poses.iter_mut().zip(&th).for_each(|(p, t)| p[2] = *t);
         let time: Vec<[f64; 1]> = (0..poses.len())
-            .map(|k| [if timed { m.t[k].unwrap_or(m.frames[k]) } else { m.frames[k] }])
+            .map(|k| {
+                [if timed {
+                    m.t[k].unwrap_or(m.frames[k])
+                } else {
+                    m.frames[k]
+                }]
+            })
             .collect();
         let frames: Vec<[f64; 1]> = m.frames.iter().map(|&f| [f]).collect();
         let wave_length = m.lambda_s / l;
@@ -295,7 +307,10 @@ pub fn observe(motions: &[TrialMotion]) -> Motion {
         0 => ("body", Some("the midlines are in a body frame (centred, or with the head fixed, in every frame): they hold no motion through the world, so no displacement is reported".to_string())),
         _ => ("mixed", Some("some trials are in a body frame and hold no motion; the values are from the world-frame trials".to_string())),
     };
-    let still = !all.is_empty() && all.iter().all(|c| c.displacement <= STILL && c.dtheta.abs() <= STILL);
+    let still = !all.is_empty()
+        && all
+            .iter()
+            .all(|c| c.displacement <= STILL && c.dtheta.abs() <= STILL);
     let note = note.or_else(|| {
         still.then(|| "no net motion in any cycle: a wave travelling in place (slip 1), or midlines re-centred once per cycle".to_string())
     });
@@ -347,18 +362,25 @@ pub struct ObserveReport {
 }
 
 /// Runs `observe` on files read by [`crate::kinematics::Inputs`].
-pub fn observe_inputs(inputs: crate::kinematics::Inputs, opts: &crate::kinematics::PcaOptions) -> crate::Result<ObserveReport> {
+pub fn observe_inputs(
+    inputs: crate::kinematics::Inputs,
+    opts: &crate::kinematics::PcaOptions,
+) -> crate::Result<ObserveReport> {
     let opts = crate::kinematics::PcaOptions {
         include_template: true,
         ..opts.clone()
     };
     let (names, trials, facts) = inputs.finish()?;
-    let (pca, motions) = crate::kinematics::report::analyze_motion(trials, &facts, &opts, &names.join(", "))?;
+    let (pca, motions) =
+        crate::kinematics::report::analyze_motion(trials, &facts, &opts, &names.join(", "))?;
     Ok(report(pca, &motions))
 }
 
 /// Runs `observe` on `(file name, bytes)` pairs.
-pub fn observe_files<B: AsRef<[u8]>>(files: &[(String, B)], opts: &crate::kinematics::PcaOptions) -> crate::Result<ObserveReport> {
+pub fn observe_files<B: AsRef<[u8]>>(
+    files: &[(String, B)],
+    opts: &crate::kinematics::PcaOptions,
+) -> crate::Result<ObserveReport> {
     if files.is_empty() {
         return Err(crate::Error::param("files", "no input file"));
     }

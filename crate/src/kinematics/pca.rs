@@ -77,9 +77,17 @@ impl Pca {
     /// squared distance from the mean exceeds `FOLDED` × the median are left out of the mean
     /// and the covariance (a midline folded by noise has curvatures far beyond any posture,
     /// and a handful of them would set the modes). Returns the PCA and the frames left out.
-    pub fn fit_denoised(parts: &[&[f64]], n: usize, keep: usize, what: &str, noise: Option<&[f64]>) -> Result<(Pca, usize)> {
+    pub fn fit_denoised(
+        parts: &[&[f64]],
+        n: usize,
+        keep: usize,
+        what: &str,
+        noise: Option<&[f64]>,
+    ) -> Result<(Pca, usize)> {
         if n < 2 || parts.iter().any(|p| !p.len().is_multiple_of(n)) {
-            return Err(Error::Internal(format!("PCA data is not a multiple of {n} values")));
+            return Err(Error::Internal(format!(
+                "PCA data is not a multiple of {n} values"
+            )));
         }
         let frames: usize = parts.iter().map(|p| p.len() / n).sum();
         if frames < 2 {
@@ -167,7 +175,12 @@ impl Pca {
         let mut modes = Vec::with_capacity(n);
         let mut fits = Vec::with_capacity(n);
         for (k, &i) in order.iter().take(keep.min(n)).enumerate() {
-            let mut v: Vec<f64> = eig.eigenvectors.column(i).iter().map(|x| x * scale).collect();
+            let mut v: Vec<f64> = eig
+                .eigenvectors
+                .column(i)
+                .iter()
+                .map(|x| x * scale)
+                .collect();
             let mut f = sine_fit(&v);
             let flip = if k == 1 {
                 let d = wrap(f.phase - fits.first().map_or(0.0, |f0: &ModeFit| f0.phase));
@@ -182,7 +195,18 @@ impl Pca {
             modes.push(v);
             fits.push(f);
         }
-        Ok((Pca { points: n, frames, mean, covariance: cov, eigenvalues, modes, fits }, excluded))
+        Ok((
+            Pca {
+                points: n,
+                frames,
+                mean,
+                covariance: cov,
+                eigenvalues,
+                modes,
+                fits,
+            },
+            excluded,
+        ))
     }
 
     /// Variance fractions λ_i / Σλ, descending, summing to 1.
@@ -248,7 +272,12 @@ pub fn sine_fit(v: &[f64]) -> ModeFit {
     let m = v.len();
     let total: f64 = v.iter().map(|y| y * y).sum();
     if m < 4 || total.is_nan() || total <= 0.0 {
-        return ModeFit { waves: 0.0, phase: 0.0, r2: 0.0, amplitude: 0.0 };
+        return ModeFit {
+            waves: 0.0,
+            phase: 0.0,
+            r2: 0.0,
+            amplitude: 0.0,
+        };
     }
     let n_max = ((m - 1) as f64 / 4.0).clamp(0.5, MAX_WAVES);
     let steps = ((n_max - 0.25) / 0.05).ceil() as usize;
@@ -273,5 +302,10 @@ pub fn sine_fit(v: &[f64]) -> ModeFit {
     }
     let n = 0.5 * (lo + hi);
     let (a, b, res) = fit_at(v, n);
-    ModeFit { waves: n, phase: b.atan2(a), r2: 1.0 - res / total, amplitude: a.hypot(b) }
+    ModeFit {
+        waves: n,
+        phase: b.atan2(a),
+        r2: 1.0 - res / total,
+        amplitude: a.hypot(b),
+    }
 }

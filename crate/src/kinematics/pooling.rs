@@ -2,8 +2,8 @@
 //! and the pooled PCA. Layout: frame-major, N values per frame; κ in 1/(file unit).
 
 use super::report::PcaOptions;
-use crate::kinematics::curvature::{Curvature, ZeroCrossings};
 use crate::error::{Error, Result};
+use crate::kinematics::curvature::{Curvature, ZeroCrossings};
 use crate::kinematics::midline::{RawFrame, Trial};
 use crate::kinematics::pca::Pca;
 use crate::kinematics::resample::{smooth, Degenerate, Resampler};
@@ -48,7 +48,11 @@ pub struct Counts {
 
 /// Resamples and takes the curvature of every complete frame of every trial. The trials are
 /// used up frame by frame, so that the raw points are freed as the curvatures are made.
-pub fn curvatures(trials: Vec<Trial>, n: usize, smoother: &Smoother) -> (Vec<TrialCurvature>, Counts) {
+pub fn curvatures(
+    trials: Vec<Trial>,
+    n: usize,
+    smoother: &Smoother,
+) -> (Vec<TrialCurvature>, Counts) {
     let mut counts = Counts::default();
     let mut out = Vec::with_capacity(trials.len());
     let mut work = FrameWork::default();
@@ -76,12 +80,17 @@ pub fn curvatures(trials: Vec<Trial>, n: usize, smoother: &Smoother) -> (Vec<Tri
                     counts.degenerate += 1;
                     counts.first_bad.get_or_insert_with(|| {
                         let why = match d {
-                            Degenerate::DuplicatePoint(j) => format!("point {j} duplicates point {}", j - 1),
+                            Degenerate::DuplicatePoint(j) => {
+                                format!("point {j} duplicates point {}", j - 1)
+                            }
                             Degenerate::ZeroLength => "zero-length midline".to_string(),
                             Degenerate::TooFewPoints => "fewer than 4 points".to_string(),
                             Degenerate::NonFinite => "coordinates too large (overflow)".to_string(),
                         };
-                        format!("{}: frame {} (line/record {}): {why}", tc.file, f.frame, f.line)
+                        format!(
+                            "{}: frame {} (line/record {}): {why}",
+                            tc.file, f.frame, f.line
+                        )
                     });
                 }
             }
@@ -114,7 +123,13 @@ impl FrameWork {
     /// per frame it does from the first frames on. (wasm-opt, which inlines functions with one
     /// caller, is told to keep this one: `scripts/build.sh`, `NO_INLINE`.)
     #[inline(never)]
-    fn frame(&mut self, f: &RawFrame, n: usize, smoother: &Smoother, tc: &mut TrialCurvature) -> std::result::Result<(), Option<Degenerate>> {
+    fn frame(
+        &mut self,
+        f: &RawFrame,
+        n: usize,
+        smoother: &Smoother,
+        tc: &mut TrialCurvature,
+    ) -> std::result::Result<(), Option<Degenerate>> {
         self.pts.clear();
         self.pts.extend(f.points.iter().flatten().copied());
         if f.points.is_empty() || self.pts.len() != f.points.len() {
@@ -129,12 +144,16 @@ impl FrameWork {
                 w.apply_points(&mut self.pts, &mut self.buf);
             }
         }
-        let length = self.resampler.resample(&self.pts, n, &mut self.points).map_err(Some)?;
+        let length = self
+            .resampler
+            .resample(&self.pts, n, &mut self.points)
+            .map_err(Some)?;
         if let Smoother::Gaussian(sigma) = smoother {
             self.points = smooth(&self.points, *sigma);
         }
         self.curvature.curvature(&self.points, &mut self.kappa);
-        tc.poses.push(mean_pose(&self.points, self.curvature.mean_chord_angle()));
+        tc.poses
+            .push(mean_pose(&self.points, self.curvature.mean_chord_angle()));
         tc.heads.push(self.points[0]);
         tc.crossings.add(&self.kappa, length / (n - 1) as f64);
         tc.kappa.extend_from_slice(&self.kappa);
@@ -156,7 +175,11 @@ fn mean_pose(points: &[[f64; 2]], tail_angle: f64) -> [f64; 3] {
         c[1] += w(j) * p[1];
         total += w(j);
     }
-    [c[0] / total, c[1] / total, tail_angle + std::f64::consts::PI]
+    [
+        c[0] / total,
+        c[1] / total,
+        tail_angle + std::f64::consts::PI,
+    ]
 }
 
 pub(super) fn median(v: &mut [f64]) -> f64 {
@@ -225,10 +248,20 @@ pub fn pool(tcs: &mut [TrialCurvature], n: usize, opts: &PcaOptions, what: &str)
 /// [`pool`] with a noise model: `noise` = (σ², the n × n covariance of κ·L per unit σ²,
 /// row-major; [`crate::kinematics::smoothing::noise_covariance`]). The covariance of κλ_s is
 /// σ² (λ_s / L_f)² J Jᵀ for frame f, so the mean of (λ_s / L_f)² over the frames scales it.
-pub fn pool_denoised(tcs: &mut [TrialCurvature], n: usize, opts: &PcaOptions, what: &str, noise: Option<(f64, &[f64])>) -> Result<Pooled> {
+pub fn pool_denoised(
+    tcs: &mut [TrialCurvature],
+    n: usize,
+    opts: &PcaOptions,
+    what: &str,
+    noise: Option<(f64, &[f64])>,
+) -> Result<Pooled> {
     let med_len = |tc: &TrialCurvature| median(&mut tc.lengths.clone());
     let mode = if opts.lambda_s_mode == "auto" {
-        if opts.lambda_s.is_some() { "user" } else { "zero_crossings" }
+        if opts.lambda_s.is_some() {
+            "user"
+        } else {
+            "zero_crossings"
+        }
     } else {
         opts.lambda_s_mode.as_str()
     };
@@ -244,23 +277,39 @@ pub fn pool_denoised(tcs: &mut [TrialCurvature], n: usize, opts: &PcaOptions, wh
     if mode == "user" {
         check_user_lambda(tcs, opts.lambda_s.unwrap_or(f64::NAN))?;
     }
-    let mut data: Vec<Vec<f64>> = tcs.iter_mut().map(|tc| std::mem::take(&mut tc.kappa)).collect();
-    let keep = opts.modes.max(if opts.include_projections3 { 3 } else { 2 }).min(n);
+    let mut data: Vec<Vec<f64>> = tcs
+        .iter_mut()
+        .map(|tc| std::mem::take(&mut tc.kappa))
+        .collect();
+    let keep = opts
+        .modes
+        .max(if opts.include_projections3 { 3 } else { 2 })
+        .min(n);
     let fallback = lam.iter().any(Option::is_none);
     if fallback {
         // n from mode 1 of a PCA with λ_s = L (only the scale differs, not the modes).
-        let prelim: Vec<f64> = tcs.iter().zip(&lam).map(|(tc, l)| l.unwrap_or_else(|| med_len(tc))).collect();
+        let prelim: Vec<f64> = tcs
+            .iter()
+            .zip(&lam)
+            .map(|(tc, l)| l.unwrap_or_else(|| med_len(tc)))
+            .collect();
         scale_all(&mut data, &prelim);
         let waves = Pca::fit_parts(&parts(&data), n, 1, what)?.fits[0].waves;
         if waves.is_nan() || waves <= 0.0 {
-            return Err(Error::Data { file: what.into(), message: "cannot find λ_s: mode 1 has no wave".into() });
+            return Err(Error::Data {
+                file: what.into(),
+                message: "cannot find λ_s: mode 1 has no wave".into(),
+            });
         }
         for (l, tc) in lam.iter_mut().zip(tcs.iter()) {
             if l.is_none() {
                 *l = Some(med_len(tc) / waves);
             }
         }
-        let undo: Vec<f64> = prelim.iter().map(|p| if *p > 0.0 { 1.0 / p } else { 0.0 }).collect();
+        let undo: Vec<f64> = prelim
+            .iter()
+            .map(|p| if *p > 0.0 { 1.0 / p } else { 0.0 })
+            .collect();
         scale_all(&mut data, &undo);
     }
     let lam: Vec<f64> = lam.into_iter().map(|l| l.unwrap_or(0.0)).collect();
@@ -283,5 +332,11 @@ pub fn pool_denoised(tcs: &mut [TrialCurvature], n: usize, opts: &PcaOptions, wh
         ("user", _) => "user",
         _ => "waves",
     };
-    Ok(Pooled { data, lambda_s: lam, source: source.into(), pca, excluded })
+    Ok(Pooled {
+        data,
+        lambda_s: lam,
+        source: source.into(),
+        pca,
+        excluded,
+    })
 }

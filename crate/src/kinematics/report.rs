@@ -10,15 +10,15 @@
 //! Lengths in the report are in the files' units (mm for WCON); κλ_s, modes and projections
 //! are non-dimensional. Layout: frame-major, `points` values per frame.
 
+pub use super::loading::{load_files, read_files, FileFacts, Inputs, Source};
 pub use super::pooling::{curvatures, pool, pool_denoised, Counts, Pooled, TrialCurvature};
-use crate::kinematics::smoothing::{noise_covariance, Smoother, SmoothingReport};
 use crate::error::{require_non_negative, require_positive, require_range, Error, Result};
 use crate::kinematics::midline::prep::{self, Head};
-pub use super::loading::{load_files, read_files, FileFacts, Inputs, Source};
 use crate::kinematics::midline::{dlc, Trial};
-use crate::kinematics::plausibility::{self, Facts};
 pub use crate::kinematics::pca::ModeFit;
 use crate::kinematics::pca::{wrap, Pca};
+use crate::kinematics::plausibility::{self, Facts};
+use crate::kinematics::smoothing::{noise_covariance, Smoother, SmoothingReport};
 use crate::kinematics::template::{self, Cycle, Density, Template};
 
 /// Options of the `pca` command (the CLI contract; fields are only ever added).
@@ -213,11 +213,17 @@ fn check_options(o: &PcaOptions) -> Result<Head> {
     if let Some(s) = o.smooth {
         require_non_negative("smooth", s)?;
         if s > 0.5 {
-            return Err(Error::param("smooth", format!("must be ≤ 0.5 body lengths, got {s}")));
+            return Err(Error::param(
+                "smooth",
+                format!("must be ≤ 0.5 body lengths, got {s}"),
+            ));
         }
     }
     if !(0.0..=1.0).contains(&o.min_likelihood) {
-        return Err(Error::param("min_likelihood", format!("must be in [0, 1], got {}", o.min_likelihood)));
+        return Err(Error::param(
+            "min_likelihood",
+            format!("must be in [0, 1], got {}", o.min_likelihood),
+        ));
     }
     if let Some(l) = o.lambda_s {
         require_positive("lambda_s", l)?;
@@ -228,10 +234,21 @@ fn check_options(o: &PcaOptions) -> Result<Head> {
     match o.lambda_s_mode.as_str() {
         "auto" | "zero_crossings" | "waves" => {}
         "user" if o.lambda_s.is_some() => {}
-        "user" => return Err(Error::param("lambda_s", "lambda_s_mode `user` needs a lambda_s value")),
-        m => return Err(Error::param("lambda_s_mode", format!("unknown mode `{m}` (auto, zero_crossings, waves, user)"))),
+        "user" => {
+            return Err(Error::param(
+                "lambda_s",
+                "lambda_s_mode `user` needs a lambda_s value",
+            ))
+        }
+        m => {
+            return Err(Error::param(
+                "lambda_s_mode",
+                format!("unknown mode `{m}` (auto, zero_crossings, waves, user)"),
+            ))
+        }
     }
-    Head::parse(&o.head).ok_or_else(|| Error::param("head", format!("`{}` is not first, last or auto", o.head)))
+    Head::parse(&o.head)
+        .ok_or_else(|| Error::param("head", format!("`{}` is not first, last or auto", o.head)))
 }
 
 /// Runs the whole `pca` command on `(file name, file bytes or text)` pairs.
@@ -255,7 +272,12 @@ pub fn analyze_trials(trials: Vec<Trial>, opts: &PcaOptions, what: &str) -> Resu
     analyze_loaded(trials, &FileFacts::default(), opts, what)
 }
 
-fn analyze_loaded(trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, what: &str) -> Result<PcaReport> {
+fn analyze_loaded(
+    trials: Vec<Trial>,
+    facts: &FileFacts,
+    opts: &PcaOptions,
+    what: &str,
+) -> Result<PcaReport> {
     analyze_motion(trials, facts, opts, what).map(|r| r.0)
 }
 
@@ -282,7 +304,12 @@ pub struct TrialMotion {
 }
 
 /// The `pca` report and each trial's [`TrialMotion`].
-pub fn analyze_motion(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptions, what: &str) -> Result<(PcaReport, Vec<TrialMotion>)> {
+pub fn analyze_motion(
+    mut trials: Vec<Trial>,
+    facts: &FileFacts,
+    opts: &PcaOptions,
+    what: &str,
+) -> Result<(PcaReport, Vec<TrialMotion>)> {
     let head = check_options(opts)?;
     let n = opts.points;
     let mut gaps_filled = 0;
@@ -298,7 +325,11 @@ pub fn analyze_motion(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptio
     let (mut tcs, counts) = curvatures(trials, n, &smoother);
     let used: usize = tcs.iter().map(|t| t.lengths.len()).sum();
     if used < 2 {
-        let mut bad = counts.first_bad.as_deref().map(|b| format!("; first degenerate frame: {b}")).unwrap_or_default();
+        let mut bad = counts
+            .first_bad
+            .as_deref()
+            .map(|b| format!("; first degenerate frame: {b}"))
+            .unwrap_or_default();
         if facts.dropped_low_likelihood > 0 {
             bad.push_str(&format!(
                 "; {} points were below min_likelihood {} (lower it to keep them)",
@@ -314,10 +345,19 @@ pub fn analyze_motion(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptio
         });
     }
     let jj = match &smoother {
-        Smoother::Penalised(c) => smoother.penalised(c.points).and_then(|w| noise_covariance(&w, c.points, n)).map(|jj| (c.noise * c.noise, jj)),
+        Smoother::Penalised(c) => smoother
+            .penalised(c.points)
+            .and_then(|w| noise_covariance(&w, c.points, n))
+            .map(|jj| (c.noise * c.noise, jj)),
         _ => None,
     };
-    let pooled = pool_denoised(&mut tcs, n, opts, what, jj.as_ref().map(|(s2, jj)| (*s2, jj.as_slice())))?;
+    let pooled = pool_denoised(
+        &mut tcs,
+        n,
+        opts,
+        what,
+        jj.as_ref().map(|(s2, jj)| (*s2, jj.as_slice())),
+    )?;
     let pca = &pooled.pca;
     let project = |k: usize| -> Vec<Projection> {
         tcs.iter()
@@ -331,17 +371,37 @@ pub fn analyze_motion(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptio
             .collect()
     };
     let planar = project(2);
-    let area: f64 = planar.iter().map(|p| template::signed_area(&pairs(&p.w))).sum();
-    let scale: f64 = planar.iter().flat_map(|p| p.w.iter()).map(|w| w[0] * w[0] + w[1] * w[1]).sum();
-    let direction = if area.abs() <= 1e-9 * scale { "none" } else if area < 0.0 { "clockwise" } else { "counter-clockwise" };
+    let area: f64 = planar
+        .iter()
+        .map(|p| template::signed_area(&pairs(&p.w)))
+        .sum();
+    let scale: f64 = planar
+        .iter()
+        .flat_map(|p| p.w.iter())
+        .map(|w| w[0] * w[0] + w[1] * w[1])
+        .sum();
+    let direction = if area.abs() <= 1e-9 * scale {
+        "none"
+    } else if area < 0.0 {
+        "clockwise"
+    } else {
+        "counter-clockwise"
+    };
     let want_cycles = opts.include_cycles || opts.include_template;
     let cycles: Vec<Cycle> = if want_cycles {
-        planar.iter().flat_map(|p| template::segment_cycles(&p.trial, &p.frame, &p.t, &pairs(&p.w))).collect()
+        planar
+            .iter()
+            .flat_map(|p| template::segment_cycles(&p.trial, &p.frame, &p.t, &pairs(&p.w)))
+            .collect()
     } else {
         Vec::new()
     };
     let mut lengths: Vec<f64> = tcs.iter().flat_map(|t| t.lengths.iter().copied()).collect();
-    let lambda_s = tcs.iter().zip(&pooled.lambda_s).map(|(t, l)| l * t.lengths.len() as f64).sum::<f64>()
+    let lambda_s = tcs
+        .iter()
+        .zip(&pooled.lambda_s)
+        .map(|(t, l)| l * t.lengths.len() as f64)
+        .sum::<f64>()
         / used as f64;
     let k = opts.modes;
     let template = opts.include_template.then(|| template::summarise(&cycles));
@@ -372,54 +432,67 @@ pub fn analyze_motion(mut trials: Vec<Trial>, facts: &FileFacts, opts: &PcaOptio
         amplitude,
         units: &facts.units,
     });
-    Ok((PcaReport {
-        frames_total: counts.total,
-        frames_used: used,
-        frames_skipped: counts.total - used,
-        frames_missing: counts.missing,
-        frames_degenerate: counts.degenerate,
-        gaps_filled,
-        points_dropped_low_likelihood: facts.dropped_low_likelihood,
-        trials: tcs.iter().filter(|t| !t.lengths.is_empty()).count(),
-        trials_reversed,
-        points: n,
-        body_length,
-        lambda_s,
-        lambda_s_source: pooled.source.clone(),
-        variance_fraction: pca.variance_fraction(),
-        modes: pca.modes[..k].to_vec(),
-        fit: pca.fits[..k].to_vec(),
-        phase_relation: wrap(pca.fits[1].phase - pca.fits[0].phase),
-        direction: direction.to_string(),
-        projections: opts.include_projections.then(|| if k == 2 { planar.clone() } else { project(k) }),
-        projections3: (opts.include_projections3 && n >= 3).then(|| project(3)),
-        template,
-        trial_templates: opts.include_template.then(|| {
-            tcs.iter()
-                .zip(&pooled.lambda_s)
-                .filter(|(tc, _)| !tc.lengths.is_empty())
-                .map(|(tc, &lambda_s)| {
-                    let own: Vec<Cycle> = cycles.iter().filter(|c| c.trial == tc.name).cloned().collect();
-                    TrialSummary {
-                        trial: tc.name.clone(),
-                        frames_used: tc.lengths.len(),
-                        body_length: super::pooling::median(&mut tc.lengths.clone()),
-                        lambda_s,
-                        template: template::summarise(&own),
-                    }
-                })
-                .collect()
-        }),
-        cycles: opts.include_cycles.then_some(cycles),
-        density: opts.include_density.then(|| {
-            let all: Vec<[f64; 2]> = planar.iter().flat_map(|p| pairs(&p.w)).collect();
-            template::density(&all, opts.density_grid)
-        }),
-        covariance: opts.include_covariance.then(|| covariance_rows(pca)),
-        smoothing: smoother.report(opts.smooth, pooled.excluded),
-        warnings,
-        sources: facts.sources.clone(),
-    }, motions))
+    Ok((
+        PcaReport {
+            frames_total: counts.total,
+            frames_used: used,
+            frames_skipped: counts.total - used,
+            frames_missing: counts.missing,
+            frames_degenerate: counts.degenerate,
+            gaps_filled,
+            points_dropped_low_likelihood: facts.dropped_low_likelihood,
+            trials: tcs.iter().filter(|t| !t.lengths.is_empty()).count(),
+            trials_reversed,
+            points: n,
+            body_length,
+            lambda_s,
+            lambda_s_source: pooled.source.clone(),
+            variance_fraction: pca.variance_fraction(),
+            modes: pca.modes[..k].to_vec(),
+            fit: pca.fits[..k].to_vec(),
+            phase_relation: wrap(pca.fits[1].phase - pca.fits[0].phase),
+            direction: direction.to_string(),
+            projections: opts.include_projections.then(|| {
+                if k == 2 {
+                    planar.clone()
+                } else {
+                    project(k)
+                }
+            }),
+            projections3: (opts.include_projections3 && n >= 3).then(|| project(3)),
+            template,
+            trial_templates: opts.include_template.then(|| {
+                tcs.iter()
+                    .zip(&pooled.lambda_s)
+                    .filter(|(tc, _)| !tc.lengths.is_empty())
+                    .map(|(tc, &lambda_s)| {
+                        let own: Vec<Cycle> = cycles
+                            .iter()
+                            .filter(|c| c.trial == tc.name)
+                            .cloned()
+                            .collect();
+                        TrialSummary {
+                            trial: tc.name.clone(),
+                            frames_used: tc.lengths.len(),
+                            body_length: super::pooling::median(&mut tc.lengths.clone()),
+                            lambda_s,
+                            template: template::summarise(&own),
+                        }
+                    })
+                    .collect()
+            }),
+            cycles: opts.include_cycles.then_some(cycles),
+            density: opts.include_density.then(|| {
+                let all: Vec<[f64; 2]> = planar.iter().flat_map(|p| pairs(&p.w)).collect();
+                template::density(&all, opts.density_grid)
+            }),
+            covariance: opts.include_covariance.then(|| covariance_rows(pca)),
+            smoothing: smoother.report(opts.smooth, pooled.excluded),
+            warnings,
+            sources: facts.sources.clone(),
+        },
+        motions,
+    ))
 }
 
 fn pairs(w: &[Vec<f64>]) -> Vec<[f64; 2]> {
@@ -427,5 +500,8 @@ fn pairs(w: &[Vec<f64>]) -> Vec<[f64; 2]> {
 }
 
 fn covariance_rows(pca: &Pca) -> Vec<Vec<f64>> {
-    pca.covariance.row_iter().map(|r| r.iter().copied().collect()).collect()
+    pca.covariance
+        .row_iter()
+        .map(|r| r.iter().copied().collect())
+        .collect()
 }

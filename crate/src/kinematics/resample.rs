@@ -80,7 +80,9 @@ impl Knots {
         h.clear();
         h.extend(u.windows(2).map(|w| w[1] - w[0]));
         if h.iter().any(|&h| h.is_nan() || h <= 0.0) {
-            return Err(Error::Internal("spline knots must increase strictly".into()));
+            return Err(Error::Internal(
+                "spline knots must increase strictly".into(),
+            ));
         }
         // n >= 3 segments, so k >= 2 and the two modified rows are distinct.
         let k = n - 1;
@@ -93,8 +95,16 @@ impl Knots {
                 _ if j == k - 1 => (hp + hl) * (2.0 * hp + hl) / hp,
                 _ => 2.0 * (h[i - 1] + h[i]),
             };
-            let a = if j == k - 1 { (hp * hp - hl * hl) / hp } else { h[i - 1] };
-            let c = if j == 0 { (h1 * h1 - h0 * h0) / h1 } else { h[i] };
+            let a = if j == k - 1 {
+                (hp * hp - hl * hl) / hp
+            } else {
+                h[i - 1]
+            };
+            let c = if j == 0 {
+                (h1 * h1 - h0 * h0) / h1
+            } else {
+                h[i]
+            };
             (a, b, c)
         };
         let (a, cp, denom) = (&mut self.a, &mut self.cp, &mut self.denom);
@@ -121,12 +131,20 @@ impl Knots {
         let k = n - 1;
         let c = f64x2::splat;
         self.slope.clear();
-        self.slope.extend((0..n).map(|i| (f64x2::from_array(xy[i + 1]) - f64x2::from_array(xy[i])) / c(h[i])));
+        self.slope.extend(
+            (0..n).map(|i| (f64x2::from_array(xy[i + 1]) - f64x2::from_array(xy[i])) / c(h[i])),
+        );
         let (slope, r) = (&self.slope, &mut self.r);
         r.clear();
         r.extend((0..k).map(|j| c(6.0) * (slope[j + 1] - slope[j])));
         for i in 0..k {
-            r[i] = (r[i] - if i > 0 { c(self.a[i]) * r[i - 1] } else { c(0.0) }) / c(self.denom[i]);
+            r[i] = (r[i]
+                - if i > 0 {
+                    c(self.a[i]) * r[i - 1]
+                } else {
+                    c(0.0)
+                })
+                / c(self.denom[i]);
         }
         for i in (0..k.saturating_sub(1)).rev() {
             r[i] = r[i] - c(self.cp[i]) * r[i + 1];
@@ -149,7 +167,10 @@ impl Knots {
         let c = f64x2::splat;
         let (h, m0, m1) = (self.h[i], self.m[i], self.m[i + 1]);
         let b = (self.slope[i] - c(h) * (c(2.0) * m0 + m1) / c(6.0)).to_array();
-        let (c2, d) = ((m0 / c(2.0)).to_array(), ((m1 - m0) / c(6.0 * h)).to_array());
+        let (c2, d) = (
+            (m0 / c(2.0)).to_array(),
+            ((m1 - m0) / c(6.0 * h)).to_array(),
+        );
         [0, 1].map(|l| [p0[l], b[l], c2[l], d[l]])
     }
 }
@@ -173,7 +194,8 @@ impl Spline {
         let yy: Vec<[f64; 2]> = y.iter().map(|&v| [v, v]).collect();
         knots.solve(&yy);
         self.cubic.clear();
-        self.cubic.extend((0..knots.h.len()).map(|i| knots.cubic(i, yy[i])[0]));
+        self.cubic
+            .extend((0..knots.h.len()).map(|i| knots.cubic(i, yy[i])[0]));
         self.u.clear();
         self.u.extend_from_slice(u);
     }
@@ -226,7 +248,10 @@ pub struct Resampled {
 pub fn resample(points: &[[f64; 2]], n: usize) -> std::result::Result<Resampled, Degenerate> {
     let mut out = Vec::with_capacity(n);
     let length = Resampler::default().resample(points, n, &mut out)?;
-    Ok(Resampled { points: out, length })
+    Ok(Resampled {
+        points: out,
+        length,
+    })
 }
 
 /// One segment of the midline's x and y splines: its first knot and its two cubics, as
@@ -239,7 +264,10 @@ struct Segment {
 
 impl Segment {
     fn new(u: f64, [x, y]: [[f64; 4]; 2]) -> Segment {
-        Segment { u, xy: [0, 1, 2, 3].map(|k| f64x2::from_array([x[k], y[k]])) }
+        Segment {
+            u,
+            xy: [0, 1, 2, 3].map(|k| f64x2::from_array([x[k], y[k]])),
+        }
     }
 
     /// (x, y) at u.
@@ -271,7 +299,12 @@ pub struct Resampler {
 
 impl Resampler {
     /// [`resample`] of `points` into `out` (replaced); returns the arc length.
-    pub fn resample(&mut self, points: &[[f64; 2]], n: usize, out: &mut Vec<[f64; 2]>) -> std::result::Result<f64, Degenerate> {
+    pub fn resample(
+        &mut self,
+        points: &[[f64; 2]],
+        n: usize,
+        out: &mut Vec<[f64; 2]>,
+    ) -> std::result::Result<f64, Degenerate> {
         if points.len() < 4 || n < 2 {
             return Err(Degenerate::TooFewPoints);
         }
@@ -290,7 +323,9 @@ impl Resampler {
             return Err(Degenerate::NonFinite);
         }
         // Relative to the coordinates' size, a body shorter than this is a point.
-        let scale = points.iter().fold(0.0f64, |a, p| a.max(p[0].abs()).max(p[1].abs()));
+        let scale = points
+            .iter()
+            .fold(0.0f64, |a, p| a.max(p[0].abs()).max(p[1].abs()));
         if total.is_nan() || total <= 1e-12 * scale.max(1e-300) {
             return Err(Degenerate::ZeroLength);
         }
@@ -305,7 +340,8 @@ impl Resampler {
         let gl = |i: usize, a: f64, b: f64| {
             let (c, r) = (0.5 * (a + b), 0.5 * (b - a));
             let x = r * GL3_NODE;
-            r * (GL3_WEIGHTS[0] * (speed(i, c - x) + speed(i, c + x)) + GL3_WEIGHTS[1] * speed(i, c))
+            r * (GL3_WEIGHTS[0] * (speed(i, c - x) + speed(i, c + x))
+                + GL3_WEIGHTS[1] * speed(i, c))
         };
         // Arc-length table at the ends of SUBSTEPS sub-intervals of every segment.
         let (tu, ts, tseg) = (&mut self.tu, &mut self.ts, &mut self.tseg);
@@ -332,7 +368,11 @@ impl Resampler {
                 k += 1;
             }
             let span = ts[k + 1] - ts[k];
-            let f = if span > 0.0 { ((target - ts[k]) / span).clamp(0.0, 1.0) } else { 0.0 };
+            let f = if span > 0.0 {
+                ((target - ts[k]) / span).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             let seg = tseg[k];
             let mut uu = tu[k] + f * (tu[k + 1] - tu[k]);
             // One Newton step on s(u) = target removes the linear guess's O(h²) error.
@@ -359,7 +399,9 @@ pub fn smooth(points: &[[f64; 2]], sigma: f64) -> Vec<[f64; 2]> {
         return points.to_vec();
     }
     let half = ((3.0 * sig).ceil() as usize).min(n - 1);
-    let w: Vec<f64> = (0..=half).map(|k| (-0.5 * (k as f64 / sig).powi(2)).exp()).collect();
+    let w: Vec<f64> = (0..=half)
+        .map(|k| (-0.5 * (k as f64 / sig).powi(2)).exp())
+        .collect();
     let at = |i: isize, c: usize| -> f64 {
         let last = (n - 1) as isize;
         if i < 0 {

@@ -68,7 +68,11 @@ impl Whittaker {
                         s -= l[i][k + m] * l[j][m];
                     }
                 }
-                l[i][k] = if k == 0 { s.max(1e-300).sqrt() } else { s / l[j][0] };
+                l[i][k] = if k == 0 {
+                    s.max(1e-300).sqrt()
+                } else {
+                    s / l[j][0]
+                };
             }
         }
         Whittaker { n, l }
@@ -132,7 +136,9 @@ pub struct Choice {
 fn sample(trials: &[Trial], max: usize) -> (usize, Vec<Vec<[f64; 2]>>) {
     let mut counts = std::collections::BTreeMap::<usize, usize>::new();
     for f in trials.iter().flat_map(|t| &t.frames) {
-        if (MIN_POINTS..=MAX_POINTS).contains(&f.points.len()) && f.points.iter().all(Option::is_some) {
+        if (MIN_POINTS..=MAX_POINTS).contains(&f.points.len())
+            && f.points.iter().all(Option::is_some)
+        {
             *counts.entry(f.points.len()).or_default() += 1;
         }
     }
@@ -163,7 +169,9 @@ fn sample(trials: &[Trial], max: usize) -> (usize, Vec<Vec<[f64; 2]>>) {
                     p.iter().map(|q| q[0]).sum::<f64>() / n as f64,
                     p.iter().map(|q| q[1]).sum::<f64>() / n as f64,
                 ];
-                p.iter().map(|q| [(q[0] - c[0]) / len, (q[1] - c[1]) / len]).collect()
+                p.iter()
+                    .map(|q| [(q[0] - c[0]) / len, (q[1] - c[1]) / len])
+                    .collect()
             })
         })
         .collect();
@@ -176,7 +184,8 @@ fn noise(frames: &[Vec<[f64; 2]>]) -> f64 {
         .iter()
         .flat_map(|p| {
             p.windows(5).map(|w| {
-                let c = |k: usize| w[0][k] - 4.0 * w[1][k] + 6.0 * w[2][k] - 4.0 * w[3][k] + w[4][k];
+                let c =
+                    |k: usize| w[0][k] - 4.0 * w[1][k] + 6.0 * w[2][k] - 4.0 * w[3][k] + w[4][k];
                 c(0) * c(0) + c(1) * c(1)
             })
         })
@@ -193,7 +202,9 @@ fn noise(frames: &[Vec<[f64; 2]>]) -> f64 {
 /// |K v|² with K = (n − 1)² × second differences (κ·L of a unit-length midline).
 fn curvature_energy(v: &[f64], n: usize) -> f64 {
     let s = ((n - 1) as f64).powi(2);
-    v.windows(3).map(|w| (s * (w[0] - 2.0 * w[1] + w[2])).powi(2)).sum()
+    v.windows(3)
+        .map(|w| (s * (w[0] - 2.0 * w[1] + w[2])).powi(2))
+        .sum()
 }
 
 /// Columns H e_i of a smoother.
@@ -221,7 +232,10 @@ pub fn choose(trials: &[Trial]) -> Option<Choice> {
     let hs: Vec<f64> = std::iter::once(0.0)
         .chain((0..GRID).map(|k| 0.5 * (top / 0.5).powf(k as f64 / (GRID - 1) as f64)))
         .collect();
-    let smoothers: Vec<Whittaker> = hs.iter().map(|&h| Whittaker::new(n, lambda_of(h))).collect();
+    let smoothers: Vec<Whittaker> = hs
+        .iter()
+        .map(|&h| Whittaker::new(n, lambda_of(h)))
+        .collect();
     let smooth = |w: &Whittaker, p: &[[f64; 2]]| -> [Vec<f64>; 2] {
         [0, 1].map(|c| {
             let mut v: Vec<f64> = p.iter().map(|q| q[c]).collect();
@@ -249,7 +263,10 @@ pub fn choose(trials: &[Trial]) -> Option<Choice> {
         .map(|k| (k, cp(k)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map_or(0, |b| b.0);
-    let z0: Vec<[Vec<f64>; 2]> = frames.iter().map(|p| smooth(&smoothers[pilot], p)).collect();
+    let z0: Vec<[Vec<f64>; 2]> = frames
+        .iter()
+        .map(|p| smooth(&smoothers[pilot], p))
+        .collect();
     let risk = |k: usize| -> f64 {
         let w = &smoothers[k];
         let variance: f64 = cols[k].iter().map(|c| curvature_energy(c, n)).sum::<f64>() * s2;
@@ -335,8 +352,9 @@ impl Smoother {
             Smoother::Gaussian(s) => ("gaussian", *s, None),
             Smoother::Penalised(c) => ("penalised", c.bandwidth, Some(c.noise)),
         };
-        let note = (smooth.is_none() && matches!(self, Smoother::None))
-            .then(|| format!("no frame has {MIN_POINTS} to {MAX_POINTS} complete points: not smoothed"));
+        let note = (smooth.is_none() && matches!(self, Smoother::None)).then(|| {
+            format!("no frame has {MIN_POINTS} to {MAX_POINTS} complete points: not smoothed")
+        });
         SmoothingReport {
             method: method.into(),
             value,
@@ -371,7 +389,12 @@ pub fn noise_covariance(whittaker: &Whittaker, raw: usize, out: usize) -> Option
     let mut jac = vec![0.0; out * raw];
     for i in 0..raw {
         let mut p: Vec<[f64; 2]> = (0..raw)
-            .map(|j| [j as f64 / (raw - 1) as f64, if j == i { delta } else { 0.0 }])
+            .map(|j| {
+                [
+                    j as f64 / (raw - 1) as f64,
+                    if j == i { delta } else { 0.0 },
+                ]
+            })
             .collect();
         whittaker.apply_points(&mut p, &mut buf);
         resampler.resample(&p, out, &mut pts).ok()?;
@@ -398,7 +421,9 @@ mod tests {
         // D annihilates polynomials of degree ≤ 2, so they pass unchanged at any λ.
         let n = 30;
         let w = Whittaker::new(n, 1e4);
-        let q: Vec<f64> = (0..n).map(|j| 1.0 + 0.3 * j as f64 - 0.02 * (j * j) as f64).collect();
+        let q: Vec<f64> = (0..n)
+            .map(|j| 1.0 + 0.3 * j as f64 - 0.02 * (j * j) as f64)
+            .collect();
         let mut z = q.clone();
         w.apply(&mut z);
         for (a, b) in z.iter().zip(&q) {
@@ -409,7 +434,10 @@ mod tests {
         let mut z = y.clone();
         let lambda = 3.7;
         Whittaker::new(n, lambda).apply(&mut z);
-        let dz: Vec<f64> = z.windows(4).map(|v| -v[0] + 3.0 * v[1] - 3.0 * v[2] + v[3]).collect();
+        let dz: Vec<f64> = z
+            .windows(4)
+            .map(|v| -v[0] + 3.0 * v[1] - 3.0 * v[2] + v[3])
+            .collect();
         let mut back = z.clone();
         for (r, d) in dz.iter().enumerate() {
             for (k, c) in [-1.0, 3.0, -3.0, 1.0].iter().enumerate() {
@@ -426,7 +454,14 @@ mod tests {
         let frames = (0..200)
             .map(|f| {
                 let t = f as f64 * 0.1;
-                let p = crate::kinematics::synthetic::serpenoid(6.0 * t.sin(), 6.0 * t.cos(), 1.0, 0.0, 1.0, n);
+                let p = crate::kinematics::synthetic::serpenoid(
+                    6.0 * t.sin(),
+                    6.0 * t.cos(),
+                    1.0,
+                    0.0,
+                    1.0,
+                    n,
+                );
                 crate::kinematics::midline::RawFrame {
                     frame: f as f64,
                     t: None,
@@ -457,8 +492,14 @@ mod tests {
         let clean = choose(&[noisy_trial(0.0, 49)]).unwrap();
         assert!(clean.noise < 1e-4, "{clean:?}");
         // More noise, wider smoothing.
-        let (a, b) = (choose(&[noisy_trial(1e-3, 49)]).unwrap(), choose(&[noisy_trial(1e-2, 49)]).unwrap());
-        assert!(b.bandwidth > a.bandwidth && a.bandwidth > clean.bandwidth, "{clean:?} {a:?} {b:?}");
+        let (a, b) = (
+            choose(&[noisy_trial(1e-3, 49)]).unwrap(),
+            choose(&[noisy_trial(1e-2, 49)]).unwrap(),
+        );
+        assert!(
+            b.bandwidth > a.bandwidth && a.bandwidth > clean.bandwidth,
+            "{clean:?} {a:?} {b:?}"
+        );
     }
 
     #[test]

@@ -108,7 +108,10 @@ fn check(o: &ExampleOptions) -> Result<()> {
         require_non_negative("amplitude2", a)?;
     }
     if o.trials * o.frames * o.points > 50_000_000 {
-        return Err(crate::error::Error::param("frames", "trials × frames × points must be ≤ 5·10⁷"));
+        return Err(crate::error::Error::param(
+            "frames",
+            "trials × frames × points must be ≤ 5·10⁷",
+        ));
     }
     Ok(())
 }
@@ -151,7 +154,10 @@ pub fn serpenoid_midlines(opts: &ExampleOptions) -> Result<Vec<Trial>> {
     for tr in 0..opts.trials {
         let rot = 2.0 * PI * rng.uniform();
         let (sr, cr) = rot.sin_cos();
-        let shift = [(rng.uniform() - 0.5) * 4.0 * l, (rng.uniform() - 0.5) * 4.0 * l];
+        let shift = [
+            (rng.uniform() - 0.5) * 4.0 * l,
+            (rng.uniform() - 0.5) * 4.0 * l,
+        ];
         let t0 = 2.0 * PI * rng.uniform();
         let mut frames = Vec::with_capacity(opts.frames);
         for f in 0..opts.frames {
@@ -167,9 +173,18 @@ pub fn serpenoid_midlines(opts: &ExampleOptions) -> Result<Vec<Trial>> {
                     Some([x, y])
                 })
                 .collect();
-            frames.push(RawFrame { frame: f as f64, t: None, line: f + 1, points });
+            frames.push(RawFrame {
+                frame: f as f64,
+                t: None,
+                line: f + 1,
+                points,
+            });
         }
-        trials.push(Trial { file: "synthetic".into(), name: format!("synthetic:{}", tr + 1), frames });
+        trials.push(Trial {
+            file: "synthetic".into(),
+            name: format!("synthetic:{}", tr + 1),
+            frames,
+        });
     }
     Ok(trials)
 }
@@ -184,7 +199,11 @@ pub fn example_csv(opts: &ExampleOptions) -> Result<String> {
         for f in &trial.frames {
             for (j, p) in f.points.iter().enumerate() {
                 let [x, y] = p.unwrap_or([f64::NAN, f64::NAN]);
-                out.push_str(&format!("{},{},{j},{x:.digits$},{y:.digits$}\n", ti + 1, f.frame));
+                out.push_str(&format!(
+                    "{},{},{j},{x:.digits$},{y:.digits$}\n",
+                    ti + 1,
+                    f.frame
+                ));
             }
         }
     }

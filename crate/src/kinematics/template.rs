@@ -29,8 +29,15 @@ impl MeanSd {
             return None;
         }
         let mean = v.iter().sum::<f64>() / n as f64;
-        let var = if n > 1 { v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64 } else { 0.0 };
-        Some(MeanSd { mean, sd: var.sqrt() })
+        let var = if n > 1 {
+            v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64
+        } else {
+            0.0
+        };
+        Some(MeanSd {
+            mean,
+            sd: var.sqrt(),
+        })
     }
 }
 
@@ -85,7 +92,9 @@ pub fn circle_fit(p: &[[f64; 2]]) -> Option<(f64, f64, f64)> {
     }
     // Centre the points first so that the normal equations stay well conditioned.
     let m = p.len() as f64;
-    let (mx, my) = p.iter().fold((0.0, 0.0), |a, q| (a.0 + q[0] / m, a.1 + q[1] / m));
+    let (mx, my) = p
+        .iter()
+        .fold((0.0, 0.0), |a, q| (a.0 + q[0] / m, a.1 + q[1] / m));
     let mut a = Matrix3::<f64>::zeros();
     let mut b = Vector3::<f64>::zeros();
     for q in p {
@@ -101,7 +110,12 @@ pub fn circle_fit(p: &[[f64; 2]]) -> Option<(f64, f64, f64)> {
 }
 
 /// Cuts one trial's projections into cycles. `frames`, `t` and `w` are per used frame.
-pub fn segment_cycles(trial: &str, frames: &[f64], t: &[Option<f64>], w: &[[f64; 2]]) -> Vec<Cycle> {
+pub fn segment_cycles(
+    trial: &str,
+    frames: &[f64],
+    t: &[Option<f64>],
+    w: &[[f64; 2]],
+) -> Vec<Cycle> {
     let n = w.len();
     let mut out = Vec::new();
     if n < 3 {
@@ -111,7 +125,13 @@ pub fn segment_cycles(trial: &str, frames: &[f64], t: &[Option<f64>], w: &[[f64;
     steps.sort_by(f64::total_cmp);
     let step = steps[steps.len() / 2];
     let timed = t.iter().all(Option::is_some);
-    let time = |k: usize| if timed { t[k].unwrap_or(frames[k]) } else { frames[k] };
+    let time = |k: usize| {
+        if timed {
+            t[k].unwrap_or(frames[k])
+        } else {
+            frames[k]
+        }
+    };
     let mut start = 0;
     while start + 2 < n {
         // A run ends where frames were skipped.
@@ -140,7 +160,12 @@ pub fn segment_cycles(trial: &str, frames: &[f64], t: &[Option<f64>], w: &[[f64;
                     radius,
                     x_c,
                     y_c,
-                    direction: if turned < 0.0 { "clockwise" } else { "counter-clockwise" }.to_string(),
+                    direction: if turned < 0.0 {
+                        "clockwise"
+                    } else {
+                        "counter-clockwise"
+                    }
+                    .to_string(),
                 });
             }
             reference = level;
@@ -154,9 +179,17 @@ pub fn segment_cycles(trial: &str, frames: &[f64], t: &[Option<f64>], w: &[[f64;
 
 /// Mean ± sd over cycles; `None` without cycles.
 pub fn summarise(cycles: &[Cycle]) -> Option<Template> {
-    let unit = if cycles.iter().any(|c| c.period_unit == "s") { "s" } else { "frames" };
+    let unit = if cycles.iter().any(|c| c.period_unit == "s") {
+        "s"
+    } else {
+        "frames"
+    };
     let pick = |f: fn(&Cycle) -> f64| cycles.iter().map(f).collect::<Vec<_>>();
-    let periods: Vec<f64> = cycles.iter().filter(|c| c.period_unit == unit).map(|c| c.period).collect();
+    let periods: Vec<f64> = cycles
+        .iter()
+        .filter(|c| c.period_unit == unit)
+        .map(|c| c.period)
+        .collect();
     let cw = cycles.iter().filter(|c| c.direction == "clockwise").count();
     Some(Template {
         cycles: cycles.len(),
@@ -183,7 +216,10 @@ pub struct Density {
 
 /// Histogram over the square ±1.05 max|w|, normalised to a probability density.
 pub fn density(w: &[[f64; 2]], m: usize) -> Density {
-    let range = 1.05 * w.iter().fold(0.0f64, |a, q| a.max(q[0].abs()).max(q[1].abs())).max(1e-12);
+    let range = 1.05
+        * w.iter()
+            .fold(0.0f64, |a, q| a.max(q[0].abs()).max(q[1].abs()))
+            .max(1e-12);
     let h = 2.0 * range / m as f64;
     let axis: Vec<f64> = (0..m).map(|i| -range + (i as f64 + 0.5) * h).collect();
     let mut grid = vec![vec![0.0; m]; m];
@@ -193,10 +229,16 @@ pub fn density(w: &[[f64; 2]], m: usize) -> Density {
     }
     let norm = 1.0 / (w.len().max(1) as f64 * h * h);
     grid.iter_mut().flatten().for_each(|v| *v *= norm);
-    Density { w1: axis.clone(), w2: axis, density: grid }
+    Density {
+        w1: axis.clone(),
+        w2: axis,
+        density: grid,
+    }
 }
 
 /// Σ w_k × w_{k+1} (twice the swept signed area): < 0 for a clockwise path.
 pub fn signed_area(w: &[[f64; 2]]) -> f64 {
-    w.windows(2).map(|p| p[0][0] * p[1][1] - p[0][1] * p[1][0]).sum()
+    w.windows(2)
+        .map(|p| p[0][0] * p[1][1] - p[0][1] * p[1][0])
+        .sum()
 }

@@ -37,20 +37,29 @@ impl ShapeBasis {
         let s = nodes(segments);
         let v1 = s.iter().map(|s| (2.0 * PI * n * s).sin()).collect();
         let v2 = s.iter().map(|s| (2.0 * PI * n * s).cos()).collect();
-        Ok(ShapeBasis { modes: [v1, v2], lambda_s: 1.0 / n })
+        Ok(ShapeBasis {
+            modes: [v1, v2],
+            lambda_s: 1.0 / n,
+        })
     }
 
     /// Any two modes sampled on equally spaced nodes from head to tail (for PCA modes).
     pub fn from_modes(v1: Vec<f64>, v2: Vec<f64>, lambda_s: f64) -> Result<Self> {
         require_positive("lambda_s", lambda_s)?;
         if v1.len() != v2.len() {
-            return Err(Error::param("modes", "the two modes have different lengths"));
+            return Err(Error::param(
+                "modes",
+                "the two modes have different lengths",
+            ));
         }
         require_range("mode length", v1.len(), 5, MAX_SEGMENTS + 1)?;
         if v1.iter().chain(&v2).any(|v| !v.is_finite()) {
             return Err(Error::param("modes", "modes contain NaN or Inf"));
         }
-        Ok(ShapeBasis { modes: [v1, v2], lambda_s })
+        Ok(ShapeBasis {
+            modes: [v1, v2],
+            lambda_s,
+        })
     }
 
     /// Number of segments between the nodes.
@@ -78,7 +87,13 @@ pub fn nodes(segments: usize) -> Vec<f64> {
 pub fn trapezoid_weights(segments: usize) -> Vec<f64> {
     let ds = 1.0 / segments as f64;
     (0..=segments)
-        .map(|k| if k == 0 || k == segments { ds / 2.0 } else { ds })
+        .map(|k| {
+            if k == 0 || k == segments {
+                ds / 2.0
+            } else {
+                ds
+            }
+        })
         .collect()
 }
 
@@ -129,7 +144,10 @@ fn cumulative(f: impl Fn(usize) -> f64, nodes: usize, ds: f64) -> Vec<f64> {
 /// Computes the backbone at shape `alpha` in `frame`.
 pub fn posture(basis: &ShapeBasis, alpha: [f64; 2], frame: Frame) -> Result<Posture> {
     if !alpha.iter().all(|w| w.is_finite()) {
-        return Err(Error::param("shape", format!("w1, w2 must be finite, got {alpha:?}")));
+        return Err(Error::param(
+            "shape",
+            format!("w1, w2 must be finite, got {alpha:?}"),
+        ));
     }
     let segments = basis.segments();
     let count = segments + 1;
@@ -158,7 +176,9 @@ pub fn posture(basis: &ShapeBasis, alpha: [f64; 2], frame: Frame) -> Result<Post
         weights: trapezoid_weights(segments),
         pos: (0..count).map(|k| [x[k], y[k]]).collect(),
         tangent: theta.iter().map(|t| [t.cos(), t.sin()]).collect(),
-        dpos: (0..count).map(|k| [[d0.0[k], d0.1[k]], [d1.0[k], d1.1[k]]]).collect(),
+        dpos: (0..count)
+            .map(|k| [[d0.0[k], d0.1[k]], [d1.0[k], d1.1[k]]])
+            .collect(),
         theta,
     };
     Ok(match frame {

@@ -65,12 +65,21 @@ pub(crate) fn sweep_row(
         let mut behind: Vec<usize> = match leg.first() == Some(&centre) {
             true => Vec::new(),
             false => {
-                let converged = |k: &usize| nodes.get(*k).and_then(Option::as_ref).is_some_and(|n| n.converged);
+                let converged = |k: &usize| {
+                    nodes
+                        .get(*k)
+                        .and_then(Option::as_ref)
+                        .is_some_and(|n| n.converged)
+                };
                 [centre + 1, centre].into_iter().filter(converged).collect()
             }
         };
         for j in leg {
-            let starts = if linear { Vec::new() } else { predictors(&nodes, &behind, j) };
+            let starts = if linear {
+                Vec::new()
+            } else {
+                predictors(&nodes, &behind, j)
+            };
             let node = solve_node(swimmer, [w1, axis[j]], dirs, &starts, stats)?;
             if node.converged {
                 behind.push(j);
@@ -78,7 +87,10 @@ pub(crate) fn sweep_row(
             nodes[j] = Some(node);
         }
     }
-    nodes.into_iter().map(|n| n.ok_or_else(|| Error::Internal("row node left unsolved".into()))).collect()
+    nodes
+        .into_iter()
+        .map(|n| n.ok_or_else(|| Error::Internal("row node left unsolved".into())))
+        .collect()
 }
 
 /// Starting guesses for node `j` from the converged nodes `behind` it on its row (nearest
@@ -92,7 +104,11 @@ fn predictors(nodes: &[Option<NodeSolve>], behind: &[usize], j: usize) -> Vec<Ve
         [.., b, a] => match (xis(a), xis(b)) {
             (Some(xa), Some(xb)) => {
                 let f = (j as f64 - a as f64) / (a as f64 - b as f64);
-                let secant = xa.iter().zip(xb).map(|(p, q)| [0, 1, 2].map(|r| p[r] + (p[r] - q[r]) * f)).collect();
+                let secant = xa
+                    .iter()
+                    .zip(xb)
+                    .map(|(p, q)| [0, 1, 2].map(|r| p[r] + (p[r] - q[r]) * f))
+                    .collect();
                 vec![secant, xa.to_vec()]
             }
             _ => Vec::new(),
@@ -123,32 +139,59 @@ impl Probe {
 
 /// The cold solve at node (i, j); its solves count in `stats`, its failures do not (they mask
 /// nothing: the field keeps the continued branch).
-fn cold_solve(swimmer: &Swimmer, axis: &[f64], (i, j): (usize, usize), stats: &mut SolverStats) -> Result<Probe> {
+fn cold_solve(
+    swimmer: &Swimmer,
+    axis: &[f64],
+    (i, j): (usize, usize),
+    stats: &mut SolverStats,
+) -> Result<Probe> {
     let mut st = SolverStats::default();
     let cold = local_connection(swimmer, [axis[i], axis[j]], &mut st)?;
     stats.merge(SolverStats { failures: 0, ..st });
     let a = [0, 1, 2, 3, 4, 5].map(|e| cold.a[e / 2][e % 2]);
-    Ok(Probe { node: i * axis.len() + j, a, failed: st.failures > 0 })
+    Ok(Probe {
+        node: i * axis.len() + j,
+        a,
+        failed: st.failures > 0,
+    })
 }
 
 /// The probes of grid row `i` (every [`PROBE`]-th row and column; none for linear laws, which
 /// have one solution): cold solves at its converged probe nodes.
-pub(crate) fn probes_of_row(swimmer: &Swimmer, axis: &[f64], i: usize, row: &[NodeSolve], stats: &mut SolverStats) -> Result<Vec<Probe>> {
+pub(crate) fn probes_of_row(
+    swimmer: &Swimmer,
+    axis: &[f64],
+    i: usize,
+    row: &[NodeSolve],
+    stats: &mut SolverStats,
+) -> Result<Vec<Probe>> {
     if swimmer.law().is_linear() || i % PROBE != 0 {
         return Ok(Vec::new());
     }
-    (0..axis.len()).step_by(PROBE).filter(|&j| row[j].converged).map(|j| cold_solve(swimmer, axis, (i, j), stats)).collect()
+    (0..axis.len())
+        .step_by(PROBE)
+        .filter(|&j| row[j].converged)
+        .map(|j| cold_solve(swimmer, axis, (i, j), stats))
+        .collect()
 }
 
 /// The cold solves at `nodes` (row-major indices of converged nodes), for the flood of
 /// [`Flood`]: what a worker computes for [`Flood::pending`].
-pub fn cold_probes(swimmer: &Swimmer, axis: &[f64], nodes: &[usize], stats: &mut SolverStats) -> Result<Vec<Probe>> {
+pub fn cold_probes(
+    swimmer: &Swimmer,
+    axis: &[f64],
+    nodes: &[usize],
+    stats: &mut SolverStats,
+) -> Result<Vec<Probe>> {
     let m = axis.len();
     nodes
         .iter()
         .map(|&n| match n < m * m {
             true => cold_solve(swimmer, axis, (n / m, n % m), stats),
-            false => Err(Error::param("nodes", format!("node {n} is not on a {m} × {m} grid"))),
+            false => Err(Error::param(
+                "nodes",
+                format!("node {n} is not on a {m} × {m} grid"),
+            )),
         })
         .collect()
 }
@@ -183,10 +226,19 @@ impl Flood {
         let queue = if swimmer.law().is_linear() {
             Vec::new()
         } else {
-            (0..m * m).filter(|&n| on_lattice(mirror::source_node(&sampled, m, n))).collect()
+            (0..m * m)
+                .filter(|&n| on_lattice(mirror::source_node(&sampled, m, n)))
+                .collect()
         };
         let known = probes.iter().map(|p| (p.node, *p)).collect();
-        Flood { m, sampled, known, checked: vec![false; m * m], queue, ambiguous: Vec::new() }
+        Flood {
+            m,
+            sampled,
+            known,
+            checked: vec![false; m * m],
+            queue,
+            ambiguous: Vec::new(),
+        }
     }
 
     /// A at node `n` from the viscous start, and whether that failed, if known: its own cold
@@ -238,7 +290,10 @@ impl Flood {
     pub fn feed(&mut self, probes: &[Probe]) -> Result<()> {
         for p in probes {
             if p.node >= self.m * self.m {
-                return Err(Error::param("probes", format!("node {} is not on a {m} × {m} grid", p.node, m = self.m)));
+                return Err(Error::param(
+                    "probes",
+                    format!("node {} is not on a {m} × {m} grid", p.node, m = self.m),
+                ));
             }
             self.known.insert(p.node, *p);
         }
@@ -249,7 +304,13 @@ impl Flood {
     pub fn finish(mut self, field: &ConnectionField) -> Result<Vec<usize>> {
         let left = self.pending(field);
         if !left.is_empty() {
-            return Err(Error::param("probes", format!("{} nodes of the ambiguity search have no cold solve", left.len())));
+            return Err(Error::param(
+                "probes",
+                format!(
+                    "{} nodes of the ambiguity search have no cold solve",
+                    left.len()
+                ),
+            ));
         }
         self.ambiguous.sort_unstable();
         Ok(self.ambiguous)
@@ -257,7 +318,12 @@ impl Flood {
 }
 
 /// The whole ambiguity search in this thread: [`Flood`] with its cold solves done here.
-pub(crate) fn find_ambiguous(swimmer: &Swimmer, field: &ConnectionField, probes: &[Probe], stats: &mut SolverStats) -> Result<Vec<usize>> {
+pub(crate) fn find_ambiguous(
+    swimmer: &Swimmer,
+    field: &ConnectionField,
+    probes: &[Probe],
+    stats: &mut SolverStats,
+) -> Result<Vec<usize>> {
     let axis = field.grid().axis();
     let mut flood = Flood::new(swimmer, field, probes);
     loop {
@@ -271,8 +337,16 @@ pub(crate) fn find_ambiguous(swimmer: &Swimmer, field: &ConnectionField, probes:
 
 /// True when two connections at one node belong to different branches.
 fn differ(a: &[f64; 6], b: &[f64; 6]) -> bool {
-    let scale = a.iter().chain(b).fold(0.0f64, |s, v| s.max(v.abs())).max(f64::MIN_POSITIVE);
-    a.iter().zip(b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max) > BRANCH_TOLERANCE * scale
+    let scale = a
+        .iter()
+        .chain(b)
+        .fold(0.0f64, |s, v| s.max(v.abs()))
+        .max(f64::MIN_POSITIVE);
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max)
+        > BRANCH_TOLERANCE * scale
 }
 
 /// The error for a grid where most solves failed, naming the likely culprit: the parameter

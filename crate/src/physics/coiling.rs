@@ -89,7 +89,12 @@ pub fn coiling_amplitude(basis: &ShapeBasis) -> Result<Option<f64>> {
 
 /// Refuses a gait (given by its shapes) on which the body crosses itself, naming `flag`
 /// (what the user set: `amplitude`, `to`, `bound`, ...) with its `value` and the limit.
-pub fn require_uncoiled(basis: &ShapeBasis, shapes: impl IntoIterator<Item = [f64; 2]>, flag: &str, value: f64) -> Result<()> {
+pub fn require_uncoiled(
+    basis: &ShapeBasis,
+    shapes: impl IntoIterator<Item = [f64; 2]>,
+    flag: &str,
+    value: f64,
+) -> Result<()> {
     for alpha in shapes {
         if coils(basis, alpha)? {
             let limit = match coiling_amplitude(basis)? {
@@ -138,9 +143,19 @@ mod tests {
         // comes from the same geometry; the crossing itself sets in somewhat below it.
         let basis = ShapeBasis::serpenoid(1.0, 100).unwrap();
         let r = coiling_amplitude(&basis).unwrap().unwrap();
-        assert!(r > 8.0 && r < 2.0 * std::f64::consts::PI.powi(2) * 1.2, "{r}");
-        let err = require_uncoiled(&basis, circle_shapes(1e5, 0.0), "amplitude", 1e5).unwrap_err().to_string();
-        assert!(err.contains("`amplitude`") && err.contains("coils above"), "{err}");
-        assert!(require_uncoiled(&basis, circle_shapes(0.9 * r, 0.0), "amplitude", 0.9 * r).is_ok());
+        assert!(
+            r > 8.0 && r < 2.0 * std::f64::consts::PI.powi(2) * 1.2,
+            "{r}"
+        );
+        let err = require_uncoiled(&basis, circle_shapes(1e5, 0.0), "amplitude", 1e5)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("`amplitude`") && err.contains("coils above"),
+            "{err}"
+        );
+        assert!(
+            require_uncoiled(&basis, circle_shapes(0.9 * r, 0.0), "amplitude", 0.9 * r).is_ok()
+        );
     }
 }

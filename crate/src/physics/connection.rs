@@ -11,9 +11,9 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::grid::{Grid, ScalarField};
-use crate::physics::model::Swimmer;
 use crate::physics::branches;
 use crate::physics::mirror;
+use crate::physics::model::Swimmer;
 use crate::physics::solve::{solve, SolverStats};
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -64,7 +64,11 @@ pub(crate) fn solve_node(
     let ctx = swimmer.contact(alpha, &posture)?;
     let law = swimmer.law();
     let k = dirs.len();
-    let solved = if law.is_odd() && !law.is_linear() && k % 2 == 0 { k / 2 } else { k };
+    let solved = if law.is_odd() && !law.is_linear() && k % 2 == 0 {
+        k / 2
+    } else {
+        k
+    };
     let mut xis = Vec::with_capacity(k);
     let mut converged = true;
     for (d, &dir) in dirs.iter().enumerate().take(solved) {
@@ -118,7 +122,10 @@ pub fn local_connection(
     let dirs = directions(swimmer);
     let node = solve_node(swimmer, alpha, &dirs, &[], stats)?;
     if !node.converged {
-        return Ok(LocalConnection { a: [[f64::NAN; 2]; 3], residual: f64::NAN });
+        return Ok(LocalConnection {
+            a: [[f64::NAN; 2]; 3],
+            residual: f64::NAN,
+        });
     }
     Ok(fit(swimmer.law().is_linear(), &dirs, &node.xis))
 }
@@ -185,7 +192,13 @@ impl ConnectionField {
         stats: &mut SolverStats,
         progress: &mut dyn FnMut(usize, usize),
     ) -> Result<(Self, SampleReport)> {
-        let rows = Self::sample_rows(swimmer, &grid, mirror::sampled_rows(swimmer, grid.m()), stats, progress)?;
+        let rows = Self::sample_rows(
+            swimmer,
+            &grid,
+            mirror::sampled_rows(swimmer, grid.m()),
+            stats,
+            progress,
+        )?;
         let probes = rows.probes.clone();
         Self::from_rows(swimmer, grid, &[rows])?.checked(swimmer, &probes, stats)
     }
@@ -193,7 +206,12 @@ impl ConnectionField {
     /// The checks every assembled field gets, serial or from a worker pool's bands (so both
     /// give the same result and the same solver counts): the refusal of a mostly failed grid,
     /// and the search for ambiguous nodes (from the bands' `probes`, see `ConnectionRows`).
-    pub fn checked(self, swimmer: &Swimmer, probes: &[branches::Probe], stats: &mut SolverStats) -> Result<(Self, SampleReport)> {
+    pub fn checked(
+        self,
+        swimmer: &Swimmer,
+        probes: &[branches::Probe],
+        stats: &mut SolverStats,
+    ) -> Result<(Self, SampleReport)> {
         let failed = self.failed_nodes(swimmer)?;
         let ambiguous = branches::find_ambiguous(swimmer, &self, probes, stats)?;
         Ok((self, SampleReport { failed, ambiguous }))
@@ -223,7 +241,10 @@ impl ConnectionField {
         let axis = grid.axis();
         let m = grid.m();
         if rows.start > rows.end || rows.end > m {
-            return Err(Error::param("rows", format!("{rows:?} is not a range of rows of a {m}-node grid")));
+            return Err(Error::param(
+                "rows",
+                format!("{rows:?} is not a range of rows of a {m}-node grid"),
+            ));
         }
         let dirs = directions(swimmer);
         let linear = swimmer.law().is_linear();
@@ -243,7 +264,11 @@ impl ConnectionField {
             }
             progress(done + 1, rows.len());
         }
-        Ok(ConnectionRows { rows, values, probes })
+        Ok(ConnectionRows {
+            rows,
+            values,
+            probes,
+        })
     }
 
     /// Assembles bands of rows that together cover the sampled rows of `grid` once
@@ -257,7 +282,13 @@ impl ConnectionField {
         let mut covered = vec![false; m];
         for band in bands {
             if band.rows.end > m || band.values.len() != band.rows.len() * m * e {
-                return Err(Error::param("rows", format!("a band of rows {:?} does not fit a {m}-node grid", band.rows)));
+                return Err(Error::param(
+                    "rows",
+                    format!(
+                        "a band of rows {:?} does not fit a {m}-node grid",
+                        band.rows
+                    ),
+                ));
             }
             if band.rows.start < sampled.start {
                 let i = band.rows.start;
@@ -284,10 +315,17 @@ impl ConnectionField {
                 values[c][n] = v;
             }
         }
-        let fields: Vec<ScalarField> = values.into_iter().map(|v| ScalarField::new(grid, v)).collect::<Result<_>>()?;
-        let [xw1, xw2, yw1, yw2, tw1, tw2, residual]: [ScalarField; 7] =
-            fields.try_into().map_err(|_| Error::Internal("connection field count".into()))?;
-        Ok(ConnectionField { entries: [[xw1, xw2], [yw1, yw2], [tw1, tw2]], residual })
+        let fields: Vec<ScalarField> = values
+            .into_iter()
+            .map(|v| ScalarField::new(grid, v))
+            .collect::<Result<_>>()?;
+        let [xw1, xw2, yw1, yw2, tw1, tw2, residual]: [ScalarField; 7] = fields
+            .try_into()
+            .map_err(|_| Error::Internal("connection field count".into()))?;
+        Ok(ConnectionField {
+            entries: [[xw1, xw2], [yw1, yw2], [tw1, tw2]],
+            residual,
+        })
     }
 
     /// The grid.
@@ -319,16 +357,30 @@ mod tests {
     fn straight_body_connection_has_no_net_drive() {
         // At α = 0 the body is straight; bending it along either mode produces only lateral
         // and rotational recoil, never forward thrust (the x row vanishes by symmetry).
-        let s = ModelParams { drag_ratio: Some(2.0), ..Default::default() }.build().unwrap();
+        let s = ModelParams {
+            drag_ratio: Some(2.0),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         let mut st = SolverStats::default();
         let lc = local_connection(&s, [0.0, 0.0], &mut st).unwrap();
-        assert!(lc.a[0][0].abs() < 1e-12 && lc.a[0][1].abs() < 1e-12, "{:?}", lc.a);
+        assert!(
+            lc.a[0][0].abs() < 1e-12 && lc.a[0][1].abs() < 1e-12,
+            "{:?}",
+            lc.a
+        );
         assert_eq!(st.solves, 2);
     }
 
     #[test]
     fn bands_of_rows_assemble_to_the_serial_field_bit_for_bit() {
-        let s = ModelParams { drag_ratio: Some(1.7), ..Default::default() }.build().unwrap();
+        let s = ModelParams {
+            drag_ratio: Some(1.7),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         let grid = Grid::symmetric(7.0, 9).unwrap();
         let mut st = SolverStats::default();
         let serial = ConnectionField::sample(&s, grid, &mut st, &mut |_, _| {}).unwrap();
@@ -338,17 +390,39 @@ mod tests {
             .map(|r| ConnectionField::sample_rows(&s, &grid, r, &mut st, &mut |_, _| {}).unwrap())
             .collect();
         let pooled = ConnectionField::from_rows(&s, grid, &bands[..2]).unwrap();
-        for (a, b) in serial.entries.iter().flatten().zip(pooled.entries.iter().flatten()) {
-            assert!(a.values().iter().zip(b.values()).all(|(x, y)| x.to_bits() == y.to_bits()));
+        for (a, b) in serial
+            .entries
+            .iter()
+            .flatten()
+            .zip(pooled.entries.iter().flatten())
+        {
+            assert!(a
+                .values()
+                .iter()
+                .zip(b.values())
+                .all(|(x, y)| x.to_bits() == y.to_bits()));
         }
-        assert!(ConnectionField::from_rows(&s, grid, &bands[..1]).is_err(), "a missing row is refused");
-        assert!(ConnectionField::from_rows(&s, grid, &bands).is_err(), "an image row is refused");
-        assert!(ConnectionField::from_rows(&s, grid, &[bands[0].clone(), bands[0].clone()]).is_err());
+        assert!(
+            ConnectionField::from_rows(&s, grid, &bands[..1]).is_err(),
+            "a missing row is refused"
+        );
+        assert!(
+            ConnectionField::from_rows(&s, grid, &bands).is_err(),
+            "an image row is refused"
+        );
+        assert!(
+            ConnectionField::from_rows(&s, grid, &[bands[0].clone(), bands[0].clone()]).is_err()
+        );
     }
 
     #[test]
     fn connection_is_linear_in_shape_velocity_for_viscous_drag() {
-        let s = ModelParams { drag_ratio: Some(1.5), ..Default::default() }.build().unwrap();
+        let s = ModelParams {
+            drag_ratio: Some(1.5),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         let mut st = SolverStats::default();
         let alpha = [3.0, -4.0];
         let lc = local_connection(&s, alpha, &mut st).unwrap();

@@ -20,8 +20,8 @@
 //! total normal force ... [was] constant"). Laws that use the load (Coulomb, belly friction)
 //! multiply it by c; wall and viscous forces use c alone. Units: a, b dimensionless; s in BL.
 
-use crate::physics::body::Posture;
 use crate::error::{require_finite, require_positive, Error, Result};
+use crate::physics::body::Posture;
 use crate::physics::rft::NodeContext;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -89,10 +89,14 @@ impl SidewindingContact {
         let c = self.weights(alpha, posture.weights.len() - 1);
         let fraction: f64 = c.iter().zip(&posture.weights).map(|(c, w)| c * w).sum();
         if fraction.is_nan() || fraction < MIN_FRACTION * 0.1 {
-            return Err(Error::Internal(format!("contact fraction {fraction:.2e} at shape {alpha:?}")));
+            return Err(Error::Internal(format!(
+                "contact fraction {fraction:.2e} at shape {alpha:?}"
+            )));
         }
         let load = 1.0 / fraction;
-        Ok(c.into_iter().map(|contact| NodeContext { contact, load }).collect())
+        Ok(c.into_iter()
+            .map(|contact| NodeContext { contact, load })
+            .collect())
     }
 }
 
@@ -120,8 +124,13 @@ mod tests {
         // 1.5 waves: the fraction swings with where the patches fall on the body (0.333–0.646);
         // over a cycle it averages the infinite-body value.
         assert!((mean - expected).abs() < 0.01, "{mean} vs {expected}");
-        let (lo, hi) = fractions.iter().fold((1.0f64, 0.0f64), |(l, h), f| (l.min(*f), h.max(*f)));
-        assert!((lo - 0.333).abs() < 0.005 && (hi - 0.646).abs() < 0.005, "{lo} {hi}");
+        let (lo, hi) = fractions
+            .iter()
+            .fold((1.0f64, 0.0f64), |(l, h), f| (l.min(*f), h.max(*f)));
+        assert!(
+            (lo - 0.333).abs() < 0.005 && (hi - 0.646).abs() < 0.005,
+            "{lo} {hi}"
+        );
     }
 
     #[test]
@@ -131,7 +140,11 @@ mod tests {
         let alpha = [3.0, -5.0];
         let p = posture(&basis, alpha, Frame::Mean).unwrap();
         let ctx = model.contexts(alpha, &p).unwrap();
-        let total: f64 = ctx.iter().zip(&p.weights).map(|(c, w)| c.contact * c.load * w).sum();
+        let total: f64 = ctx
+            .iter()
+            .zip(&p.weights)
+            .map(|(c, w)| c.contact * c.load * w)
+            .sum();
         assert!((total - 1.0).abs() < 1e-12);
         assert!(ctx.iter().all(|c| (0.0..=1.0).contains(&c.contact)));
     }

@@ -30,7 +30,9 @@ use std::ops::Range;
 /// an even K otherwise).
 pub fn is_mirror_symmetric(swimmer: &Swimmer) -> bool {
     let law: &dyn ForceLaw = swimmer.law();
-    law.is_mirror_symmetric() && swimmer.contact_model().is_none() && (law.is_linear() || swimmer.directions().is_multiple_of(2))
+    law.is_mirror_symmetric()
+        && swimmer.contact_model().is_none()
+        && (law.is_linear() || swimmer.directions().is_multiple_of(2))
 }
 
 /// The rows (w₁ indices) of an m × m grid that are solved: from the centre row up for a
@@ -70,8 +72,8 @@ pub fn mirror_entries(values: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::body::Frame;
     use crate::geometry::grid::Grid;
+    use crate::physics::body::Frame;
     use crate::physics::connection::{local_connection, ConnectionField, ConnectionRows};
     use crate::physics::params::ModelParams;
     use crate::physics::solve::SolverStats;
@@ -81,8 +83,16 @@ mod tests {
     /// continuation): for a linear and a nonlinear law, in both frames.
     #[test]
     fn the_connection_at_minus_alpha_is_the_mirror_image() {
-        for (substrate, frame) in [(Substrate::Viscous, Frame::Head), (Substrate::GranularSurface, Frame::Mean), (Substrate::Coulomb, Frame::Head)] {
-            let params = ModelParams { substrate: Some(substrate), frame: Some(frame), ..Default::default() };
+        for (substrate, frame) in [
+            (Substrate::Viscous, Frame::Head),
+            (Substrate::GranularSurface, Frame::Mean),
+            (Substrate::Coulomb, Frame::Head),
+        ] {
+            let params = ModelParams {
+                substrate: Some(substrate),
+                frame: Some(frame),
+                ..Default::default()
+            };
             let swimmer = params.build().unwrap();
             assert!(is_mirror_symmetric(&swimmer), "{substrate:?}");
             let mut st = SolverStats::default();
@@ -93,7 +103,10 @@ mod tests {
                 for c in 0..2 {
                     // Both solves converge to a force residual of 1e-10 of ∫|f| ds; the
                     // images agree to rounding, far inside 1e-9 of the largest entry.
-                    assert!((b[r][c] - sign * a[r][c]).abs() <= 1e-9 * scale, "{substrate:?} {frame:?}: {a:?} vs {b:?}");
+                    assert!(
+                        (b[r][c] - sign * a[r][c]).abs() <= 1e-9 * scale,
+                        "{substrate:?} {frame:?}: {a:?} vs {b:?}"
+                    );
                 }
             }
         }
@@ -103,18 +116,36 @@ mod tests {
     /// its centre, like every sampled row).
     #[test]
     fn image_rows_equal_the_rows_solved_directly() {
-        let swimmer = ModelParams { substrate: Some(Substrate::GranularSurface), ..Default::default() }.build().unwrap();
+        let swimmer = ModelParams {
+            substrate: Some(Substrate::GranularSurface),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         let grid = Grid::symmetric(6.0, 9).unwrap();
         let (mut half, mut all) = (SolverStats::default(), SolverStats::default());
         let field = ConnectionField::sample(&swimmer, grid, &mut half, &mut |_, _| {}).unwrap();
-        let direct = ConnectionField::sample_rows(&swimmer, &grid, 0..9, &mut all, &mut |_, _| {}).unwrap();
-        for (k, node) in direct.values.chunks_exact(ConnectionRows::ENTRIES).enumerate() {
-            let entries: Vec<f64> = field.entries.iter().flatten().map(|f| f.values()[k]).collect();
+        let direct =
+            ConnectionField::sample_rows(&swimmer, &grid, 0..9, &mut all, &mut |_, _| {}).unwrap();
+        for (k, node) in direct
+            .values
+            .chunks_exact(ConnectionRows::ENTRIES)
+            .enumerate()
+        {
+            let entries: Vec<f64> = field
+                .entries
+                .iter()
+                .flatten()
+                .map(|f| f.values()[k])
+                .collect();
             let scale = node[..6].iter().fold(0.0f64, |s, v| s.max(v.abs()));
             for (a, b) in entries.iter().zip(node) {
                 // Converged to 1e-10 of the force scale from mirrored starts; the grid axis
                 // values ±w may differ by an ulp.
-                assert!((a - b).abs() <= 1e-9 * scale, "node {k}: {entries:?} vs {node:?}");
+                assert!(
+                    (a - b).abs() <= 1e-9 * scale,
+                    "node {k}: {entries:?} vs {node:?}"
+                );
             }
         }
         // Rows 4..9 of 9, with their probes: 5/9 of the solves.
@@ -123,20 +154,39 @@ mod tests {
 
     #[test]
     fn sidewinding_contact_has_a_handedness() {
-        let swimmer = ModelParams { substrate: Some(Substrate::Sidewinding), ..Default::default() }.build().unwrap();
+        let swimmer = ModelParams {
+            substrate: Some(Substrate::Sidewinding),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         assert!(!is_mirror_symmetric(&swimmer));
         assert_eq!(sampled_rows(&swimmer, 21), 0..21);
         let mut st = SolverStats::default();
         let a = local_connection(&swimmer, [2.5, -4.0], &mut st).unwrap().a;
         let b = local_connection(&swimmer, [-2.5, 4.0], &mut st).unwrap().a;
-        assert!((b[1][0] - a[1][0]).abs() > 1e-3 * a[1][0].abs(), "the lifted body is not the mirror image: {a:?} {b:?}");
+        assert!(
+            (b[1][0] - a[1][0]).abs() > 1e-3 * a[1][0].abs(),
+            "the lifted body is not the mirror image: {a:?} {b:?}"
+        );
     }
 
     #[test]
     fn odd_direction_counts_sample_every_row() {
-        let swimmer = ModelParams { substrate: Some(Substrate::GranularSubsurface), directions: Some(7), ..Default::default() }.build().unwrap();
+        let swimmer = ModelParams {
+            substrate: Some(Substrate::GranularSubsurface),
+            directions: Some(7),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         assert!(!is_mirror_symmetric(&swimmer));
-        let even = ModelParams { substrate: Some(Substrate::GranularSubsurface), ..Default::default() }.build().unwrap();
+        let even = ModelParams {
+            substrate: Some(Substrate::GranularSubsurface),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         assert_eq!(sampled_rows(&even, 21), 10..21);
         assert_eq!(sampled_rows(&even, 20), 10..20);
     }

@@ -11,7 +11,9 @@ use crate::physics::body::{posture, Frame, Posture, ShapeBasis};
 use crate::physics::contact::SidewindingContact;
 use crate::physics::params::ModelParams;
 use crate::physics::presets;
-use crate::physics::rft::{Coulomb, ForceLaw, GranularSubsurface, GranularSurface, NodeContext, Viscous};
+use crate::physics::rft::{
+    Coulomb, ForceLaw, GranularSubsurface, GranularSurface, NodeContext, Viscous,
+};
 use crate::physics::solve::{body_velocity, SolverStats};
 use crate::physics::substrate::{Substrate, DEFAULT_BASE};
 
@@ -45,7 +47,10 @@ impl ModelParams {
                 v("regularization")?,
             )?),
             Substrate::Sidewinding => {
-                return Err(Error::param("base_substrate", "must be a force law, not `sidewinding`"))
+                return Err(Error::param(
+                    "base_substrate",
+                    "must be a force law, not `sidewinding`",
+                ))
             }
         })
     }
@@ -62,7 +67,10 @@ impl ModelParams {
         if waves * 8.0 > segments as f64 {
             return Err(Error::param(
                 "waves",
-                format!("{waves} waves need at least {} segments (8 per wave), got {segments}", (waves * 8.0).ceil()),
+                format!(
+                    "{waves} waves need at least {} segments (8 per wave), got {segments}",
+                    (waves * 8.0).ceil()
+                ),
             ));
         }
         let basis = ShapeBasis::serpenoid(waves, segments)?;
@@ -88,9 +96,20 @@ pub struct Swimmer {
 
 impl Swimmer {
     /// A swimmer from its parts (for custom laws and PCA-derived bases), in full contact.
-    pub fn new(law: Box<dyn ForceLaw>, basis: ShapeBasis, frame: Frame, directions: usize) -> Result<Self> {
+    pub fn new(
+        law: Box<dyn ForceLaw>,
+        basis: ShapeBasis,
+        frame: Frame,
+        directions: usize,
+    ) -> Result<Self> {
         require_range("directions", directions, 3, 360)?;
-        Ok(Swimmer { law, basis, frame, directions, contact: None })
+        Ok(Swimmer {
+            law,
+            basis,
+            frame,
+            directions,
+            contact: None,
+        })
     }
 
     /// The same swimmer with sidewinding contact.
@@ -172,7 +191,10 @@ impl Swimmer {
     ) -> Result<Vec<[f64; 3]>> {
         let p = self.posture(alpha)?;
         let ctx = self.contact(alpha, &p)?;
-        alpha_dots.iter().map(|&d| body_velocity(self.law.as_ref(), &p, &ctx, d, stats)).collect()
+        alpha_dots
+            .iter()
+            .map(|&d| body_velocity(self.law.as_ref(), &p, &ctx, d, stats))
+            .collect()
     }
 }
 
@@ -182,7 +204,10 @@ mod tests {
 
     #[test]
     fn rejects_bad_values_naming_the_field() {
-        let mut p = ModelParams { drag_ratio: Some(-1.0), ..Default::default() };
+        let mut p = ModelParams {
+            drag_ratio: Some(-1.0),
+            ..Default::default()
+        };
         let msg = p.build().unwrap_err().to_string();
         assert!(msg.contains("drag_ratio"), "{msg}");
         p.drag_ratio = Some(2.0);
@@ -195,7 +220,11 @@ mod tests {
 
     #[test]
     fn mu_fills_only_the_coefficients_not_given() {
-        let p = ModelParams { mu: Some(0.3), mu_backward: Some(0.5), ..Default::default() };
+        let p = ModelParams {
+            mu: Some(0.3),
+            mu_backward: Some(0.5),
+            ..Default::default()
+        };
         let c = Substrate::Coulomb;
         assert_eq!(p.resolved_value(c, "mu_forward"), Ok(0.3));
         assert_eq!(p.resolved_value(c, "mu_backward"), Ok(0.5));

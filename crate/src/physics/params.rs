@@ -170,16 +170,28 @@ impl ModelParams {
     /// Checks every given value against the catalogue, whichever law reads it: a value must
     /// lie in the range of at least one law that has the parameter.
     pub fn validate(&self) -> Result<()> {
-        let all: Vec<_> = substrates().iter().flat_map(|s| s.params).chain(BODY).chain([&MU]).collect();
+        let all: Vec<_> = substrates()
+            .iter()
+            .flat_map(|s| s.params)
+            .chain(BODY)
+            .chain([&MU])
+            .collect();
         for p in &all {
             let Some(v) = self.value(p.key) else { continue };
-            let verdict = all.iter().filter(|q| q.key == p.key).map(|q| q.check(v)).reduce(|a, b| a.or(b));
+            let verdict = all
+                .iter()
+                .filter(|q| q.key == p.key)
+                .map(|q| q.check(v))
+                .reduce(|a, b| a.or(b));
             if let Some(Err(e)) = verdict {
                 return Err(e);
             }
         }
         if self.base_substrate == Some(Substrate::Sidewinding) {
-            return Err(Error::param("base_substrate", "must be a force law, not `sidewinding`"));
+            return Err(Error::param(
+                "base_substrate",
+                "must be a force law, not `sidewinding`",
+            ));
         }
         Ok(())
     }
@@ -191,21 +203,46 @@ mod tests {
 
     #[test]
     fn given_values_win_over_the_base_even_when_they_equal_a_default() {
-        let base = ModelParams { waves: Some(0.73), drag_ratio: Some(1.5), ..Default::default() };
-        let mine = ModelParams { waves: Some(1.0), ..Default::default() };
+        let base = ModelParams {
+            waves: Some(0.73),
+            drag_ratio: Some(1.5),
+            ..Default::default()
+        };
+        let mine = ModelParams {
+            waves: Some(1.0),
+            ..Default::default()
+        };
         let m = mine.over(&base);
         assert_eq!((m.waves, m.drag_ratio), (Some(1.0), Some(1.5)));
     }
 
     #[test]
     fn parses_from_json_and_checks_ranges() {
-        let p: ModelParams = serde_json::from_str(r#"{"drag_ratio": 2, "frame": "head", "substrate": "coulomb"}"#).unwrap();
-        assert_eq!((p.frame(), p.substrate(), p.segments), (Frame::Head, Substrate::Coulomb, None));
+        let p: ModelParams =
+            serde_json::from_str(r#"{"drag_ratio": 2, "frame": "head", "substrate": "coulomb"}"#)
+                .unwrap();
+        assert_eq!(
+            (p.frame(), p.substrate(), p.segments),
+            (Frame::Head, Substrate::Coulomb, None)
+        );
         assert!(p.validate().is_ok());
-        let deep = ModelParams { depth: Some(1e308), ..Default::default() };
+        let deep = ModelParams {
+            depth: Some(1e308),
+            ..Default::default()
+        };
         assert!(deep.validate().unwrap_err().to_string().contains("depth"));
         // 50 cm is beyond the surface law's range but a fine burial depth.
-        assert!(ModelParams { depth: Some(50.0), ..Default::default() }.validate().is_ok());
-        assert!(ModelParams { waves: Some(1e6), ..Default::default() }.validate().is_err());
+        assert!(ModelParams {
+            depth: Some(50.0),
+            ..Default::default()
+        }
+        .validate()
+        .is_ok());
+        assert!(ModelParams {
+            waves: Some(1e6),
+            ..Default::default()
+        }
+        .validate()
+        .is_err());
     }
 }

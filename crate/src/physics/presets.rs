@@ -114,7 +114,12 @@ struct Extras {
 
 /// `mean ± sd` of a table entry as a range.
 fn sd(name: &'static str, mean: f64, sd: f64, source: &'static str) -> Range {
-    Range { name, lo: mean - sd, hi: mean + sd, source }
+    Range {
+        name,
+        lo: mean - sd,
+        hi: mean + sd,
+        source,
+    }
 }
 
 impl Preset {
@@ -137,7 +142,10 @@ fn shown_keys(params: &ModelParams) -> Vec<&'static str> {
     if substrate == Substrate::Sidewinding {
         specs.push(params.base_substrate.unwrap_or(DEFAULT_BASE).spec());
     }
-    specs.iter().flat_map(|s| s.params.iter().map(|p| p.key)).collect()
+    specs
+        .iter()
+        .flat_map(|s| s.params.iter().map(|p| p.key))
+        .collect()
 }
 
 fn make(
@@ -148,7 +156,10 @@ fn make(
     (displacement, displacement_sd): (f64, f64),
     source: &'static str,
 ) -> Preset {
-    let params = ModelParams { waves: Some(waves), ..params };
+    let params = ModelParams {
+        waves: Some(waves),
+        ..params
+    };
     let shown = shown_keys(&params);
     let substrate = params.substrate();
     let values = shown
@@ -162,10 +173,25 @@ fn make(
             params.resolved_value(owner, key).ok().map(|v| (key, v))
         })
         .collect();
-    let none = Length { value: 1.0, unit: "BL" };
+    let none = Length {
+        value: 1.0,
+        unit: "BL",
+    };
     Preset {
-        name, description, waves, values, params, amplitude, displacement, displacement_sd, source,
-        amplitude_sd: 0.0, body_length: none, ranges: Vec::new(), figure: "", track_angle: None,
+        name,
+        description,
+        waves,
+        values,
+        params,
+        amplitude,
+        displacement,
+        displacement_sd,
+        source,
+        amplitude_sd: 0.0,
+        body_length: none,
+        ranges: Vec::new(),
+        figure: "",
+        track_angle: None,
     }
 }
 
@@ -176,12 +202,21 @@ const CM: &str = "cm";
 
 /// The sidewinding contact of the sidewinder presets: a = 15 and the b of a 34 % mean contact.
 fn sidewinding_contact() -> (Option<f64>, Option<f64>) {
-    (Some(15.0), Some(crate::geometry::offset_for_mean_contact(15.0, 0.34)))
+    (
+        Some(15.0),
+        Some(crate::geometry::offset_for_mean_contact(15.0, 0.34)),
+    )
 }
 
 /// A sidewinder on an oak board (Table S2): Coulomb friction with the catalogue's Hu et al. 2009
 /// coefficients under the sidewinding contact.
-fn board(name: &'static str, description: &'static str, waves: (f64, f64), amplitude: (f64, f64), phi: MeanSd) -> Preset {
+fn board(
+    name: &'static str,
+    description: &'static str,
+    waves: (f64, f64),
+    amplitude: (f64, f64),
+    phi: MeanSd,
+) -> Preset {
     let (contact_a, contact_b) = sidewinding_contact();
     let params = ModelParams {
         substrate: Some(Substrate::Sidewinding),
@@ -190,10 +225,24 @@ fn board(name: &'static str, description: &'static str, waves: (f64, f64), ampli
         contact_b,
         ..ModelParams::default()
     };
-    make(name, description, (params, waves.0), amplitude.0, (0.58, 0.05), "Rieser, Chong et al. 2024 Table S2; Hu et al. 2009 (friction)").with(Extras {
+    make(
+        name,
+        description,
+        (params, waves.0),
+        amplitude.0,
+        (0.58, 0.05),
+        "Rieser, Chong et al. 2024 Table S2; Hu et al. 2009 (friction)",
+    )
+    .with(Extras {
         amplitude_sd: amplitude.1,
-        body_length: Length { value: 48.6, unit: CM },
-        ranges: vec![sd("waves", waves.0, waves.1, S2), sd("amplitude", amplitude.0, amplitude.1, S2)],
+        body_length: Length {
+            value: 48.6,
+            unit: CM,
+        },
+        ranges: vec![
+            sd("waves", waves.0, waves.1, S2),
+            sd("amplitude", amplitude.0, amplitude.1, S2),
+        ],
         figure: "9C",
         track_angle: Some(phi),
     })
@@ -325,16 +374,24 @@ pub fn presets() -> &'static [Preset] {
 pub fn preset(name: &str) -> Result<&'static Preset> {
     presets().iter().find(|p| p.name == name).ok_or_else(|| {
         let names: Vec<_> = presets().iter().map(|p| p.name).collect();
-        Error::param("preset", format!("unknown preset `{name}` (one of: {})", names.join(", ")))
+        Error::param(
+            "preset",
+            format!("unknown preset `{name}` (one of: {})", names.join(", ")),
+        )
     })
 }
 
 /// `params` with its preset (if any) filling every field not given; the preset name is kept
 /// out of the result, so resolving twice changes nothing.
 pub fn resolve(params: &ModelParams) -> Result<ModelParams> {
-    let Some(name) = &params.preset else { return Ok(params.clone()) };
+    let Some(name) = &params.preset else {
+        return Ok(params.clone());
+    };
     let base = &preset(name)?.params;
-    Ok(ModelParams { preset: None, ..params.over(base) })
+    Ok(ModelParams {
+        preset: None,
+        ..params.over(base)
+    })
 }
 
 #[cfg(test)]
@@ -344,22 +401,46 @@ mod tests {
     #[test]
     fn every_preset_builds_and_serialises() {
         for p in presets() {
-            let swimmer = ModelParams { preset: Some(p.name.into()), ..Default::default() }.build();
+            let swimmer = ModelParams {
+                preset: Some(p.name.into()),
+                ..Default::default()
+            }
+            .build();
             assert!(swimmer.is_ok(), "{}: {swimmer:?}", p.name);
             assert_eq!(Some(p.waves), p.params.waves);
-            assert!(p.values.len() >= p.params.substrate().spec().params.len(), "{}", p.name);
+            assert!(
+                p.values.len() >= p.params.substrate().spec().params.len(),
+                "{}",
+                p.name
+            );
             let json = serde_json::to_string(p).unwrap();
             assert!(json.contains(p.name));
         }
         assert_eq!(presets().len(), 7);
-        assert_eq!(preset("shovelnose-surface").unwrap().values["mu_forward"], 0.109, "mu fills mu_forward");
+        assert_eq!(
+            preset("shovelnose-surface").unwrap().values["mu_forward"],
+            0.109,
+            "mu fills mu_forward"
+        );
     }
 
     #[test]
     fn explicit_values_override_the_preset_even_at_the_default() {
-        let given = |m: ModelParams| resolve(&ModelParams { preset: Some("c-elegans".into()), ..m }).unwrap();
-        let r = given(ModelParams { waves: Some(1.0), ..Default::default() });
-        assert_eq!((r.substrate, r.drag_ratio, r.waves), (Some(Substrate::Viscous), Some(1.5), Some(1.0)));
+        let given = |m: ModelParams| {
+            resolve(&ModelParams {
+                preset: Some("c-elegans".into()),
+                ..m
+            })
+            .unwrap()
+        };
+        let r = given(ModelParams {
+            waves: Some(1.0),
+            ..Default::default()
+        });
+        assert_eq!(
+            (r.substrate, r.drag_ratio, r.waves),
+            (Some(Substrate::Viscous), Some(1.5), Some(1.0))
+        );
         let r = resolve(&ModelParams {
             preset: Some("sidewinder".into()),
             substrate: Some(Substrate::Viscous),

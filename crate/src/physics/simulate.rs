@@ -11,10 +11,10 @@
 //! Poses are (x, y, θ) in BL and rad, starting from the identity.
 
 use crate::error::{require_range, Error, Result};
-use crate::se2::{bracket, compose, exp};
 use crate::geometry::gait::Gait;
 use crate::physics::model::Swimmer;
 use crate::physics::solve::SolverStats;
+use crate::se2::{bracket, compose, exp};
 
 /// Steps per cycle by default.
 pub const DEFAULT_STEPS: usize = 200;
@@ -91,14 +91,22 @@ mod tests {
 
     #[test]
     fn rk_steps_converge_at_fourth_order() {
-        let s = ModelParams { drag_ratio: Some(2.0), ..Default::default() }.build().unwrap();
+        let s = ModelParams {
+            drag_ratio: Some(2.0),
+            ..Default::default()
+        }
+        .build()
+        .unwrap();
         let gait = Circle::new(6.0, 2.0).unwrap();
         let mut st = SolverStats::default();
         let run = |n: usize, st: &mut SolverStats| simulate(&s, &gait, n, st).unwrap().net;
         let (a, b, c) = (run(25, &mut st), run(50, &mut st), run(800, &mut st));
         let e1 = ((a[0] - c[0]).powi(2) + (a[1] - c[1]).powi(2)).sqrt();
         let e2 = ((b[0] - c[0]).powi(2) + (b[1] - c[1]).powi(2)).sqrt();
-        assert!(e1 / e2 > 10.0, "halving h should cut the error ~16x: {e1} {e2}");
+        assert!(
+            e1 / e2 > 10.0,
+            "halving h should cut the error ~16x: {e1} {e2}"
+        );
         let d = run(DEFAULT_STEPS, &mut st);
         assert_relative_eq!(d[0], c[0], max_relative = 1e-7);
         assert_relative_eq!(d[2], c[2], max_relative = 1e-7, epsilon = 1e-12);

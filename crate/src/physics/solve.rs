@@ -50,8 +50,8 @@
 //! exactly proportional to α̇ > 0 (a gait's displacement per cycle does not depend on its
 //! speed). At U = 0 (no shape change) they give ξ = 0 without a solve.
 
-use crate::physics::body::Posture;
 use crate::error::{Error, Result};
+use crate::physics::body::Posture;
 use crate::physics::rft::{ForceLaw, NodeContext, Viscous};
 use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
@@ -116,17 +116,38 @@ struct Problem<'a> {
 }
 
 impl<'a> Problem<'a> {
-    fn new(law: &'a dyn ForceLaw, posture: &'a Posture, ctx: &'a [NodeContext], alpha_dot: [f64; 2]) -> Self {
+    fn new(
+        law: &'a dyn ForceLaw,
+        posture: &'a Posture,
+        ctx: &'a [NodeContext],
+        alpha_dot: [f64; 2],
+    ) -> Self {
         let u = shape_velocity(posture, alpha_dot);
         let inv_speed = velocity_scale(law, posture, &u).map_or(1.0, |v| 1.0 / v);
-        Problem { law, posture, ctx, u, inv_speed, inv_unit: 1.0 / law.force_unit(), evaluations: std::cell::Cell::new(0) }
+        Problem {
+            law,
+            posture,
+            ctx,
+            u,
+            inv_speed,
+            inv_unit: 1.0 / law.force_unit(),
+            evaluations: std::cell::Cell::new(0),
+        }
     }
 
     /// The same body and motion under another law (the viscous start).
     fn with_law<'b>(&'b self, law: &'b dyn ForceLaw) -> Problem<'b> {
         let inv_speed = velocity_scale(law, self.posture, &self.u).map_or(1.0, |v| 1.0 / v);
         let inv_unit = 1.0 / law.force_unit();
-        Problem { law, posture: self.posture, ctx: self.ctx, u: self.u.clone(), inv_speed, inv_unit, evaluations: std::cell::Cell::new(0) }
+        Problem {
+            law,
+            posture: self.posture,
+            ctx: self.ctx,
+            u: self.u.clone(),
+            inv_speed,
+            inv_unit,
+            evaluations: std::cell::Cell::new(0),
+        }
     }
 
     /// Residual R(ξ) and force scale ∫|f| ds at velocity gain `gain`, both in units of the law's
@@ -140,8 +161,13 @@ impl<'a> Problem<'a> {
         let (mut r0, mut r1, mut r2, mut scale) = (0.0, 0.0, 0.0, 0.0);
         for k in 0..p.pos.len() {
             let [rx, ry] = p.pos[k];
-            let v = [xi[0] - xi[2] * ry + self.u[k][0], xi[1] + xi[2] * rx + self.u[k][1]];
-            let sf = self.law.force([v[0] * inv, v[1] * inv], p.tangent[k], self.ctx[k]);
+            let v = [
+                xi[0] - xi[2] * ry + self.u[k][0],
+                xi[1] + xi[2] * rx + self.u[k][1],
+            ];
+            let sf = self
+                .law
+                .force([v[0] * inv, v[1] * inv], p.tangent[k], self.ctx[k]);
             let w = p.weights[k];
             let f = [sf.f[0] * self.inv_unit, sf.f[1] * self.inv_unit];
             let (fx, fy) = (w * f[0], w * f[1]);
@@ -196,7 +222,11 @@ fn velocity_scale(law: &dyn ForceLaw, p: &Posture, u: &[[f64; 2]]) -> Option<f64
     if !law.rate_independent() {
         return None;
     }
-    let u2: f64 = u.iter().zip(&p.weights).map(|(v, w)| w * (v[0] * v[0] + v[1] * v[1])).sum();
+    let u2: f64 = u
+        .iter()
+        .zip(&p.weights)
+        .map(|(v, w)| w * (v[0] * v[0] + v[1] * v[1]))
+        .sum();
     (u2 > 0.0).then(|| u2.sqrt())
 }
 
@@ -237,7 +267,9 @@ pub fn solve(
     stats: &mut SolverStats,
 ) -> Result<Solution> {
     if ctx.len() != posture.pos.len() {
-        return Err(Error::Internal("contact vector does not match the body nodes".into()));
+        return Err(Error::Internal(
+            "contact vector does not match the body nodes".into(),
+        ));
     }
     if !alpha_dot.iter().all(|a| a.is_finite()) {
         return Err(Error::param("shape velocity", "must be finite"));
@@ -256,15 +288,27 @@ pub fn solve(
 }
 
 fn solve_problem(problem: &Problem, starts: &[[f64; 3]], rejected: &mut u64) -> Result<Solution> {
-    let done = |xi: Vector3<f64>| Solution { xi: [xi[0], xi[1], xi[2]], converged: true };
+    let done = |xi: Vector3<f64>| Solution {
+        xi: [xi[0], xi[1], xi[2]],
+        converged: true,
+    };
     if problem.law.is_linear() {
         return Ok(done(problem.linear_solve()?));
     }
-    if problem.law.rate_independent() && velocity_scale(problem.law, problem.posture, &problem.u).is_none() {
+    if problem.law.rate_independent()
+        && velocity_scale(problem.law, problem.posture, &problem.u).is_none()
+    {
         return Ok(done(Vector3::zeros()));
     }
     for s in starts.iter().filter(|s| s.iter().all(|v| v.is_finite())) {
-        let (xi, ok) = problem.newton(Vector3::from(*s), 1.0, TOLERANCE, DIRECT_ITERATIONS, false, rejected);
+        let (xi, ok) = problem.newton(
+            Vector3::from(*s),
+            1.0,
+            TOLERANCE,
+            DIRECT_ITERATIONS,
+            false,
+            rejected,
+        );
         if ok {
             return Ok(done(xi));
         }
@@ -278,7 +322,10 @@ fn solve_problem(problem: &Problem, starts: &[[f64; 3]], rejected: &mut u64) -> 
     }
     match problem.continuation(fallback, rejected) {
         Some(xi) => Ok(done(xi)),
-        None => Ok(Solution { xi: [fallback[0], fallback[1], fallback[2]], converged: false }),
+        None => Ok(Solution {
+            xi: [fallback[0], fallback[1], fallback[2]],
+            converged: false,
+        }),
     }
 }
 
@@ -327,6 +374,9 @@ mod tests {
         let mut stats = SolverStats::default();
         let xi = body_velocity(&law, &p, &full(&p), [1.0, 0.0], &mut stats).unwrap();
         let (res, scale) = residual(&law, &p, &full(&p), [1.0, 0.0], xi);
-        assert!(res.iter().all(|r| r.abs() < 1e-12 * scale), "{res:?} {scale}");
+        assert!(
+            res.iter().all(|r| r.abs() < 1e-12 * scale),
+            "{res:?} {scale}"
+        );
     }
 }

@@ -45,10 +45,16 @@ impl Substrate {
 
     /// The substrate called `name`.
     pub fn from_name(name: &str) -> Result<Self> {
-        Self::ALL.into_iter().find(|s| s.name() == name).ok_or_else(|| {
-            let names: Vec<_> = Self::ALL.iter().map(|s| s.name()).collect();
-            Error::param("substrate", format!("unknown substrate `{name}` (one of: {})", names.join(", ")))
-        })
+        Self::ALL
+            .into_iter()
+            .find(|s| s.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<_> = Self::ALL.iter().map(|s| s.name()).collect();
+                Error::param(
+                    "substrate",
+                    format!("unknown substrate `{name}` (one of: {})", names.join(", ")),
+                )
+            })
     }
 
     /// Its catalogue entry.
@@ -85,15 +91,26 @@ pub struct Param {
 impl Param {
     /// `value` if it lies in the range, else a parameter error naming the key and the range.
     pub fn check(&self, value: f64) -> Result<f64> {
-        let low_ok = if self.min_exclusive { value > self.min } else { value >= self.min };
+        let low_ok = if self.min_exclusive {
+            value > self.min
+        } else {
+            value >= self.min
+        };
         if value.is_finite() && low_ok && value <= self.max {
             return Ok(value);
         }
         let open = if self.min_exclusive { "(" } else { "[" };
-        let unit = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
         Err(Error::param(
             self.key,
-            format!("must be in {open}{}, {}]{unit} ({}), got {value}", self.min, self.max, self.description),
+            format!(
+                "must be in {open}{}, {}]{unit} ({}), got {value}",
+                self.min, self.max, self.description
+            ),
         ))
     }
 
@@ -120,16 +137,45 @@ pub struct SubstrateSpec {
     pub params: &'static [Param],
 }
 
-const fn param(key: &'static str, label: &'static str, unit: &'static str, default: f64, range: (f64, f64)) -> Param {
-    Param { key, label, unit, default, min: range.0, min_exclusive: false, max: range.1, description: "", source: "" }
+const fn param(
+    key: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    default: f64,
+    range: (f64, f64),
+) -> Param {
+    Param {
+        key,
+        label,
+        unit,
+        default,
+        min: range.0,
+        min_exclusive: false,
+        max: range.1,
+        description: "",
+        source: "",
+    }
 }
 
-const fn positive(key: &'static str, label: &'static str, unit: &'static str, default: f64, max: f64) -> Param {
-    Param { min_exclusive: true, ..param(key, label, unit, default, (0.0, max)) }
+const fn positive(
+    key: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    default: f64,
+    max: f64,
+) -> Param {
+    Param {
+        min_exclusive: true,
+        ..param(key, label, unit, default, (0.0, max))
+    }
 }
 
 const fn about(p: Param, description: &'static str, source: &'static str) -> Param {
-    Param { description, source, ..p }
+    Param {
+        description,
+        source,
+        ..p
+    }
 }
 
 /// Friction coefficients above 5 are not kinetic friction of skin on any natural ground.
@@ -156,7 +202,13 @@ const VISCOUS: &[Param] = &[DRAG_RATIO];
 
 const SUBSURFACE: &[Param] = &[
     about(
-        positive("depth", "depth", "cm", granular_subsurface::REFERENCE_DEPTH, 100.0),
+        positive(
+            "depth",
+            "depth",
+            "cm",
+            granular_subsurface::REFERENCE_DEPTH,
+            100.0,
+        ),
         "burial depth; forces scale linearly with depth (hydrostatic-like granular stress)",
         "Maladen et al. 2009 (the fit was measured at 7.6 cm)",
     ),
@@ -165,9 +217,21 @@ const SUBSURFACE: &[Param] = &[
         "normal force coefficient of the fit, F⊥ = C_S sin β₀",
         "Maladen et al. 2009",
     ),
-    about(positive("c_f", "C_F", "F/len", 1.34, 1e3), "tangential drag coefficient, F∥ = C_F cos ψ + C_L (1 − sin ψ)", "Maladen et al. 2009"),
-    about(param("c_l", "C_L", "F/len", -0.82, (-1e3, 1e3)), "tangential correction of the fit; C_F + C_L ≥ 0", "Maladen et al. 2009"),
-    about(positive("gamma", "γ", "", 2.79, 100.0), "shape factor of the normal force, tan β₀ = γ sin ψ", "Maladen et al. 2009"),
+    about(
+        positive("c_f", "C_F", "F/len", 1.34, 1e3),
+        "tangential drag coefficient, F∥ = C_F cos ψ + C_L (1 − sin ψ)",
+        "Maladen et al. 2009",
+    ),
+    about(
+        param("c_l", "C_L", "F/len", -0.82, (-1e3, 1e3)),
+        "tangential correction of the fit; C_F + C_L ≥ 0",
+        "Maladen et al. 2009",
+    ),
+    about(
+        positive("gamma", "γ", "", 2.79, 100.0),
+        "shape factor of the normal force, tan β₀ = γ sin ψ",
+        "Maladen et al. 2009",
+    ),
     REGULARIZATION,
 ];
 
@@ -193,9 +257,21 @@ const SURFACE: &[Param] = &[
 ];
 
 const COULOMB: &[Param] = &[
-    about(param("mu_forward", "μ forward", "", 0.11, (0.0, MU_MAX)), "kinetic friction moving towards the head", "Hu et al. 2009 (milk snake)"),
-    about(param("mu_backward", "μ backward", "", 0.14, (0.0, MU_MAX)), "kinetic friction moving towards the tail", "Hu et al. 2009 (milk snake)"),
-    about(param("mu_transverse", "μ transverse", "", 0.19, (0.0, MU_MAX)), "kinetic friction sliding sideways", "Hu et al. 2009 (milk snake)"),
+    about(
+        param("mu_forward", "μ forward", "", 0.11, (0.0, MU_MAX)),
+        "kinetic friction moving towards the head",
+        "Hu et al. 2009 (milk snake)",
+    ),
+    about(
+        param("mu_backward", "μ backward", "", 0.14, (0.0, MU_MAX)),
+        "kinetic friction moving towards the tail",
+        "Hu et al. 2009 (milk snake)",
+    ),
+    about(
+        param("mu_transverse", "μ transverse", "", 0.19, (0.0, MU_MAX)),
+        "kinetic friction sliding sideways",
+        "Hu et al. 2009 (milk snake)",
+    ),
     about(
         param("weight", "weight", "W", 1.0, (0.0, 1e3)),
         "weight per unit length, in units of W (ξ does not depend on it)",
@@ -282,7 +358,8 @@ static CATALOGUE: [SubstrateSpec; 5] = [
     SubstrateSpec {
         name: "sidewinding",
         label: "sidewinding (changing contact)",
-        description: "a base law weighted by the contact c(s) = 1/(1 + exp(δ(s) + b)), constant total weight",
+        description:
+            "a base law weighted by the contact c(s) = 1/(1 + exp(δ(s) + b)), constant total weight",
         source: "Rieser, Chong et al. 2024 SI; Astley et al. 2015",
         interactive_grid: 21,
         params: CONTACT,
@@ -296,9 +373,18 @@ pub fn substrates() -> &'static [SubstrateSpec] {
 
 /// The parameter `key` of `substrate` (for sidewinding, the contact's).
 pub fn param_of(substrate: Substrate, key: &str) -> Result<&'static Param> {
-    substrate.spec().params.iter().chain(BODY).find(|p| p.key == key).ok_or_else(|| {
-        Error::Internal(format!("catalogue: `{}` has no parameter `{key}`", substrate.name()))
-    })
+    substrate
+        .spec()
+        .params
+        .iter()
+        .chain(BODY)
+        .find(|p| p.key == key)
+        .ok_or_else(|| {
+            Error::Internal(format!(
+                "catalogue: `{}` has no parameter `{key}`",
+                substrate.name()
+            ))
+        })
 }
 
 #[cfg(test)]
@@ -309,11 +395,18 @@ mod tests {
     fn every_default_lies_in_its_range_and_is_documented() {
         for p in CATALOGUE.iter().flat_map(|s| s.params).chain(BODY) {
             assert_eq!(p.check(p.default), Ok(p.default), "{}", p.key);
-            assert!(!p.description.is_empty() && !p.source.is_empty() && !p.label.is_empty(), "{}", p.key);
+            assert!(
+                !p.description.is_empty() && !p.source.is_empty() && !p.label.is_empty(),
+                "{}",
+                p.key
+            );
         }
         for s in Substrate::ALL {
             assert_eq!(Substrate::from_name(s.name()), Ok(s));
-            assert_eq!(serde_json::to_string(&s).unwrap(), format!("\"{}\"", s.name()));
+            assert_eq!(
+                serde_json::to_string(&s).unwrap(),
+                format!("\"{}\"", s.name())
+            );
         }
         assert!(Substrate::from_name("honey").is_err());
     }
@@ -321,8 +414,14 @@ mod tests {
     #[test]
     fn out_of_range_values_name_the_key_and_range() {
         let err = DRAG_RATIO.check(0.0).unwrap_err().to_string();
-        assert!(err.contains("drag_ratio") && err.contains("(0, 100]"), "{err}");
-        assert!(param_of(Substrate::GranularSubsurface, "depth").unwrap().check(1e308).is_err());
+        assert!(
+            err.contains("drag_ratio") && err.contains("(0, 100]"),
+            "{err}"
+        );
+        assert!(param_of(Substrate::GranularSubsurface, "depth")
+            .unwrap()
+            .check(1e308)
+            .is_err());
         assert!(DRAG_RATIO.check(f64::NAN).is_err());
         assert_eq!(param_of(Substrate::Viscous, "waves").unwrap().default, 1.0);
     }

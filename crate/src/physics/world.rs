@@ -10,7 +10,9 @@
 //! frequency is fps / frames_per_cycle Hz. Output: the `geophase-midlines/1` JSON that
 //! [`crate::kinematics::midline`] reads, one trial, frames head first.
 
-use crate::error::{require_finite, require_non_negative, require_positive, require_range, Error, Result};
+use crate::error::{
+    require_finite, require_non_negative, require_positive, require_range, Error, Result,
+};
 use crate::geometry::gait::{Circle, Gait};
 use crate::kinematics::synthetic::SplitMix;
 use crate::physics::model::Swimmer;
@@ -77,23 +79,37 @@ fn check(o: &WorldOptions) -> Result<()> {
     require_finite("heading", o.heading)?;
     require_non_negative("noise", o.noise)?;
     if o.noise > 1.0 {
-        return Err(Error::param("noise", format!("must be ≤ 1 body length, got {}", o.noise)));
+        return Err(Error::param(
+            "noise",
+            format!("must be ≤ 1 body length, got {}", o.noise),
+        ));
     }
     if o.cycles * o.frames_per_cycle > MAX_FRAMES {
-        return Err(Error::param("cycles", format!("cycles × frames_per_cycle must be ≤ {MAX_FRAMES}")));
+        return Err(Error::param(
+            "cycles",
+            format!("cycles × frames_per_cycle must be ≤ {MAX_FRAMES}"),
+        ));
     }
     let steps = o.frames_per_cycle * o.substeps;
     if steps > STEPS.1 {
         return Err(Error::param(
             "substeps",
-            format!("frames_per_cycle × substeps must be ≤ {} RK steps per cycle", STEPS.1),
+            format!(
+                "frames_per_cycle × substeps must be ≤ {} RK steps per cycle",
+                STEPS.1
+            ),
         ));
     }
     Ok(())
 }
 
 /// Runs the circle gait (`amplitude`, `offset`) of `swimmer` for `o.cycles` cycles.
-pub fn world_midlines(swimmer: &Swimmer, amplitude: f64, offset: f64, o: &WorldOptions) -> Result<WorldRun> {
+pub fn world_midlines(
+    swimmer: &Swimmer,
+    amplitude: f64,
+    offset: f64,
+    o: &WorldOptions,
+) -> Result<WorldRun> {
     check(o)?;
     let gait = Circle::new(amplitude, offset)?;
     let steps = o.frames_per_cycle * o.substeps;
@@ -136,7 +152,9 @@ pub fn world_midlines(swimmer: &Swimmer, amplitude: f64, offset: f64, o: &WorldO
 impl WorldRun {
     /// The run as a `geophase-midlines/1` document (units `BL`, the frame rate and times).
     pub fn to_json(&self, fps: f64, name: &str) -> String {
-        let mut out = String::with_capacity(self.frames.len() * self.frames.first().map_or(0, Vec::len) * 48 + 256);
+        let mut out = String::with_capacity(
+            self.frames.len() * self.frames.first().map_or(0, Vec::len) * 48 + 256,
+        );
         out.push_str(&format!(
             "{{\"format\":\"{}\",\"units\":\"BL\",\"fps\":{},\"trials\":[{{\"name\":{},\"t\":[",
             crate::kinematics::midline::json::FORMAT,
@@ -151,7 +169,12 @@ impl WorldRun {
         for (k, f) in self.frames.iter().enumerate() {
             out.push_str(if k > 0 { ",[" } else { "[" });
             for (j, p) in f.iter().enumerate() {
-                out.push_str(&format!("{}[{},{}]", if j > 0 { "," } else { "" }, p[0], p[1]));
+                out.push_str(&format!(
+                    "{}[{},{}]",
+                    if j > 0 { "," } else { "" },
+                    p[0],
+                    p[1]
+                ));
             }
             out.push(']');
         }
@@ -181,8 +204,13 @@ mod tests {
     fn mean_pose(p: &[[f64; 2]]) -> [f64; 3] {
         let n = p.len() - 1;
         let w = |j: usize| if j == 0 || j == n { 0.5 } else { 1.0 } / n as f64;
-        let c = (0..=n).fold([0.0, 0.0], |a, j| [a[0] + w(j) * p[j][0], a[1] + w(j) * p[j][1]]);
-        let mut th: Vec<f64> = p.windows(2).map(|q| (q[0][1] - q[1][1]).atan2(q[0][0] - q[1][0])).collect();
+        let c = (0..=n).fold([0.0, 0.0], |a, j| {
+            [a[0] + w(j) * p[j][0], a[1] + w(j) * p[j][1]]
+        });
+        let mut th: Vec<f64> = p
+            .windows(2)
+            .map(|q| (q[0][1] - q[1][1]).atan2(q[0][0] - q[1][0]))
+            .collect();
         crate::kinematics::curvature::unwrap(&mut th);
         [c[0], c[1], th.iter().sum::<f64>() / th.len() as f64]
     }
@@ -200,7 +228,10 @@ mod tests {
         // The mean frame at the cycle starts: g₀ = (0, 0, 0.7) up to the chord-angle mean's
         // O(ds²) difference from the trapezoid mean of θ (101 nodes: ~1e-4).
         let g0 = mean_pose(&run.frames[0]);
-        assert!(g0[0].abs() < 1e-12 && g0[1].abs() < 1e-12 && (g0[2] - 0.7).abs() < 1e-3, "{g0:?}");
+        assert!(
+            g0[0].abs() < 1e-12 && g0[1].abs() < 1e-12 && (g0[2] - 0.7).abs() < 1e-3,
+            "{g0:?}"
+        );
         let g2 = mean_pose(&run.frames[40]);
         let rel = compose(inverse(mean_pose(&run.frames[20])), g2);
         // Same shape at both ends: the relative pose is the net pose exactly (the angle's
@@ -208,7 +239,11 @@ mod tests {
         for i in 0..3 {
             assert!((rel[i] - run.net[i]).abs() < 1e-9, "{rel:?} {:?}", run.net);
         }
-        assert!(run.net[0] > 0.05, "a head-to-tail wave swims forward: {:?}", run.net);
+        assert!(
+            run.net[0] > 0.05,
+            "a head-to-tail wave swims forward: {:?}",
+            run.net
+        );
         assert!((run.t[20] - 20.0 / o.fps).abs() < 1e-15);
     }
 
@@ -221,7 +256,8 @@ mod tests {
             ..Default::default()
         };
         let run = world_midlines(&swimmer(), 6.0, 1.0, &o).unwrap();
-        let trials = crate::kinematics::midline::json::read("run.json", &run.to_json(o.fps, "rft")).unwrap();
+        let trials =
+            crate::kinematics::midline::json::read("run.json", &run.to_json(o.fps, "rft")).unwrap();
         assert_eq!(trials.len(), 1);
         let f = &trials[0].frames;
         assert_eq!(f.len(), 8);
@@ -233,7 +269,9 @@ mod tests {
     #[test]
     fn bad_options_are_refused_with_their_name() {
         let bad = |o: WorldOptions, key: &str| {
-            let e = world_midlines(&swimmer(), 6.0, 0.0, &o).unwrap_err().to_string();
+            let e = world_midlines(&swimmer(), 6.0, 0.0, &o)
+                .unwrap_err()
+                .to_string();
             assert!(e.contains(key), "{e}");
         };
         bad(

@@ -15,11 +15,16 @@ fn csv_frames(frames: &[Vec<[f64; 2]>]) -> String {
 }
 
 fn wave(f: usize, m: usize) -> Vec<[f64; 2]> {
-    (0..m).map(|j| [j as f64, (0.5 * j as f64 + 0.3 * f as f64).sin()]).collect()
+    (0..m)
+        .map(|j| [j as f64, (0.5 * j as f64 + 0.3 * f as f64).sin()])
+        .collect()
 }
 
 fn run(name: &str, text: &str) -> Result<PcaReport, Error> {
-    analyze(&[(name.to_string(), text.to_string())], &PcaOptions::default())
+    analyze(
+        &[(name.to_string(), text.to_string())],
+        &PcaOptions::default(),
+    )
 }
 
 fn err(name: &str, text: &str) -> String {
@@ -37,20 +42,38 @@ fn err(name: &str, text: &str) -> String {
 #[test]
 fn malformed_csv() {
     let e = err("a.csv", "frame,point,x,y\n0,0,1,2\n0,1,1\n");
-    assert!(e.starts_with("a.csv:3:") && e.contains("malformed CSV"), "{e}");
+    assert!(
+        e.starts_with("a.csv:3:") && e.contains("malformed CSV"),
+        "{e}"
+    );
     let e = err("b.csv", "frame,point,x,y\n0,0,1,2\n0,1,abc,2\n");
-    assert!(e.starts_with("b.csv:3:") && e.contains("field `x`") && e.contains("abc"), "{e}");
+    assert!(
+        e.starts_with("b.csv:3:") && e.contains("field `x`") && e.contains("abc"),
+        "{e}"
+    );
     let e = err("c.csv", "frame,point,a,y\n0,0,1,2\n");
     assert!(e.starts_with("c.csv:1:") && e.contains("no x"), "{e}");
-    let e = err("d.csv", "frame,point,x,y\n0,0,1,2\n0,0,1,3\n0,2,1,4\n0,3,1,5\n");
-    assert!(e.starts_with("d.csv:3:") && e.contains("field `point`") && e.contains("twice"), "{e}");
+    let e = err(
+        "d.csv",
+        "frame,point,x,y\n0,0,1,2\n0,0,1,3\n0,2,1,4\n0,3,1,5\n",
+    );
+    assert!(
+        e.starts_with("d.csv:3:") && e.contains("field `point`") && e.contains("twice"),
+        "{e}"
+    );
     let e = err("e.csv", "frame,point,x,y\n");
     assert!(e.contains("no data rows"), "{e}");
     let e = err("f.csv", "frame,point,x,y\n,0,1,2\n");
-    assert!(e.starts_with("f.csv:2:") && e.contains("field `frame` is empty"), "{e}");
+    assert!(
+        e.starts_with("f.csv:2:") && e.contains("field `frame` is empty"),
+        "{e}"
+    );
     // A second `x` column (case and padding ignored, as the lookup ignores them): both positions.
     let e = err("g.csv", "frame,point,x,y, X \n0,0,1,2,3\n");
-    assert!(e.starts_with("g.csv:1:") && e.contains("columns 3 and 5 of the header are both named `X`"), "{e}");
+    assert!(
+        e.starts_with("g.csv:1:") && e.contains("columns 3 and 5 of the header are both named `X`"),
+        "{e}"
+    );
     // Line numbers under CR-only line ends: the bad row is on line 3.
     let e = err("h.csv", "frame,point,x,y\r0,0,1,2\r0,1,abc,2\r");
     assert!(e.starts_with("h.csv:3:"), "{e}");
@@ -63,7 +86,10 @@ fn nan_is_missing_inf_is_an_error() {
     let rep = run("nan.csv", &with_nan).unwrap();
     assert_eq!((rep.frames_missing, rep.frames_used), (1, 2));
     let e = err("inf.csv", &good.replacen("0,3,3,", "0,3,inf,", 1));
-    assert!(e.starts_with("inf.csv:5:") && e.contains("field `x`") && e.contains("infinite"), "{e}");
+    assert!(
+        e.starts_with("inf.csv:5:") && e.contains("field `x`") && e.contains("infinite"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -71,7 +97,10 @@ fn too_few_or_inconsistent_points() {
     let e = err("few.csv", &csv_frames(&[wave(0, 3), wave(1, 3)]));
     assert!(e.contains("3 points per frame, at least 4"), "{e}");
     let e = err("mixed.csv", &csv_frames(&[wave(0, 8), wave(1, 7)]));
-    assert!(e.contains("frame 1 (line/record 10) has 7 points, earlier frames have 8"), "{e}");
+    assert!(
+        e.contains("frame 1 (line/record 10) has 7 points, earlier frames have 8"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -79,30 +108,56 @@ fn degenerate_frames_are_skipped_then_refused() {
     let mut frames = vec![wave(0, 8), wave(1, 8), wave(2, 8)];
     frames[1][4] = frames[1][3];
     let rep = run("dup.csv", &csv_frames(&frames)).unwrap();
-    assert_eq!((rep.frames_degenerate, rep.frames_used, rep.frames_skipped), (1, 2, 1));
+    assert_eq!(
+        (rep.frames_degenerate, rep.frames_used, rep.frames_skipped),
+        (1, 2, 1)
+    );
     let still = vec![[1.0, 1.0]; 8];
-    let e = err("zero.csv", &csv_frames(&[still.clone(), still.clone(), still]));
-    assert!(e.contains("3 are degenerate") && e.contains("frame 0 (line/record 2): point 1 duplicates point 0"), "{e}");
+    let e = err(
+        "zero.csv",
+        &csv_frames(&[still.clone(), still.clone(), still]),
+    );
+    assert!(
+        e.contains("3 are degenerate")
+            && e.contains("frame 0 (line/record 2): point 1 duplicates point 0"),
+        "{e}"
+    );
 }
 
 #[test]
 fn all_frames_missing() {
-    let text = "frame,point,x,y\n0,0,,\n0,1,,\n0,2,,\n0,3,,\n1,0,NA,NA\n1,1,NA,NA\n1,2,NA,NA\n1,3,NA,NA\n";
+    let text =
+        "frame,point,x,y\n0,0,,\n0,1,,\n0,2,,\n0,3,,\n1,0,NA,NA\n1,1,NA,NA\n1,2,NA,NA\n1,3,NA,NA\n";
     let e = err("empty.csv", text);
-    assert!(e.contains("at least 2 frames are needed (found 0 usable of 2: 2 have a missing point"), "{e}");
+    assert!(
+        e.contains("at least 2 frames are needed (found 0 usable of 2: 2 have a missing point"),
+        "{e}"
+    );
 }
 
 #[test]
 fn json_formats() {
     let e = err("bad.wcon", "{\"units\": {\"t\": \"s\"},\n \"data\": [ }");
-    assert!(e.starts_with("bad.wcon:2:") && e.contains("invalid JSON"), "{e}");
+    assert!(
+        e.starts_with("bad.wcon:2:") && e.contains("invalid JSON"),
+        "{e}"
+    );
     let e = err("nounits.wcon", r#"{"data": []}"#);
     assert!(e.contains("no `units`"), "{e}");
-    let e = err("unit.wcon", r#"{"units": {"t": "s", "x": "furlong", "y": "mm"}, "data": []}"#);
-    assert!(e.contains("field `x`") && e.contains("unknown unit `furlong`"), "{e}");
+    let e = err(
+        "unit.wcon",
+        r#"{"units": {"t": "s", "x": "furlong", "y": "mm"}, "data": []}"#,
+    );
+    assert!(
+        e.contains("field `x`") && e.contains("unknown unit `furlong`"),
+        "{e}"
+    );
     let rec = r#"{"units": {"t": "s", "x": "mm", "y": "mm"}, "data": [{"id": "1", "t": [0, 1], "x": [[1, 2, 3, 4], [1, 2, 3, 4]], "y": [[1, 2, 3]]}]}"#;
     let e = err("len.wcon", rec);
-    assert!(e.contains("data record 1, field `y`") && e.contains("`t` has 2"), "{e}");
+    assert!(
+        e.contains("data record 1, field `y`") && e.contains("`t` has 2"),
+        "{e}"
+    );
     let rec = r#"{"units": {"t": "s", "x": "mm", "y": "mm"}, "data": [{"id": "1", "t": [0], "x": [[1, 2, "a", 4]], "y": [[1, 2, 3, 4]]}]}"#;
     let e = err("str.wcon", rec);
     assert!(e.contains("data record 1, field `x`: time 0"), "{e}");
@@ -114,10 +169,16 @@ fn json_formats() {
 #[test]
 fn dlc_headers() {
     let e = err("dlc.csv", "scorer,a,a\ncoords,x,y\n0,1,2\n");
-    assert!(e.starts_with("dlc.csv:2:") && e.contains("bodyparts"), "{e}");
+    assert!(
+        e.starts_with("dlc.csv:2:") && e.contains("bodyparts"),
+        "{e}"
+    );
     let bad = "scorer,a,a,a,a,a,a,a,a\nbodyparts,p,p,q,q,r,r,s,s\ncoords,x,y,x,y,x,y,x,y\n0,1,2,3,4,5,6,oops,8\n";
     let e = err("dlc2.csv", bad);
-    assert!(e.starts_with("dlc2.csv:4:") && e.contains("field `s.x`"), "{e}");
+    assert!(
+        e.starts_with("dlc2.csv:4:") && e.contains("field `s.x`"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -125,11 +186,39 @@ fn bad_parameters() {
     let text = csv_frames(&[wave(0, 8), wave(1, 8)]);
     let f = [("p.csv".to_string(), text)];
     let bad = |o: PcaOptions| analyze(&f, &o).unwrap_err().to_string();
-    assert!(bad(PcaOptions { points: 3, ..Default::default() }).contains("`points`"));
-    assert!(bad(PcaOptions { modes: 0, ..Default::default() }).contains("`modes`"));
-    assert!(bad(PcaOptions { format: "xls".into(), ..Default::default() }).contains("`format`"));
-    assert!(bad(PcaOptions { lambda_s_mode: "user".into(), ..Default::default() }).contains("`lambda_s`"));
-    assert!(bad(PcaOptions { fps: Some(0.0), ..Default::default() }).contains("`fps`"));
-    assert!(bad(PcaOptions { head: "middle".into(), ..Default::default() }).contains("`head`"));
-    assert!(bad(PcaOptions { smooth: Some(f64::NAN), ..Default::default() }).contains("`smooth`"));
+    assert!(bad(PcaOptions {
+        points: 3,
+        ..Default::default()
+    })
+    .contains("`points`"));
+    assert!(bad(PcaOptions {
+        modes: 0,
+        ..Default::default()
+    })
+    .contains("`modes`"));
+    assert!(bad(PcaOptions {
+        format: "xls".into(),
+        ..Default::default()
+    })
+    .contains("`format`"));
+    assert!(bad(PcaOptions {
+        lambda_s_mode: "user".into(),
+        ..Default::default()
+    })
+    .contains("`lambda_s`"));
+    assert!(bad(PcaOptions {
+        fps: Some(0.0),
+        ..Default::default()
+    })
+    .contains("`fps`"));
+    assert!(bad(PcaOptions {
+        head: "middle".into(),
+        ..Default::default()
+    })
+    .contains("`head`"));
+    assert!(bad(PcaOptions {
+        smooth: Some(f64::NAN),
+        ..Default::default()
+    })
+    .contains("`smooth`"));
 }

@@ -17,18 +17,32 @@ fn long_csv() -> Vec<u8> {
     let mut rows = Vec::new();
     for (trial, shown) in [("é", "é"), ("日本", "\"日本\"")] {
         for f in 0..30 {
-            let order: Vec<usize> = if f == 5 { (0..12).rev().collect() } else { (0..12).collect() };
+            let order: Vec<usize> = if f == 5 {
+                (0..12).rev().collect()
+            } else {
+                (0..12).collect()
+            };
             for j in order {
                 let x = j as f64 * 0.1 + f as f64 * 1e-3;
                 let y = (0.5 * j as f64 + 0.2 * f as f64).sin() * 0.05;
-                let y = if (f, j) == (7, 4) { "NaN".to_string() } else { format!("{y:.9}") };
+                let y = if (f, j) == (7, 4) {
+                    "NaN".to_string()
+                } else {
+                    format!("{y:.9}")
+                };
                 rows.push(((trial, f, j), format!("{shown},{f},{j},{x:.6},{y}\r\n")));
             }
         }
     }
-    let late: Vec<String> = rows.iter().filter(|(k, _)| k.0 == "é" && k.1 == 3 && k.2 >= 10).map(|r| r.1.clone()).collect();
+    let late: Vec<String> = rows
+        .iter()
+        .filter(|(k, _)| k.0 == "é" && k.1 == 3 && k.2 >= 10)
+        .map(|r| r.1.clone())
+        .collect();
     let mut text = String::from("\u{feff}trial,frame,point,x_mm,y_mm\r\n");
-    rows.iter().filter(|(k, _)| !(k.0 == "é" && k.1 == 3 && k.2 >= 10)).for_each(|r| text.push_str(&r.1));
+    rows.iter()
+        .filter(|(k, _)| !(k.0 == "é" && k.1 == 3 && k.2 >= 10))
+        .for_each(|r| text.push_str(&r.1));
     late.iter().for_each(|r| text.push_str(r));
     text.into_bytes()
 }
@@ -51,7 +65,11 @@ fn dlc_csv() -> Vec<u8> {
         text.push_str(&f.to_string());
         for j in 0..parts.len() {
             let l = if (f + j) % 17 == 0 { 0.3 } else { 0.97 };
-            text.push_str(&format!(",{:.4},{:.4},{l}", 10.0 * j as f64 + 0.01 * f as f64, (0.3 * (j + f) as f64).sin()));
+            text.push_str(&format!(
+                ",{:.4},{:.4},{l}",
+                10.0 * j as f64 + 0.01 * f as f64,
+                (0.3 * (j + f) as f64).sin()
+            ));
         }
         text.push_str("\r\n");
     }
@@ -60,7 +78,10 @@ fn dlc_csv() -> Vec<u8> {
 
 /// The reader options of the `pca` command's defaults (DeepLabCut's likelihood cutoff).
 fn opts() -> ReadOptions {
-    ReadOptions { min_likelihood: dlc::DEFAULT_MIN_LIKELIHOOD, ..Default::default() }
+    ReadOptions {
+        min_likelihood: dlc::DEFAULT_MIN_LIKELIHOOD,
+        ..Default::default()
+    }
 }
 
 /// `bytes` pushed in pieces ending at `cuts` (increasing positions), as text for comparison.
@@ -89,7 +110,9 @@ fn random_cuts(len: usize, count: usize) -> Vec<Vec<usize>> {
     (0..count)
         .map(|_| {
             let k = 1 + (rng.next_u64() % 40) as usize;
-            let mut cuts: Vec<usize> = (0..k).map(|_| (rng.next_u64() % len as u64) as usize).collect();
+            let mut cuts: Vec<usize> = (0..k)
+                .map(|_| (rng.next_u64() % len as u64) as usize)
+                .collect();
             cuts.sort_unstable();
             cuts.dedup();
             cuts
@@ -99,19 +122,34 @@ fn random_cuts(len: usize, count: usize) -> Vec<Vec<usize>> {
 
 /// Positions after the head where a cut splits the needle after its first byte.
 fn inside(bytes: &[u8], needle: &[u8]) -> Vec<usize> {
-    (9000..bytes.len() - needle.len()).filter(|&i| bytes[i..].starts_with(needle)).map(|i| i + 1).take(3).collect()
+    (9000..bytes.len() - needle.len())
+        .filter(|&i| bytes[i..].starts_with(needle))
+        .map(|i| i + 1)
+        .take(3)
+        .collect()
 }
 
 fn same_at_every_split(bytes: &[u8]) {
     let want = whole(bytes);
     for size in [1, 2, 3, 5, 7, 64, 1000, 8191, 8192, 8193, 8200] {
-        assert_eq!(chunked(bytes, &every(size, bytes.len())), want, "chunks of {size} bytes");
+        assert_eq!(
+            chunked(bytes, &every(size, bytes.len())),
+            want,
+            "chunks of {size} bytes"
+        );
     }
     for cuts in random_cuts(bytes.len(), 100) {
         assert_eq!(chunked(bytes, &cuts), want, "cuts at {cuts:?}");
     }
     // In the byte order mark, in a two- and a three-byte character, and between CR and LF.
-    let special = [vec![1], vec![2], vec![1, 2], inside(bytes, "é".as_bytes()), inside(bytes, "日".as_bytes()), inside(bytes, b"\r\n")];
+    let special = [
+        vec![1],
+        vec![2],
+        vec![1, 2],
+        inside(bytes, "é".as_bytes()),
+        inside(bytes, "日".as_bytes()),
+        inside(bytes, b"\r\n"),
+    ];
     for cuts in special {
         assert_eq!(chunked(bytes, &cuts), want, "cuts at {cuts:?}");
     }
@@ -127,8 +165,13 @@ fn long_csv_in_chunks_of_any_size_reads_as_one_chunk() {
     assert_eq!(one.len(), 1);
     let (l, trials) = (&one[0], &one[0].trials);
     assert_eq!((l.format, l.units.as_deref()), (Format::Csv, Some("mm")));
-    assert_eq!(trials.iter().map(|t| t.name.as_str()).collect::<Vec<_>>(), ["f.csv:é", "f.csv:日本"]);
-    assert!(trials.iter().all(|t| t.frames.len() == 30 && t.frames.iter().all(|f| f.points.len() == 12)));
+    assert_eq!(
+        trials.iter().map(|t| t.name.as_str()).collect::<Vec<_>>(),
+        ["f.csv:é", "f.csv:日本"]
+    );
+    assert!(trials
+        .iter()
+        .all(|t| t.frames.len() == 30 && t.frames.iter().all(|f| f.points.len() == 12)));
     assert_eq!(trials[0].frames[3].points[11].map(|p| p[0]), Some(1.103));
     assert_eq!(trials[0].frames[5].points[0].map(|p| p[0]), Some(0.005));
     assert_eq!(trials[0].frames[7].points[4], None);
@@ -139,9 +182,15 @@ fn long_csv_in_chunks_of_any_size_reads_as_one_chunk() {
 fn dlc_in_chunks_of_any_size_reads_as_one_chunk() {
     let bytes = dlc_csv();
     let one = read_bytes("f.csv", &bytes, None, &opts()).unwrap();
-    assert_eq!((one[0].format, one[0].trials[0].frames.len()), (Format::Dlc, 200));
+    assert_eq!(
+        (one[0].format, one[0].trials[0].frames.len()),
+        (Format::Dlc, 200)
+    );
     // The generator's likelihood 0.3 where (f + j) % 17 == 0 is below the 0.6 cutoff.
-    let low = (0..200).flat_map(|f| (0..5).map(move |j| (f + j) % 17)).filter(|&r| r == 0).count();
+    let low = (0..200)
+        .flat_map(|f| (0..5).map(move |j| (f + j) % 17))
+        .filter(|&r| r == 0)
+        .count();
     assert_eq!(one[0].dropped_low_likelihood, low);
     same_at_every_split(&bytes);
 }
@@ -152,25 +201,45 @@ fn errors_in_chunks_name_the_same_line() {
     let text = String::from_utf8(good.clone()).unwrap();
     // A bad number on a CRLF line past the probe: line 601 is the 600th data row.
     let row = text.split("\r\n").nth(600).unwrap().to_string();
-    let bad = text.replacen(&row, &row.replacen(",0.", ",zebra", 1), 1).into_bytes();
+    let bad = text
+        .replacen(&row, &row.replacen(",0.", ",zebra", 1), 1)
+        .into_bytes();
     let want = whole(&bad);
-    assert!(want.contains("line: Some(601)") && want.contains("zebra"), "{want}");
+    assert!(
+        want.contains("line: Some(601)") && want.contains("zebra"),
+        "{want}"
+    );
     // A row of too few fields.
     let short = text.replacen(&row, "é,1,2", 1).into_bytes();
-    assert!(whole(&short).contains("line: Some(601)") && whole(&short).contains("malformed CSV"), "{}", whole(&short));
+    assert!(
+        whole(&short).contains("line: Some(601)") && whole(&short).contains("malformed CSV"),
+        "{}",
+        whole(&short)
+    );
     // Not UTF-8 after a parse error: the file's encoding is reported first, with its line.
     let mut late = bad.clone();
     late.extend_from_slice(b"\xff\r\n");
     let not_utf8 = whole(&late);
-    assert!(not_utf8.contains("not UTF-8 text (byte 0xFF)") && not_utf8.contains("line: Some(722)"), "{not_utf8}");
+    assert!(
+        not_utf8.contains("not UTF-8 text (byte 0xFF)") && not_utf8.contains("line: Some(722)"),
+        "{not_utf8}"
+    );
     // A character cut by the end of the file.
     let mut cut = good.clone();
     cut.extend_from_slice(&"日".as_bytes()[..2]);
-    assert!(whole(&cut).contains("not UTF-8 text (byte 0xE6)"), "{}", whole(&cut));
+    assert!(
+        whole(&cut).contains("not UTF-8 text (byte 0xE6)"),
+        "{}",
+        whole(&cut)
+    );
     for bytes in [bad, short, late, cut] {
         let want = whole(&bytes);
         for size in [1, 7, 4096, 8192] {
-            assert_eq!(chunked(&bytes, &every(size, bytes.len())), want, "chunks of {size} bytes");
+            assert_eq!(
+                chunked(&bytes, &every(size, bytes.len())),
+                want,
+                "chunks of {size} bytes"
+            );
         }
         for cuts in random_cuts(bytes.len(), 20) {
             assert_eq!(chunked(&bytes, &cuts), want, "cuts at {cuts:?}");

@@ -49,7 +49,12 @@ fn default_pca_recovers_the_simulated_template_through_noise() {
     // Tolerances: noise-free, the PCA of a serpenoid is exact up to the resampling and the
     // curvature's O(ds²) (~1e-3); with noise, the aim of the brief: two modes ≥ 0.95 and λ_s,
     // κ_mλ_s within 5 % at 0.5 % of the body length; 1 % is reported, with a looser bound.
-    for (noise, two, tol) in [(0.0, 0.999, 0.01), (0.001, 0.97, 0.03), (0.005, 0.95, 0.05), (0.01, 0.9, 0.10)] {
+    for (noise, two, tol) in [
+        (0.0, 0.999, 0.01),
+        (0.001, 0.97, 0.03),
+        (0.005, 0.95, 0.05),
+        (0.01, 0.9, 0.10),
+    ] {
         let (_, json) = run(noise);
         let r = pca_of(&json);
         let t = r.template.clone().flatten().unwrap();
@@ -63,7 +68,10 @@ fn default_pca_recovers_the_simulated_template_through_noise() {
             r.smoothing
         );
         assert!(frac >= two, "noise {noise}: two modes {frac}");
-        assert!((lambda * WAVES - 1.0).abs() < tol, "noise {noise}: lambda_s/L {lambda}");
+        assert!(
+            (lambda * WAVES - 1.0).abs() < tol,
+            "noise {noise}: lambda_s/L {lambda}"
+        );
         assert!(
             (t.radius.mean / AMPLITUDE - 1.0).abs() < tol,
             "noise {noise}: kappa_m lambda_s {}",
@@ -87,7 +95,11 @@ fn observe_measures_the_simulated_displacement_per_cycle() {
         );
         assert_eq!(r.motion.frame, "world");
         assert!(d.n >= 3, "{d:?}");
-        assert!((d.mean / truth - 1.0).abs() < 0.03, "noise {noise}: {} vs {truth}", d.mean);
+        assert!(
+            (d.mean / truth - 1.0).abs() < 0.03,
+            "noise {noise}: {} vs {truth}",
+            d.mean
+        );
         let f = r.motion.observed.frequency.unwrap();
         // 60 frames per cycle at 50 fps.
         assert!((f.mean - 50.0 / 60.0).abs() < 0.01 * 50.0 / 60.0, "{f:?}");
@@ -96,8 +108,22 @@ fn observe_measures_the_simulated_displacement_per_cycle() {
 
 /// `frames` (each a midline, head first) as a geophase-midlines/1 document at `fps`.
 fn doc(frames: &[Vec<[f64; 2]>], fps: f64) -> String {
-    let f: Vec<String> = frames.iter().map(|p| format!("[{}]", p.iter().map(|q| format!("[{},{}]", q[0], q[1])).collect::<Vec<_>>().join(","))).collect();
-    format!("{{\"format\":\"geophase-midlines/1\",\"fps\":{fps},\"trials\":[{{\"frames\":[{}]}}]}}", f.join(","))
+    let f: Vec<String> = frames
+        .iter()
+        .map(|p| {
+            format!(
+                "[{}]",
+                p.iter()
+                    .map(|q| format!("[{},{}]", q[0], q[1]))
+                    .collect::<Vec<_>>()
+                    .join(",")
+            )
+        })
+        .collect();
+    format!(
+        "{{\"format\":\"geophase-midlines/1\",\"fps\":{fps},\"trials\":[{{\"frames\":[{}]}}]}}",
+        f.join(",")
+    )
 }
 
 /// A travelling wave (n = 1, κ_mλ_s = 6, 40 frames per cycle, 3 cycles, 60 points) with each
@@ -107,24 +133,40 @@ fn placed(pose: impl Fn(usize) -> [f64; 3]) -> Vec<Vec<[f64; 2]>> {
     (0..120)
         .map(|k| {
             let t = 2.0 * std::f64::consts::PI * k as f64 / 40.0;
-            let p = geophase::kinematics::serpenoid(6.0 * t.sin(), 6.0 * t.cos(), 1.0, 0.0, 1.0, 60);
+            let p =
+                geophase::kinematics::serpenoid(6.0 * t.sin(), 6.0 * t.cos(), 1.0, 0.0, 1.0, 60);
             let m = p.len() as f64;
-            let c = [p.iter().map(|q| q[0]).sum::<f64>() / m, p.iter().map(|q| q[1]).sum::<f64>() / m];
+            let c = [
+                p.iter().map(|q| q[0]).sum::<f64>() / m,
+                p.iter().map(|q| q[1]).sum::<f64>() / m,
+            ];
             // Head-ward mean direction (circular mean: the chords point near ±π).
-            let chords = p.windows(2).map(|w| (w[0][1] - w[1][1]).atan2(w[0][0] - w[1][0]));
-            let th = chords.clone().map(f64::sin).sum::<f64>().atan2(chords.map(f64::cos).sum::<f64>());
+            let chords = p
+                .windows(2)
+                .map(|w| (w[0][1] - w[1][1]).atan2(w[0][0] - w[1][0]));
+            let th = chords
+                .clone()
+                .map(f64::sin)
+                .sum::<f64>()
+                .atan2(chords.map(f64::cos).sum::<f64>());
             let g = pose(k);
             let (s, co) = (g[2] - th).sin_cos();
-            p.iter().map(|q| {
-                let (x, y) = (q[0] - c[0], q[1] - c[1]);
-                [g[0] + co * x - s * y, g[1] + s * x + co * y]
-            }).collect()
+            p.iter()
+                .map(|q| {
+                    let (x, y) = (q[0] - c[0], q[1] - c[1]);
+                    [g[0] + co * x - s * y, g[1] + s * x + co * y]
+                })
+                .collect()
         })
         .collect()
 }
 
 fn observed(frames: &[Vec<[f64; 2]>], fps: f64) -> geophase::kinematics::observe::ObserveReport {
-    observe_files(&[("x.json".to_string(), doc(frames, fps))], &PcaOptions::default()).unwrap()
+    observe_files(
+        &[("x.json".to_string(), doc(frames, fps))],
+        &PcaOptions::default(),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -133,18 +175,39 @@ fn observed_motion_of_pure_translation_rotation_and_a_wave_in_place() {
     // no rotation; the cycle cuts are fractional, so the tolerance is the pose
     // interpolation's (linear in a linear motion: rounding) plus the centring's O(ds²).
     let r = observed(&placed(|k| [0.002 * k as f64, 0.0, 0.0]), 40.0);
-    let (d, rot) = (r.motion.observed.displacement_per_cycle.unwrap(), r.motion.observed.rotation_per_cycle.unwrap());
-    assert!((d.mean - 0.08).abs() < 1e-3 && rot.mean.abs() < 1e-3, "{d:?} {rot:?}");
+    let (d, rot) = (
+        r.motion.observed.displacement_per_cycle.unwrap(),
+        r.motion.observed.rotation_per_cycle.unwrap(),
+    );
+    assert!(
+        (d.mean - 0.08).abs() < 1e-3 && rot.mean.abs() < 1e-3,
+        "{d:?} {rot:?}"
+    );
     assert!(r.motion.observed.forward_per_cycle.unwrap().mean > 0.0);
     // Frequency: 40 frames per cycle at 40 fps.
     assert!((r.motion.observed.frequency.unwrap().mean - 1.0).abs() < 1e-3);
     // Pure rotation about the centroid, 0.01 rad per frame: 0.4 rad per cycle, no displacement.
     let r = observed(&placed(|k| [0.3, -0.2, 0.01 * k as f64]), 40.0);
-    let (d, rot) = (r.motion.observed.displacement_per_cycle.unwrap(), r.motion.observed.rotation_per_cycle.unwrap());
-    assert!(d.mean < 1e-3 && (rot.mean - 0.4).abs() < 1e-3, "{d:?} {rot:?}");
+    let (d, rot) = (
+        r.motion.observed.displacement_per_cycle.unwrap(),
+        r.motion.observed.rotation_per_cycle.unwrap(),
+    );
+    assert!(
+        d.mean < 1e-3 && (rot.mean - 0.4).abs() < 1e-3,
+        "{d:?} {rot:?}"
+    );
     // A wave travelling in place (the centroid wobbling, no net motion): slip 1 (Gray's
     // definition 1 − V/c: all of the wave slips).
-    let r = observed(&placed(|k| [0.01 * (2.0 * std::f64::consts::PI * k as f64 / 40.0).sin(), 0.0, 0.0]), 40.0);
+    let r = observed(
+        &placed(|k| {
+            [
+                0.01 * (2.0 * std::f64::consts::PI * k as f64 / 40.0).sin(),
+                0.0,
+                0.0,
+            ]
+        }),
+        40.0,
+    );
     let slip = r.motion.observed.slip.unwrap();
     assert!((slip.mean - 1.0).abs() < 1e-3, "{slip:?}");
     // The same midlines centred every frame: a body frame, said so, no displacement.
@@ -161,14 +224,34 @@ fn the_camera_changes_nothing_and_the_frame_rate_only_time() {
     let base = observe_files(&[("a.json".to_string(), json)], &PcaOptions::default()).unwrap();
     let (sim, _) = run(0.0);
     let (s, c) = 0.9f64.sin_cos();
-    let moved: Vec<Vec<[f64; 2]>> = sim.frames.iter().map(|p| p.iter().map(|q| [5.0 + c * q[0] - s * q[1], -3.0 + s * q[0] + c * q[1]]).collect()).collect();
+    let moved: Vec<Vec<[f64; 2]>> = sim
+        .frames
+        .iter()
+        .map(|p| {
+            p.iter()
+                .map(|q| [5.0 + c * q[0] - s * q[1], -3.0 + s * q[0] + c * q[1]])
+                .collect()
+        })
+        .collect();
     let other = observed(&moved, 100.0);
     let (a, b) = (&base.motion.observed, &other.motion.observed);
     let close = |x: f64, y: f64| (x - y).abs() < 1e-9 * x.abs().max(1.0);
-    assert!(close(a.displacement_per_cycle.unwrap().mean, b.displacement_per_cycle.unwrap().mean), "{a:?} {b:?}");
-    assert!(close(a.rotation_per_cycle.unwrap().mean, b.rotation_per_cycle.unwrap().mean));
+    assert!(
+        close(
+            a.displacement_per_cycle.unwrap().mean,
+            b.displacement_per_cycle.unwrap().mean
+        ),
+        "{a:?} {b:?}"
+    );
+    assert!(close(
+        a.rotation_per_cycle.unwrap().mean,
+        b.rotation_per_cycle.unwrap().mean
+    ));
     assert!(close(a.slip.unwrap().mean, b.slip.unwrap().mean));
-    assert!(close(2.0 * a.frequency.unwrap().mean, b.frequency.unwrap().mean), "{a:?} {b:?}");
+    assert!(
+        close(2.0 * a.frequency.unwrap().mean, b.frequency.unwrap().mean),
+        "{a:?} {b:?}"
+    );
 }
 
 #[test]
@@ -178,9 +261,15 @@ fn calibration_recovers_the_drag_ratio_from_noisy_midlines() {
     // 0.5 %-noise file; the brief's 5 %.
     let (_, json) = run(0.005);
     let r = observe_files(&[("rft.json".to_string(), json)], &PcaOptions::default()).unwrap();
-    let (t, fwd) = (r.template.unwrap(), r.motion.observed.forward_per_cycle.unwrap());
+    let (t, fwd) = (
+        r.template.unwrap(),
+        r.motion.observed.forward_per_cycle.unwrap(),
+    );
     let c = calibrate(&CalibrateParams {
-        model: ModelParams { waves: Some(t.waves), ..Default::default() },
+        model: ModelParams {
+            waves: Some(t.waves),
+            ..Default::default()
+        },
         fit: "drag_ratio".into(),
         amplitude: t.amplitude,
         offset: t.offset,
@@ -193,7 +282,10 @@ fn calibration_recovers_the_drag_ratio_from_noisy_midlines() {
     assert!((c.fitted["drag_ratio"] / 2.0 - 1.0).abs() < 0.05, "{c:?}");
     // The paper's worm: n 0.73, κ_mλ_s 7.9, 0.20 ± 0.06 BL per cycle (Table S1).
     let worm = calibrate(&CalibrateParams {
-        model: ModelParams { waves: Some(0.73), ..Default::default() },
+        model: ModelParams {
+            waves: Some(0.73),
+            ..Default::default()
+        },
         fit: "drag_ratio".into(),
         amplitude: 7.9,
         observed: 0.20,

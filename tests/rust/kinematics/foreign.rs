@@ -8,16 +8,32 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn shared(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data").join(rel)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../shared/data")
+        .join(rel)
 }
 
 /// Zips `src` into `dir/<name>.zip` with `zip -j` (or Python's zipfile where `zip` is absent).
 fn zip_file(src: &Path, dir: &Path) -> PathBuf {
-    let out = dir.join(format!("{}.zip", src.file_name().unwrap().to_string_lossy()));
-    let zipped = Command::new("zip").arg("-j").arg("-q").arg(&out).arg(src).status().is_ok_and(|s| s.success());
+    let out = dir.join(format!(
+        "{}.zip",
+        src.file_name().unwrap().to_string_lossy()
+    ));
+    let zipped = Command::new("zip")
+        .arg("-j")
+        .arg("-q")
+        .arg(&out)
+        .arg(src)
+        .status()
+        .is_ok_and(|s| s.success());
     if !zipped {
         let script = "import sys, zipfile, os\nwith zipfile.ZipFile(sys.argv[1], 'w', zipfile.ZIP_DEFLATED) as z: z.write(sys.argv[2], os.path.basename(sys.argv[2]))";
-        let ok = Command::new("python3").args(["-c", script]).arg(&out).arg(src).status().is_ok_and(|s| s.success());
+        let ok = Command::new("python3")
+            .args(["-c", script])
+            .arg(&out)
+            .arg(src)
+            .status()
+            .is_ok_and(|s| s.success());
         assert!(ok, "neither `zip` nor python3 could make {}", out.display());
     }
     out
@@ -60,28 +76,57 @@ fn zipped_lamprey_gives_the_same_pca() {
     let opts = PcaOptions::default();
     let a = analyze(&[("lamprey.wcon".to_string(), plain)], &opts).unwrap();
     let b = analyze(&[("lamprey.wcon".to_string(), zipped)], &opts).unwrap();
-    assert_eq!(serde_json::to_string(&a).unwrap(), serde_json::to_string(&b).unwrap());
+    assert_eq!(
+        serde_json::to_string(&a).unwrap(),
+        serde_json::to_string(&b).unwrap()
+    );
 }
 
 #[test]
 fn dlc_likelihood_default_drops_and_counts() {
     // The network output's likelihoods lie in 0.43–0.61 (README of the data folder), so the
     // DLC default of 0.6 drops nearly all of them, and says so.
-    let path = shared("dlc_format_examples/reachingvideo1shortDLC_resnet50_TESTNov4shuffle1_10.csv");
+    let path =
+        shared("dlc_format_examples/reachingvideo1shortDLC_resnet50_TESTNov4shuffle1_10.csv");
     let bytes = std::fs::read(path).unwrap();
-    assert_eq!(PcaOptions::default().min_likelihood, dlc::DEFAULT_MIN_LIKELIHOOD);
+    assert_eq!(
+        PcaOptions::default().min_likelihood,
+        dlc::DEFAULT_MIN_LIKELIHOOD
+    );
     let files = [("reach.csv".to_string(), bytes)];
-    let e = analyze(&files, &PcaOptions::default()).unwrap_err().to_string();
-    assert!(e.contains("at least 2 frames are needed (found 0 usable of 12"), "{e}");
+    let e = analyze(&files, &PcaOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("at least 2 frames are needed (found 0 usable of 12"),
+        "{e}"
+    );
     assert!(e.contains("points were below min_likelihood 0.6"), "{e}");
-    let all = analyze(&files, &PcaOptions { min_likelihood: 0.0, ..Default::default() }).unwrap();
-    assert_eq!((all.frames_used, all.points_dropped_low_likelihood), (12, 0));
+    let all = analyze(
+        &files,
+        &PcaOptions {
+            min_likelihood: 0.0,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(
+        (all.frames_used, all.points_dropped_low_likelihood),
+        (12, 0)
+    );
     // The count is exactly the likelihood cells below 0.6, counted here from the text.
     let text = String::from_utf8(files[0].1.clone()).unwrap();
     let low = text
         .lines()
         .skip(3)
-        .flat_map(|l| l.split(',').skip(1).skip(2).step_by(3).map(|c| c.parse::<f64>().unwrap()).collect::<Vec<_>>())
+        .flat_map(|l| {
+            l.split(',')
+                .skip(1)
+                .skip(2)
+                .step_by(3)
+                .map(|c| c.parse::<f64>().unwrap())
+                .collect::<Vec<_>>()
+        })
         .filter(|&l| l < dlc::DEFAULT_MIN_LIKELIHOOD)
         .count();
     let (_, dropped) = dlc::read_counted("reach.csv", &text, dlc::DEFAULT_MIN_LIKELIHOOD).unwrap();
@@ -94,12 +139,21 @@ fn a_mouse_is_not_an_undulatory_midline() {
     // Four mouse body parts (snout, ears, tail base): the modes are no sines.
     let bytes = std::fs::read(shared("dlc_format_examples/CollectedData_Pranav.csv")).unwrap();
     let rep = analyze(&[("mouse.csv".to_string(), bytes)], &PcaOptions::default()).unwrap();
-    assert!(rep.warnings.iter().any(|w| w.contains("not an undulatory midline?")), "{:?}", rep.warnings);
+    assert!(
+        rep.warnings
+            .iter()
+            .any(|w| w.contains("not an undulatory midline?")),
+        "{:?}",
+        rep.warnings
+    );
 }
 
 #[test]
 fn real_midlines_have_no_warning() {
-    for rel in ["lamprey_midline_tytell/lampreydata.csv", "lamprey_midline_tytell/lamprey_midline.wcon"] {
+    for rel in [
+        "lamprey_midline_tytell/lampreydata.csv",
+        "lamprey_midline_tytell/lamprey_midline.wcon",
+    ] {
         let bytes = std::fs::read(shared(rel)).unwrap();
         let rep = analyze(&[(rel.to_string(), bytes)], &PcaOptions::default()).unwrap();
         assert!(rep.warnings.is_empty(), "{rel}: {:?}", rep.warnings);
@@ -108,10 +162,19 @@ fn real_midlines_have_no_warning() {
 
 #[test]
 fn mm_and_px_files_together_are_warned_about() {
-    let files: Vec<(String, Vec<u8>)> = ["lamprey_midline_tytell/lampreydata.csv", "wormpose_sample_skeletons/skeletons_long.csv"]
-        .iter()
-        .map(|r| (r.to_string(), std::fs::read(shared(r)).unwrap()))
-        .collect();
+    let files: Vec<(String, Vec<u8>)> = [
+        "lamprey_midline_tytell/lampreydata.csv",
+        "wormpose_sample_skeletons/skeletons_long.csv",
+    ]
+    .iter()
+    .map(|r| (r.to_string(), std::fs::read(shared(r)).unwrap()))
+    .collect();
     let rep = analyze(&files, &PcaOptions::default()).unwrap();
-    assert!(rep.warnings.iter().any(|w| w.contains("files disagree in length units")), "{:?}", rep.warnings);
+    assert!(
+        rep.warnings
+            .iter()
+            .any(|w| w.contains("files disagree in length units")),
+        "{:?}",
+        rep.warnings
+    );
 }

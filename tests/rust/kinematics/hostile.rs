@@ -32,7 +32,10 @@ fn refused_with(name: &str, bytes: &[u8], opts: &PcaOptions) -> String {
     match run(name, bytes, opts) {
         Ok(_) => panic!("{name}: accepted a hostile input"),
         Err(e) => {
-            assert!(e.is_input_error(), "{name}: internal error for bad input: {e}");
+            assert!(
+                e.is_input_error(),
+                "{name}: internal error for bad input: {e}"
+            );
             e.to_string()
         }
     }
@@ -41,24 +44,51 @@ fn refused_with(name: &str, bytes: &[u8], opts: &PcaOptions) -> String {
 #[test]
 fn empty_binary_and_image_files_say_what_they_are() {
     assert_eq!(refused("e.csv", b""), "e.csv is empty, not a midline file");
-    assert_eq!(refused("blank.csv", b"\xef\xbb\xbf \r\n\n"), "blank.csv is empty, not a midline file");
+    assert_eq!(
+        refused("blank.csv", b"\xef\xbb\xbf \r\n\n"),
+        "blank.csv is empty, not a midline file"
+    );
     let png = b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x01";
-    assert_eq!(refused("picture.png", png), "picture.png is a PNG image, not a midline file");
+    assert_eq!(
+        refused("picture.png", png),
+        "picture.png is a PNG image, not a midline file"
+    );
     // The extension does not matter, the bytes do.
-    assert_eq!(refused("worm.csv", png), "worm.csv is a PNG image, not a midline file");
-    assert_eq!(refused("p.jpg", b"\xff\xd8\xff\xe0\0\x10JFIF"), "p.jpg is a JPEG image, not a midline file");
-    assert_eq!(refused("a.gif", b"GIF89a\x01\0"), "a.gif is a GIF image, not a midline file");
-    assert_eq!(refused("x.bin", b"frame\0\x01\x02\x03"), "x.bin is binary data, not a midline file");
+    assert_eq!(
+        refused("worm.csv", png),
+        "worm.csv is a PNG image, not a midline file"
+    );
+    assert_eq!(
+        refused("p.jpg", b"\xff\xd8\xff\xe0\0\x10JFIF"),
+        "p.jpg is a JPEG image, not a midline file"
+    );
+    assert_eq!(
+        refused("a.gif", b"GIF89a\x01\0"),
+        "a.gif is a GIF image, not a midline file"
+    );
+    assert_eq!(
+        refused("x.bin", b"frame\0\x01\x02\x03"),
+        "x.bin is binary data, not a midline file"
+    );
     assert!(refused("x.h5", b"\x89HDF\r\n\x1a\n\0").starts_with("x.h5: not a readable HDF5 file"));
     let latin1 = b"frame,point,x,y\n0,0,1,caf\xe9\n";
-    assert_eq!(refused("l.csv", latin1), "l.csv:2: not UTF-8 text (byte 0xE9); save the file as UTF-8");
+    assert_eq!(
+        refused("l.csv", latin1),
+        "l.csv:2: not UTF-8 text (byte 0xE9); save the file as UTF-8"
+    );
 }
 
 #[test]
 fn truncated_json_and_wcon_name_the_line() {
-    let e = refused("t.json", b"{\"format\": \"geophase-midlines/1\",\n \"trials\": [");
+    let e = refused(
+        "t.json",
+        b"{\"format\": \"geophase-midlines/1\",\n \"trials\": [",
+    );
     assert!(e.starts_with("t.json:2: invalid JSON"), "{e}");
-    let e = refused("t.wcon", b"{\"units\": {\"t\": \"s\"},\n\"data\": [{\"id\": 1, ");
+    let e = refused(
+        "t.wcon",
+        b"{\"units\": {\"t\": \"s\"},\n\"data\": [{\"id\": 1, ",
+    );
     assert!(e.starts_with("t.wcon:2: invalid JSON"), "{e}");
 }
 
@@ -66,7 +96,11 @@ fn truncated_json_and_wcon_name_the_line() {
 fn a_multibyte_character_across_the_probe_end_does_not_panic() {
     // Byte 4096 and 8192 (the probe end) fall inside a 2-byte `é`, whatever the prefix.
     for pad in [4090, 4095, 8186, 8191] {
-        let text = format!("{{\"note\": \"{}{}\", \"units\": {{}}}}", "a".repeat(pad), "é".repeat(8));
+        let text = format!(
+            "{{\"note\": \"{}{}\", \"units\": {{}}}}",
+            "a".repeat(pad),
+            "é".repeat(8)
+        );
         let e = refused("u.wcon", text.as_bytes());
         assert_eq!(e, "u.wcon: no `data` field");
     }
@@ -75,7 +109,10 @@ fn a_multibyte_character_across_the_probe_end_does_not_panic() {
 #[test]
 fn too_few_points_or_frames() {
     let e = refused("one.csv", b"frame,point,x,y\n0,0,1,2\n1,0,1,3\n");
-    assert!(e.contains("1 points per frame, at least 4 are needed"), "{e}");
+    assert!(
+        e.contains("1 points per frame, at least 4 are needed"),
+        "{e}"
+    );
     let e = refused("f1.csv", wave_csv(1, 10).as_bytes());
     assert!(e.contains("at least 2 frames are needed (found 1 usable of 1: 0 have a missing point, 0 are degenerate)"), "{e}");
 }
@@ -89,7 +126,10 @@ fn all_nan_and_infinite_values() {
         }
     }
     let e = refused("nan.csv", nan.as_bytes());
-    assert!(e.contains("found 0 usable of 3: 3 have a missing point"), "{e}");
+    assert!(
+        e.contains("found 0 usable of 3: 3 have a missing point"),
+        "{e}"
+    );
     let inf = wave_csv(3, 5).replacen("0.25,", "inf,", 1);
     let e = refused("inf.csv", inf.as_bytes());
     assert!(e.starts_with("inf.csv:3: field `x`: infinite value"), "{e}");
@@ -100,17 +140,30 @@ fn overflowing_coordinates_are_bad_input_naming_the_field() {
     // 1.5e150 once gave "internal error: non-finite covariance".
     let big = wave_csv(3, 5).replacen("0.25,", "1.5e150,", 1);
     let e = refused("big.csv", big.as_bytes());
-    assert!(e.starts_with("big.csv:3: field `x`: 1.5e150 is beyond ±1e100"), "{e}");
+    assert!(
+        e.starts_with("big.csv:3: field `x`: 1.5e150 is beyond ±1e100"),
+        "{e}"
+    );
     let wcon = br#"{"units": {"t": "s", "x": "mm", "y": "mm"}, "data": [{"id": "w", "t": [0], "x": [[0, 1, 2, 3]], "y": [[0, 1e200, 0, 1]]}]}"#;
     let e = refused("big.wcon", wcon);
-    assert!(e.contains("field `y`: time 0: field `y`: 1e200 is beyond ±1e100"), "{e}");
+    assert!(
+        e.contains("field `y`: time 0: field `y`: 1e200 is beyond ±1e100"),
+        "{e}"
+    );
 }
 
 #[test]
 fn an_absurd_user_lambda_s_is_a_parameter_error() {
-    let opts = PcaOptions { lambda_s_mode: "user".into(), lambda_s: Some(1e300), ..Default::default() };
+    let opts = PcaOptions {
+        lambda_s_mode: "user".into(),
+        lambda_s: Some(1e300),
+        ..Default::default()
+    };
     let e = run("w.csv", wave_csv(20, 12).as_bytes(), &opts).unwrap_err();
-    assert!(matches!(&e, Error::Parameter { name, .. } if name == "lambda_s"), "{e}");
+    assert!(
+        matches!(&e, Error::Parameter { name, .. } if name == "lambda_s"),
+        "{e}"
+    );
     assert!(e.to_string().contains("body lengths"), "{e}");
 }
 
@@ -130,7 +183,12 @@ fn duplicated_points_are_degenerate_frames() {
 
 #[test]
 fn a_million_points_in_a_frame_loads() {
-    let rep = run("million.csv", wave_csv(2, 1_000_000).as_bytes(), &PcaOptions::default()).unwrap();
+    let rep = run(
+        "million.csv",
+        wave_csv(2, 1_000_000).as_bytes(),
+        &PcaOptions::default(),
+    )
+    .unwrap();
     assert_eq!((rep.frames_used, rep.points), (2, 100));
 }
 
@@ -143,42 +201,72 @@ fn mixed_point_counts_and_wrong_columns() {
     let e = refused("cols.csv", b"frame,node,px,py\n0,0,1,2\n");
     assert_eq!(e, "cols.csv:1: no point (`point`) column in the header");
     let e = refused("cols.csv", b"f,point,x,y\n0,0,1,2\n");
-    assert_eq!(e, "cols.csv:1: no frame (`frame`, `t` or `time`) column in the header");
+    assert_eq!(
+        e,
+        "cols.csv:1: no frame (`frame`, `t` or `time`) column in the header"
+    );
 }
 
 #[test]
 fn a_byte_order_mark_is_accepted_in_every_format() {
     let csv = wave_csv(20, 12);
     let plain = run("w.csv", csv.as_bytes(), &PcaOptions::default()).unwrap();
-    let bom = run("w.csv", format!("\u{feff}{csv}").as_bytes(), &PcaOptions::default()).unwrap();
+    let bom = run(
+        "w.csv",
+        format!("\u{feff}{csv}").as_bytes(),
+        &PcaOptions::default(),
+    )
+    .unwrap();
     assert_eq!(plain.variance_fraction, bom.variance_fraction);
     let wcon = r#"{"units": {"t": "s", "x": "mm", "y": "mm"}, "data": [
         {"id": "w", "t": [0, 1, 2], "x": [[0, 1, 2, 3], [0, 1, 2, 3], [0, 1, 2, 3]],
          "y": [[0, 0.5, 0, -0.5], [0.5, 0, -0.5, 0], [0, -0.5, 0, 0.5]]}]}"#;
-    run("w.wcon", format!("\u{feff}{wcon}").as_bytes(), &PcaOptions::default()).unwrap();
+    run(
+        "w.wcon",
+        format!("\u{feff}{wcon}").as_bytes(),
+        &PcaOptions::default(),
+    )
+    .unwrap();
     let json = r#"{"format": "geophase-midlines/1", "trials": [{"frames": [
         [[0, 0], [1, 0.5], [2, 0], [3, -0.5]], [[0, 0.5], [1, 0], [2, -0.5], [3, 0]], [[0, 0], [1, -0.5], [2, 0], [3, 0.5]]]}]}"#;
-    run("w.json", format!("\u{feff}{json}").as_bytes(), &PcaOptions::default()).unwrap();
+    run(
+        "w.json",
+        format!("\u{feff}{json}").as_bytes(),
+        &PcaOptions::default(),
+    )
+    .unwrap();
 }
 
 #[test]
 fn crlf_line_numbers_are_exact() {
     let text = "frame,point,x,y\r\n0,0,1,2\r\n0,1,oops,2\r\n";
     let e = refused("crlf.csv", text.as_bytes());
-    assert!(e.starts_with("crlf.csv:3: field `x`: `oops` is not a number"), "{e}");
+    assert!(
+        e.starts_with("crlf.csv:3: field `x`: `oops` is not a number"),
+        "{e}"
+    );
 }
 
 #[test]
 fn control_characters_are_escaped_in_messages() {
     let e = refused("esc.csv", b"frame,point,x,y\n0,0,1\x1b[31m,2\n");
-    assert!(!e.chars().any(|c| c.is_control()), "raw control character echoed: {e:?}");
+    assert!(
+        !e.chars().any(|c| c.is_control()),
+        "raw control character echoed: {e:?}"
+    );
     assert!(e.contains("`1\\u{1b}[31m` is not a number"), "{e}");
     // A NUL early in a file makes it binary; past the probe it is echoed escaped.
-    assert_eq!(refused("nul.csv", b"frame,point,x,y\n0,0,1\0,2\n"), "nul.csv is binary data, not a midline file");
+    assert_eq!(
+        refused("nul.csv", b"frame,point,x,y\n0,0,1\0,2\n"),
+        "nul.csv is binary data, not a midline file"
+    );
     let mut late = wave_csv(400, 4);
     late.push_str("400,0,1\0,2\n");
     let e = refused("late.csv", late.as_bytes());
-    assert!(e.starts_with("late.csv:1602: field `x`: `1\\u{0}` is not a number"), "{e}");
+    assert!(
+        e.starts_with("late.csv:1602: field `x`: `1\\u{0}` is not a number"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -190,8 +278,11 @@ fn dlc_multi_animal_with_unique_body_parts_under_single() {
         String::from("bodyparts"),
         String::from("coords"),
     ];
-    let parts: Vec<(&str, &str)> =
-        ["head", "neck", "mid", "tail"].iter().map(|b| ("snake1", *b)).chain([("single", "corner")]).collect();
+    let parts: Vec<(&str, &str)> = ["head", "neck", "mid", "tail"]
+        .iter()
+        .map(|b| ("snake1", *b))
+        .chain([("single", "corner")])
+        .collect();
     for (ind, bp) in &parts {
         for c in ["x", "y", "likelihood"] {
             rows[0].push_str(",net");
@@ -210,16 +301,33 @@ fn dlc_multi_animal_with_unique_body_parts_under_single() {
         text.push_str(",100,100,0.99\n");
     }
     let rep = run("ma.csv", text.as_bytes(), &PcaOptions::default()).unwrap();
-    assert_eq!((rep.trials, rep.frames_used), (1, 6), "the snake, not the landmark");
+    assert_eq!(
+        (rep.trials, rep.frames_used),
+        (1, 6),
+        "the snake, not the landmark"
+    );
 }
 
 #[test]
 fn units_that_disagree_are_warned_about() {
     let mm = wave_csv(20, 12).replace("frame,point,x,y", "frame,point,x_mm,y_mm");
     let px = wave_csv(20, 12).replace("frame,point,x,y", "frame,point,x_px,y_px");
-    let files = [("a.csv".to_string(), mm.into_bytes()), ("b.csv".to_string(), px.into_bytes())];
+    let files = [
+        ("a.csv".to_string(), mm.into_bytes()),
+        ("b.csv".to_string(), px.into_bytes()),
+    ];
     let rep = analyze(&files, &PcaOptions::default()).unwrap();
-    assert!(rep.warnings.iter().any(|w| w.contains("files disagree in length units (a.csv in mm, b.csv in px)")), "{:?}", rep.warnings);
+    assert!(
+        rep.warnings
+            .iter()
+            .any(|w| w.contains("files disagree in length units (a.csv in mm, b.csv in px)")),
+        "{:?}",
+        rep.warnings
+    );
     let same = analyze(&files[..1], &PcaOptions::default()).unwrap();
-    assert!(same.warnings.is_empty(), "a clean undulation has no warning: {:?}", same.warnings);
+    assert!(
+        same.warnings.is_empty(),
+        "a clean undulation has no warning: {:?}",
+        same.warnings
+    );
 }

@@ -3,15 +3,22 @@
 //! gives errors, never panics.
 
 use geophase::kinematics::curvature;
-use geophase::kinematics::{analyze, analyze_trials, PcaOptions};
 use geophase::kinematics::midline::{RawFrame, Trial};
 use geophase::kinematics::resample;
 use geophase::kinematics::serpenoid;
+use geophase::kinematics::{analyze, analyze_trials, PcaOptions};
 use proptest::prelude::*;
 
 fn transform(p: &[[f64; 2]], angle: f64, shift: [f64; 2], scale: f64) -> Vec<[f64; 2]> {
     let (s, c) = angle.sin_cos();
-    p.iter().map(|q| [scale * (c * q[0] - s * q[1]) + shift[0], scale * (s * q[0] + c * q[1]) + shift[1]]).collect()
+    p.iter()
+        .map(|q| {
+            [
+                scale * (c * q[0] - s * q[1]) + shift[0],
+                scale * (s * q[0] + c * q[1]) + shift[1],
+            ]
+        })
+        .collect()
 }
 
 /// κ·L of a midline after resampling to 100 points.
@@ -28,9 +35,18 @@ fn trial(frames: Vec<Vec<[f64; 2]>>) -> Trial {
     let frames = frames
         .into_iter()
         .enumerate()
-        .map(|(k, p)| RawFrame { frame: k as f64, t: None, line: k + 1, points: p.into_iter().map(Some).collect() })
+        .map(|(k, p)| RawFrame {
+            frame: k as f64,
+            t: None,
+            line: k + 1,
+            points: p.into_iter().map(Some).collect(),
+        })
         .collect();
-    Trial { file: "prop".into(), name: "prop".into(), frames }
+    Trial {
+        file: "prop".into(),
+        name: "prop".into(),
+        frames,
+    }
 }
 
 proptest! {

@@ -11,7 +11,10 @@ const KNOWN_BAD: [(&str, &str); 5] = [
     ("multibyte-at-4096.wcon", ":1: invalid JSON"),
     ("png-named.csv", " is a PNG image, not a midline file"),
     ("overflow-1.5e150.csv", ":3: field `x`: 1.5e150 is beyond"),
-    ("nul-after-probe.csv", ":322: field `x`: `1\\u{0}` is not a number"),
+    (
+        "nul-after-probe.csv",
+        ":322: field `x`: `1\\u{0}` is not a number",
+    ),
     ("empty.wcon", " is empty, not a midline file"),
 ];
 
@@ -19,7 +22,10 @@ const KNOWN_BAD: [(&str, &str); 5] = [
 fn every_regression_input_is_refused_or_read_without_panic() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/regressions");
     let mut seen = 0;
-    let mut entries: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+    let mut entries: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
     entries.sort();
     for path in entries {
         let name = path.file_name().unwrap().to_string_lossy().to_string();
@@ -38,5 +44,9 @@ fn every_regression_input_is_refused_or_read_without_panic() {
         }
         seen += 1;
     }
-    assert!(seen >= KNOWN_BAD.len(), "regression corpus missing: {seen} files in {}", dir.display());
+    assert!(
+        seen >= KNOWN_BAD.len(),
+        "regression corpus missing: {seen} files in {}",
+        dir.display()
+    );
 }

@@ -26,8 +26,14 @@ impl BodyFrame {
 
     fn check(&self) -> Result<()> {
         let n = self.frames();
-        if self.nodes < 2 || n < 2 || self.positions.len() != n * self.nodes * 2 || self.contact.len() != n * self.nodes {
-            return Err(bad_input("animation arrays do not match (steps + 1) frames of `nodes` nodes"));
+        if self.nodes < 2
+            || n < 2
+            || self.positions.len() != n * self.nodes * 2
+            || self.contact.len() != n * self.nodes
+        {
+            return Err(bad_input(
+                "animation arrays do not match (steps + 1) frames of `nodes` nodes",
+            ));
         }
         if self.step >= n {
             return Err(bad_input(format!("step must be < {n}, got {}", self.step)));
@@ -43,14 +49,28 @@ impl BodyFrame {
     /// A square-celled view of every position of the cycle, fitted to `w` × `h` pixels.
     fn view(&self, w: f64, h: f64) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
         let span = |first: usize| {
-            let it = self.positions.iter().skip(first).step_by(2).filter(|v| v.is_finite());
-            let (a, b) = it.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-            if a.is_finite() { (a, b) } else { (-1.0, 1.0) }
+            let it = self
+                .positions
+                .iter()
+                .skip(first)
+                .step_by(2)
+                .filter(|v| v.is_finite());
+            let (a, b) = it.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(*v), b.max(*v))
+            });
+            if a.is_finite() {
+                (a, b)
+            } else {
+                (-1.0, 1.0)
+            }
         };
         let ((x0, x1), (y0, y1)) = (span(0), span(1));
         let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
         let per_px = ((x1 - x0) / w).max((y1 - y0) / h).max(1e-9) * 1.1;
-        (cx - per_px * w / 2.0..cx + per_px * w / 2.0, cy - per_px * h / 2.0..cy + per_px * h / 2.0)
+        (
+            cx - per_px * w / 2.0..cx + per_px * w / 2.0,
+            cy - per_px * h / 2.0..cy + per_px * h / 2.0,
+        )
     }
 }
 
@@ -59,36 +79,76 @@ impl Plot for BodyFrame {
         self.check()?;
         let (w, h) = root.dim_in_pixel();
         // Plot area after margins and label areas (see `chart`).
-        let (pw, ph) = ((w as f64 - s.0 * 70.0).max(10.0), (h as f64 - s.0 * 76.0).max(10.0));
+        let (pw, ph) = (
+            (w as f64 - s.0 * 70.0).max(10.0),
+            (h as f64 - s.0 * 76.0).max(10.0),
+        );
         let (xr, yr) = self.view(pw, ph);
-        let title = format!("Body through one cycle: step {} of {}", self.step, self.frames() - 1);
-        let axes = Axes { title: &title, x_desc: "x (BL)", y_desc: "y (BL)", y_area: 44.0 };
+        let title = format!(
+            "Body through one cycle: step {} of {}",
+            self.step,
+            self.frames() - 1
+        );
+        let axes = Axes {
+            title: &title,
+            x_desc: "x (BL)",
+            y_desc: "y (BL)",
+            y_area: 44.0,
+        };
         let mut c = chart(root, s, &axes, xr, yr, true)?;
         let origin = |n: usize| (self.poses[3 * n], self.poses[3 * n + 1]);
         let whole: Vec<(f64, f64)> = (0..self.frames()).map(origin).collect();
-        c.draw_series(LineSeries::new(whole, PALETTE[0].mix(0.3).stroke_width(s.px(1.0)))).map_err(drawn)?;
+        c.draw_series(LineSeries::new(
+            whole,
+            PALETTE[0].mix(0.3).stroke_width(s.px(1.0)),
+        ))
+        .map_err(drawn)?;
         let traced: Vec<(f64, f64)> = (0..=self.step).map(origin).collect();
-        c.draw_series(LineSeries::new(traced, PALETTE[0].stroke_width(s.px(2.0)))).map_err(drawn)?
+        c.draw_series(LineSeries::new(traced, PALETTE[0].stroke_width(s.px(2.0))))
+            .map_err(drawn)?
             .label("body-frame origin")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], PALETTE[0].stroke_width(3)));
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 16, y)], PALETTE[0].stroke_width(3))
+            });
         let ghost: Vec<(f64, f64)> = (0..self.nodes).map(|k| self.node(0, k)).collect();
-        c.draw_series(LineSeries::new(ghost, BLACK.mix(0.2).stroke_width(s.px(3.0)))).map_err(drawn)?;
+        c.draw_series(LineSeries::new(
+            ghost,
+            BLACK.mix(0.2).stroke_width(s.px(3.0)),
+        ))
+        .map_err(drawn)?;
         let n = self.step;
-        let lifted = self.contact[n * self.nodes..(n + 1) * self.nodes].iter().any(|&c| c < 1.0);
+        let lifted = self.contact[n * self.nodes..(n + 1) * self.nodes]
+            .iter()
+            .any(|&c| c < 1.0);
         let segments = (1..self.nodes).map(|k| {
-            let on = 0.5 * (self.contact[n * self.nodes + k - 1] + self.contact[n * self.nodes + k]);
-            let style = if !lifted { BLACK.stroke_width(s.px(4.0)) } else if on >= 0.5 { PALETTE[1].stroke_width(s.px(5.0)) } else { PALETTE[1].mix(0.3).stroke_width(s.px(2.0)) };
+            let on =
+                0.5 * (self.contact[n * self.nodes + k - 1] + self.contact[n * self.nodes + k]);
+            let style = if !lifted {
+                BLACK.stroke_width(s.px(4.0))
+            } else if on >= 0.5 {
+                PALETTE[1].stroke_width(s.px(5.0))
+            } else {
+                PALETTE[1].mix(0.3).stroke_width(s.px(2.0))
+            };
             PathElement::new(vec![self.node(n, k - 1), self.node(n, k)], style)
         });
         c.draw_series(segments).map_err(drawn)?;
-        c.draw_series(std::iter::once(Circle::new(self.node(n, 0), s.px(5.0), BLACK.filled()))).map_err(drawn)?
-            .label("head")
-            .legend(|(x, y)| Circle::new((x + 8, y), 4, BLACK.filled()));
+        c.draw_series(std::iter::once(Circle::new(
+            self.node(n, 0),
+            s.px(5.0),
+            BLACK.filled(),
+        )))
+        .map_err(drawn)?
+        .label("head")
+        .legend(|(x, y)| Circle::new((x + 8, y), 4, BLACK.filled()));
         if lifted {
             let red = PALETTE[1];
-            c.draw_series(std::iter::empty::<Circle<(f64, f64), u32>>()).map_err(drawn)?
+            c.draw_series(std::iter::empty::<Circle<(f64, f64), u32>>())
+                .map_err(drawn)?
                 .label("on the ground (c ≥ ½)")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], red.stroke_width(5)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 16, y)], red.stroke_width(5))
+                });
         }
         super::legend(&mut c, s, SeriesLabelPosition::UpperLeft)
     }
@@ -100,12 +160,20 @@ fn get_u32(obj: &JsValue, key: &str) -> std::result::Result<usize, JsError> {
         .and_then(|v| v.as_f64())
         .filter(|v| v.is_finite() && *v >= 0.0 && v.fract() == 0.0)
         .map(|v| v as usize)
-        .ok_or_else(|| JsError::new(&format!("invalid parameter `plot input`: `{key}` must be a whole number")))
+        .ok_or_else(|| {
+            JsError::new(&format!(
+                "invalid parameter `plot input`: `{key}` must be a whole number"
+            ))
+        })
 }
 
 /// `plot_body(target, animation, step)`: frame `step` (0..=steps) of an `animation` result.
 #[wasm_bindgen]
-pub fn plot_body(target: JsValue, animation: JsValue, step: u32) -> std::result::Result<JsValue, JsError> {
+pub fn plot_body(
+    target: JsValue,
+    animation: JsValue,
+    step: u32,
+) -> std::result::Result<JsValue, JsError> {
     let frame = BodyFrame {
         nodes: get_u32(&animation, "nodes")?,
         positions: get_array(&animation, "positions")?,
@@ -118,22 +186,37 @@ pub fn plot_body(target: JsValue, animation: JsValue, step: u32) -> std::result:
 
 #[cfg(test)]
 mod tests {
-    use super::super::{svg, testing::{count, has_dom}};
+    use super::super::{
+        svg,
+        testing::{count, has_dom},
+    };
     use super::*;
-    use wasm_bindgen_test::wasm_bindgen_test;
     use crate::bindings::animation::frames;
     use crate::physics::ModelParams;
+    use wasm_bindgen_test::wasm_bindgen_test;
 
     #[wasm_bindgen_test]
     fn sidewinding_frames_show_the_contact_pattern() {
         if !has_dom() {
             return;
         }
-        let model = ModelParams { substrate: Some(crate::physics::Substrate::Sidewinding), ..Default::default() };
+        let model = ModelParams {
+            substrate: Some(crate::physics::Substrate::Sidewinding),
+            ..Default::default()
+        };
         let f = frames(&model, 6.0, 0.0, 20).unwrap();
-        let frame = BodyFrame { nodes: f.nodes, positions: f.positions, contact: f.contact, poses: f.poses, step: 5 };
+        let frame = BodyFrame {
+            nodes: f.nodes,
+            positions: f.positions,
+            contact: f.contact,
+            poses: f.poses,
+            step: 5,
+        };
         let out = svg(&frame, 500, 400).unwrap();
-        assert!(out.contains("on the ground"), "sidewinding lifts part of the body");
+        assert!(
+            out.contains("on the ground"),
+            "sidewinding lifts part of the body"
+        );
         assert!(count(&out, "polyline") > f.nodes);
     }
 
@@ -143,7 +226,13 @@ mod tests {
             return;
         }
         let f = frames(&ModelParams::default(), 6.0, 0.0, 8).unwrap();
-        let frame = BodyFrame { nodes: f.nodes, positions: f.positions, contact: f.contact, poses: f.poses, step: 9 };
+        let frame = BodyFrame {
+            nodes: f.nodes,
+            positions: f.positions,
+            contact: f.contact,
+            poses: f.poses,
+            step: 9,
+        };
         assert!(svg(&frame, 300, 300).is_err());
     }
 }

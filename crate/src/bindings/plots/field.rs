@@ -24,7 +24,10 @@ impl Field {
     pub fn new(axis: Vec<f64>, values: Vec<f64>) -> Result<Self> {
         let m = axis.len();
         if m < 2 || values.len() != m * m {
-            return Err(bad_input(format!("field: {} values do not form a {m}×{m} grid", values.len())));
+            return Err(bad_input(format!(
+                "field: {} values do not form a {m}×{m} grid",
+                values.len()
+            )));
         }
         if axis.iter().any(|a| !a.is_finite()) || axis.windows(2).any(|w| w[1] <= w[0]) {
             return Err(bad_input("field: the axis must be finite and increasing"));
@@ -44,7 +47,12 @@ impl Field {
 
     /// Draws the filled contours, the isolines and the masked cells on `chart`, coloured
     /// by [`diverging`] over −vmax..vmax.
-    pub fn draw<DB: DrawingBackend>(&self, chart: &mut Chart<DB>, s: Scale, vmax: f64) -> Result<()> {
+    pub fn draw<DB: DrawingBackend>(
+        &self,
+        chart: &mut Chart<DB>,
+        s: Scale,
+        vmax: f64,
+    ) -> Result<()> {
         let m = self.axis.len();
         let h = self.step();
         // The contour crate wants row-major in y (w2) with the value of index x at x + ½.
@@ -55,31 +63,55 @@ impl Field {
                 grid[j * m + i] = if v.is_finite() { v } else { 0.0 };
             }
         }
-        let builder = ContourBuilder::new(m, m, true).x_origin(self.axis[0] - h / 2.0).y_origin(self.axis[0] - h / 2.0).x_step(h).y_step(h);
+        let builder = ContourBuilder::new(m, m, true)
+            .x_origin(self.axis[0] - h / 2.0)
+            .y_origin(self.axis[0] - h / 2.0)
+            .x_step(h)
+            .y_step(h);
         let dv = 2.0 * vmax / BANDS as f64;
         let thresholds: Vec<f64> = (1..BANDS).map(|k| -vmax + dv * k as f64).collect();
         let ext = self.extent();
-        let background = Rectangle::new([(ext.start, ext.start), (ext.end, ext.end)], diverging(-vmax + dv / 2.0, vmax).filled());
-        chart.draw_series(std::iter::once(background)).map_err(drawn)?;
+        let background = Rectangle::new(
+            [(ext.start, ext.start), (ext.end, ext.end)],
+            diverging(-vmax + dv / 2.0, vmax).filled(),
+        );
+        chart
+            .draw_series(std::iter::once(background))
+            .map_err(drawn)?;
         // Superlevel sets painted in ascending order; holes are cut as keyholes, so that they
         // keep the lower levels painted before.
         let contours = builder.contours(&grid, &thresholds).map_err(drawn)?;
         for contour in &contours {
             let color = diverging(contour.threshold() + dv / 2.0, vmax);
             let rings = contour.geometry().0.iter().map(keyhole);
-            chart.draw_series(rings.map(|ring| Polygon::new(ring, color.filled()))).map_err(drawn)?;
+            chart
+                .draw_series(rings.map(|ring| Polygon::new(ring, color.filled())))
+                .map_err(drawn)?;
         }
         let lines = builder.lines(&grid, &thresholds).map_err(drawn)?;
         for line in &lines {
             let zero = line.threshold().abs() < dv / 4.0;
-            let style = BLACK.mix(if zero { 0.8 } else { 0.35 }).stroke_width(s.px(if zero { 1.5 } else { 0.75 }));
-            let paths = line.geometry().0.iter().map(|ls| ls.0.iter().map(|c| (c.x, c.y)).collect::<Vec<_>>());
-            chart.draw_series(paths.map(|p| PathElement::new(p, style))).map_err(drawn)?;
+            let style = BLACK
+                .mix(if zero { 0.8 } else { 0.35 })
+                .stroke_width(s.px(if zero { 1.5 } else { 0.75 }));
+            let paths = line
+                .geometry()
+                .0
+                .iter()
+                .map(|ls| ls.0.iter().map(|c| (c.x, c.y)).collect::<Vec<_>>());
+            chart
+                .draw_series(paths.map(|p| PathElement::new(p, style)))
+                .map_err(drawn)?;
         }
-        let masked = (0..m * m).filter(|&k| !self.values[k].is_finite()).map(|k| {
-            let (a, b) = (self.axis[k / m], self.axis[k % m]);
-            Rectangle::new([(a - h / 2.0, b - h / 2.0), (a + h / 2.0, b + h / 2.0)], MASKED.filled())
-        });
+        let masked = (0..m * m)
+            .filter(|&k| !self.values[k].is_finite())
+            .map(|k| {
+                let (a, b) = (self.axis[k / m], self.axis[k % m]);
+                Rectangle::new(
+                    [(a - h / 2.0, b - h / 2.0), (a + h / 2.0, b + h / 2.0)],
+                    MASKED.filled(),
+                )
+            });
         chart.draw_series(masked).map_err(drawn)?;
         Ok(())
     }
@@ -87,16 +119,30 @@ impl Field {
     /// Draws the vector field (u, v) (same layout as the values) as arrows on a subsampled
     /// grid, the longest one cell of the subsampled grid long; masked nodes (value not
     /// finite: a failed solve) get no arrow.
-    pub fn draw_quiver<DB: DrawingBackend>(&self, chart: &mut Chart<DB>, s: Scale, u: &[f64], v: &[f64]) -> Result<()> {
+    pub fn draw_quiver<DB: DrawingBackend>(
+        &self,
+        chart: &mut Chart<DB>,
+        s: Scale,
+        u: &[f64],
+        v: &[f64],
+    ) -> Result<()> {
         let m = self.axis.len();
         if u.len() != m * m || v.len() != m * m {
-            return Err(bad_input("quiver: the vector field does not match the grid"));
+            return Err(bad_input(
+                "quiver: the vector field does not match the grid",
+            ));
         }
         let stride = m.div_ceil(ARROWS).max(1);
-        let mut nodes: Vec<usize> = (0..m).step_by(stride).flat_map(|i| (0..m).step_by(stride).map(move |j| i * m + j)).collect();
+        let mut nodes: Vec<usize> = (0..m)
+            .step_by(stride)
+            .flat_map(|i| (0..m).step_by(stride).map(move |j| i * m + j))
+            .collect();
         let shown = |k: usize| self.values[k].is_finite() && u[k].is_finite() && v[k].is_finite();
         nodes.retain(|&k| shown(k));
-        let longest = nodes.iter().map(|&k| u[k].hypot(v[k])).fold(0.0f64, f64::max);
+        let longest = nodes
+            .iter()
+            .map(|&k| u[k].hypot(v[k]))
+            .fold(0.0f64, f64::max);
         if longest == 0.0 {
             return Ok(());
         }
@@ -109,7 +155,10 @@ impl Field {
             // Arrowhead: two strokes at ±25° back from the tip, a third of the shaft long.
             let head = |sign: f64| {
                 let (c, sn) = (0.906f64, sign * 0.423f64);
-                (tip.0 - (c * dx - sn * dy) / 3.0, tip.1 - (sn * dx + c * dy) / 3.0)
+                (
+                    tip.0 - (c * dx - sn * dy) / 3.0,
+                    tip.1 - (sn * dx + c * dy) / 3.0,
+                )
             };
             [
                 PathElement::new(vec![(x, y), tip], style),
@@ -127,7 +176,9 @@ impl Field {
 pub(super) fn keyhole(polygon: &geo_types::Polygon<f64>) -> Vec<(f64, f64)> {
     let pt = |c: &geo_types::Coord<f64>| (c.x, c.y);
     let mut ring: Vec<(f64, f64)> = polygon.exterior().0.iter().map(pt).collect();
-    let Some(&start) = ring.first() else { return ring };
+    let Some(&start) = ring.first() else {
+        return ring;
+    };
     for hole in polygon.interiors() {
         ring.extend(hole.0.iter().map(pt));
         if let Some(first) = hole.0.first() {
@@ -137,4 +188,3 @@ pub(super) fn keyhole(polygon: &geo_types::Polygon<f64>) -> Vec<(f64, f64)> {
     }
     ring
 }
-

@@ -5,13 +5,16 @@
 //! (A_c,w1, A_c,w2) as a quiver. Units: x, y in BL per unit (w1, w2) area, θ in rad per unit area.
 
 use super::field::Field;
-use super::{abs_max, bad_input, chart, colorbar, diverging, drawn, gait_circle, get_array, read, render_measured, with_bar, Axes, PixelBox, Plot, Scale};
+use super::{
+    abs_max, bad_input, chart, colorbar, diverging, drawn, gait_circle, get_array, read,
+    render_measured, with_bar, Axes, PixelBox, Plot, Scale,
+};
 use crate::error::Result;
 use js_sys::Reflect;
-use std::cell::Cell;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::Deserialize;
+use std::cell::Cell;
 use wasm_bindgen::prelude::*;
 
 #[derive(Deserialize)]
@@ -48,7 +51,11 @@ pub(crate) struct PlotArea {
 
 /// The colour-bar unit of a component.
 pub(crate) fn unit(component: &str) -> &'static str {
-    if component == "theta" { "rad / w²" } else { "BL / w²" }
+    if component == "theta" {
+        "rad / w²"
+    } else {
+        "BL / w²"
+    }
 }
 
 impl Plot for HeightPlot {
@@ -56,23 +63,50 @@ impl Plot for HeightPlot {
         let vmax = abs_max(&self.field.values);
         let (main, bar) = with_bar(root, s);
         let ext = self.field.extent();
-        let axes = Axes { title: &self.title, x_desc: "w1", y_desc: "w2", y_area: 44.0 };
+        let axes = Axes {
+            title: &self.title,
+            x_desc: "w1",
+            y_desc: "w2",
+            y_area: 44.0,
+        };
         let mut c = chart(&main, s, &axes, ext.clone(), ext.clone(), false)?;
         self.field.draw(&mut c, s, vmax)?;
         if let Some((u, v)) = &self.quiver {
             self.field.draw_quiver(&mut c, s, u, v)?;
         }
         // A cross over a third of the cell: visible on any grid, never hiding its neighbours.
-        let (d, cross) = (self.field.step() / 3.0, BLACK.mix(0.8).stroke_width(s.px(1.0)));
-        let strokes = self.ambiguous.iter().flat_map(|&[a, b]| [[(a - d, b - d), (a + d, b + d)], [(a - d, b + d), (a + d, b - d)]]);
-        c.draw_series(strokes.map(|ends| PathElement::new(ends.to_vec(), cross))).map_err(drawn)?;
+        let (d, cross) = (
+            self.field.step() / 3.0,
+            BLACK.mix(0.8).stroke_width(s.px(1.0)),
+        );
+        let strokes = self.ambiguous.iter().flat_map(|&[a, b]| {
+            [
+                [(a - d, b - d), (a + d, b + d)],
+                [(a - d, b + d), (a + d, b - d)],
+            ]
+        });
+        c.draw_series(strokes.map(|ends| PathElement::new(ends.to_vec(), cross)))
+            .map_err(drawn)?;
         if let Some(g) = &self.gait {
-            c.draw_series(LineSeries::new(gait_circle(g.amplitude, g.offset), BLACK.stroke_width(s.px(2.0)))).map_err(drawn)?;
+            c.draw_series(LineSeries::new(
+                gait_circle(g.amplitude, g.offset),
+                BLACK.stroke_width(s.px(2.0)),
+            ))
+            .map_err(drawn)?;
             let start = (g.offset, g.amplitude - g.offset.abs());
-            c.draw_series(std::iter::once(Circle::new(start, s.px(4.0), BLACK.filled()))).map_err(drawn)?;
+            c.draw_series(std::iter::once(Circle::new(
+                start,
+                s.px(4.0),
+                BLACK.filled(),
+            )))
+            .map_err(drawn)?;
         }
         let range = [ext.start, ext.end];
-        self.area.set(Some(PlotArea { pixels: PixelBox::of(&c, s), w1: range, w2: range }));
+        self.area.set(Some(PlotArea {
+            pixels: PixelBox::of(&c, s),
+            w1: range,
+            w2: range,
+        }));
         colorbar(&bar, s, -vmax, vmax, self.unit, &|v| diverging(v, vmax))
     }
 }
@@ -93,13 +127,26 @@ fn ambiguous_of(height: &JsValue) -> std::result::Result<Vec<[f64; 2]>, JsError>
 }
 
 /// The connection row `height.connection.{c}_w1, {c}_w2` when `options.quiver` is set.
-pub(crate) fn quiver_of(height: &JsValue, component: &str, options: JsValue) -> std::result::Result<Option<(Vec<f64>, Vec<f64>)>, JsError> {
-    let opts: HeightOptions = if options.is_undefined() || options.is_null() { HeightOptions::default() } else { read(options, "options")? };
+pub(crate) fn quiver_of(
+    height: &JsValue,
+    component: &str,
+    options: JsValue,
+) -> std::result::Result<Option<(Vec<f64>, Vec<f64>)>, JsError> {
+    let opts: HeightOptions = if options.is_undefined() || options.is_null() {
+        HeightOptions::default()
+    } else {
+        read(options, "options")?
+    };
     if !opts.quiver {
         return Ok(None);
     }
-    let conn = Reflect::get(height, &"connection".into()).map_err(|_| JsError::new("invalid parameter `plot input`: quiver needs `height.connection`"))?;
-    Ok(Some((get_array(&conn, &format!("{component}_w1"))?, get_array(&conn, &format!("{component}_w2"))?)))
+    let conn = Reflect::get(height, &"connection".into()).map_err(|_| {
+        JsError::new("invalid parameter `plot input`: quiver needs `height.connection`")
+    })?;
+    Ok(Some((
+        get_array(&conn, &format!("{component}_w1"))?,
+        get_array(&conn, &format!("{component}_w2"))?,
+    )))
 }
 
 /// `plot_height(target, height, component, gait, title, options)`: one component (`x`, `y`
@@ -118,28 +165,60 @@ pub fn plot_height(
     options: JsValue,
 ) -> std::result::Result<JsValue, JsError> {
     if !["x", "y", "theta"].contains(&component) {
-        return Err(JsError::new(&bad_input(format!("component must be x, y or theta, got `{component}`")).to_string()));
+        return Err(JsError::new(
+            &bad_input(format!(
+                "component must be x, y or theta, got `{component}`"
+            ))
+            .to_string(),
+        ));
     }
-    let field = Field::new(get_array(&height, "w1")?, get_array(&height, component)?).map_err(|e| JsError::new(&e.to_string()))?;
+    let field = Field::new(get_array(&height, "w1")?, get_array(&height, component)?)
+        .map_err(|e| JsError::new(&e.to_string()))?;
     let quiver = quiver_of(&height, component, options)?;
     let gait: Option<GaitSpec> = read(gait, "gait")?;
     let title = title.unwrap_or_else(|| format!("Height function dA_{component}"));
     let ambiguous = ambiguous_of(&height)?;
-    let plot = HeightPlot { field, quiver, ambiguous, gait, title, unit: unit(component), area: Cell::new(None) };
+    let plot = HeightPlot {
+        field,
+        quiver,
+        ambiguous,
+        gait,
+        title,
+        unit: unit(component),
+        area: Cell::new(None),
+    };
     render_measured(target, &plot, &plot.area)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::{svg, testing::{count, has_dom}};
+    use super::super::{
+        svg,
+        testing::{count, has_dom},
+    };
     use super::*;
     use wasm_bindgen_test::wasm_bindgen_test;
 
     fn plot(values: impl Fn(f64, f64) -> f64, m: usize, quiver: bool) -> HeightPlot {
-        let axis: Vec<f64> = (0..m).map(|i| -8.0 + 16.0 * i as f64 / (m - 1) as f64).collect();
-        let vals = (0..m * m).map(|k| values(axis[k / m], axis[k % m])).collect();
+        let axis: Vec<f64> = (0..m)
+            .map(|i| -8.0 + 16.0 * i as f64 / (m - 1) as f64)
+            .collect();
+        let vals = (0..m * m)
+            .map(|k| values(axis[k / m], axis[k % m]))
+            .collect();
         let q = quiver.then(|| (vec![1.0; m * m], vec![0.5; m * m]));
-        HeightPlot { field: Field::new(axis, vals).unwrap(), quiver: q, ambiguous: Vec::new(), gait: Some(GaitSpec { amplitude: 6.0, offset: 0.0 }), title: "t".into(), unit: "BL / w²", area: Cell::new(None) }
+        HeightPlot {
+            field: Field::new(axis, vals).unwrap(),
+            quiver: q,
+            ambiguous: Vec::new(),
+            gait: Some(GaitSpec {
+                amplitude: 6.0,
+                offset: 0.0,
+            }),
+            title: "t".into(),
+            unit: "BL / w²",
+            area: Cell::new(None),
+        }
     }
 
     #[wasm_bindgen_test]
@@ -150,7 +229,10 @@ mod tests {
         let p = plot(|a, b| (-(a * a + b * b) / 20.0).exp(), 21, false);
         let out = svg(&p, 500, 400).unwrap();
         let area = p.area.get().expect("draw records the plot area");
-        assert!(area.pixels.width > 100.0 && area.pixels.left > 0.0 && area.w1 == [-8.4, 8.4], "{area:?}");
+        assert!(
+            area.pixels.width > 100.0 && area.pixels.left > 0.0 && area.w1 == [-8.4, 8.4],
+            "{area:?}"
+        );
         // Values in 0..1 of vmax 1 fill the upper 8 of 16 bands: at least 7 nested rings.
         assert!(count(&out, "polygon") >= 7, "{}", count(&out, "polygon"));
         assert!(count(&out, "polyline") >= 7);
@@ -161,7 +243,16 @@ mod tests {
         if !has_dom() {
             return;
         }
-        let out = svg(&plot(|a, b| if a > 4.0 && b > 4.0 { f64::NAN } else { a * b }, 17, false), 500, 400).unwrap();
+        let out = svg(
+            &plot(
+                |a, b| if a > 4.0 && b > 4.0 { f64::NAN } else { a * b },
+                17,
+                false,
+            ),
+            500,
+            400,
+        )
+        .unwrap();
         assert!(out.contains("#AAAAAA"), "masked cells missing");
         assert!(count(&out, "polygon") > 4);
     }
@@ -207,20 +298,36 @@ mod tests {
             count(&svg(&p, 500, 400).unwrap(), "polyline")
         };
         // A cross is two strokes.
-        assert_eq!(lines(vec![[0.0, 0.0], [2.0, -4.0], [-8.0, 8.0]]) - lines(Vec::new()), 2 * 3);
+        assert_eq!(
+            lines(vec![[0.0, 0.0], [2.0, -4.0], [-8.0, 8.0]]) - lines(Vec::new()),
+            2 * 3
+        );
     }
 
     #[wasm_bindgen_test]
     fn a_hole_is_cut_not_filled() {
-        let ring = |r: f64, sense: f64| (0..=8).map(move |k| {
-            let t = sense * std::f64::consts::TAU * k as f64 / 8.0;
-            geo_types::Coord { x: r * t.cos(), y: r * t.sin() }
-        });
-        let poly = geo_types::Polygon::new(ring(2.0, 1.0).collect(), vec![ring(1.0, -1.0).collect()]);
+        let ring = |r: f64, sense: f64| {
+            (0..=8).map(move |k| {
+                let t = sense * std::f64::consts::TAU * k as f64 / 8.0;
+                geo_types::Coord {
+                    x: r * t.cos(),
+                    y: r * t.sin(),
+                }
+            })
+        };
+        let poly =
+            geo_types::Polygon::new(ring(2.0, 1.0).collect(), vec![ring(1.0, -1.0).collect()]);
         let k = super::super::field::keyhole(&poly);
         // The exterior, the hole, back to the hole's start, back to the exterior's start.
-        assert_eq!(k.len(), poly.exterior().0.len() + poly.interiors()[0].0.len() + 2);
-        assert_eq!(k[poly.exterior().0.len()], (1.0, 0.0), "the cut enters the hole at its start");
+        assert_eq!(
+            k.len(),
+            poly.exterior().0.len() + poly.interiors()[0].0.len() + 2
+        );
+        assert_eq!(
+            k[poly.exterior().0.len()],
+            (1.0, 0.0),
+            "the cut enters the hole at its start"
+        );
         assert_eq!(k[0], *k.last().unwrap());
     }
 }

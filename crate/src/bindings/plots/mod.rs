@@ -84,7 +84,10 @@ fn to_js_error(e: Error) -> JsError {
 /// Draws `plot` on `target` (see the module doc).
 pub(crate) fn render(target: JsValue, plot: &impl Plot) -> std::result::Result<JsValue, JsError> {
     if let Some(canvas) = target.dyn_ref::<HtmlCanvasElement>() {
-        let dpr = web_sys::window().map(|w| w.device_pixel_ratio()).unwrap_or(1.0).max(1.0);
+        let dpr = web_sys::window()
+            .map(|w| w.device_pixel_ratio())
+            .unwrap_or(1.0)
+            .max(1.0);
         let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas.clone())
             .ok_or_else(|| JsError::new("internal error: canvas has no 2d context"))?;
         let root = backend.into_drawing_area();
@@ -98,10 +101,16 @@ pub(crate) fn render(target: JsValue, plot: &impl Plot) -> std::result::Result<J
             .ok()
             .and_then(|v| v.as_f64())
             .filter(|v| v.is_finite() && *v >= 16.0 && *v <= 8192.0)
-            .ok_or_else(|| to_js_error(bad_input(format!("target must be a canvas or {{width, height}} with `{key}` in 16..8192"))))
+            .ok_or_else(|| {
+                to_js_error(bad_input(format!(
+                    "target must be a canvas or {{width, height}} with `{key}` in 16..8192"
+                )))
+            })
     };
     let (w, h) = (size("width")?, size("height")?);
-    Ok(JsValue::from(svg(plot, w as u32, h as u32).map_err(to_js_error)?))
+    Ok(JsValue::from(
+        svg(plot, w as u32, h as u32).map_err(to_js_error)?,
+    ))
 }
 
 /// [`render`], and on a canvas the plot area that `draw` recorded in `area` instead of
@@ -131,7 +140,12 @@ impl PixelBox {
     pub fn of<DB: DrawingBackend>(chart: &Chart<DB>, s: Scale) -> PixelBox {
         let (xs, ys) = chart.plotting_area().get_pixel_range();
         let css = |v: i32| v as f64 / s.0;
-        PixelBox { left: css(xs.start), top: css(ys.start), width: css(xs.end - xs.start), height: css(ys.end - ys.start) }
+        PixelBox {
+            left: css(xs.start),
+            top: css(ys.start),
+            width: css(xs.end - xs.start),
+            height: css(ys.end - ys.start),
+        }
     }
 }
 
@@ -148,14 +162,21 @@ pub(crate) fn svg(plot: &impl Plot, width: u32, height: u32) -> Result<String> {
 }
 
 /// Reads a plain object with serde (small inputs).
-pub(crate) fn read<T: serde::de::DeserializeOwned>(value: JsValue, what: &str) -> std::result::Result<T, JsError> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| to_js_error(bad_input(format!("{what}: {e}"))))
+pub(crate) fn read<T: serde::de::DeserializeOwned>(
+    value: JsValue,
+    what: &str,
+) -> std::result::Result<T, JsError> {
+    serde_wasm_bindgen::from_value(value)
+        .map_err(|e| to_js_error(bad_input(format!("{what}: {e}"))))
 }
 
 /// Reads `obj[key]` as a `Float64Array`.
 pub(crate) fn get_array(obj: &JsValue, key: &str) -> std::result::Result<Vec<f64>, JsError> {
-    let v = Reflect::get(obj, &key.into()).map_err(|_| to_js_error(bad_input(format!("missing `{key}`"))))?;
-    let arr: Float64Array = v.dyn_into().map_err(|_| to_js_error(bad_input(format!("`{key}` is not a Float64Array"))))?;
+    let v = Reflect::get(obj, &key.into())
+        .map_err(|_| to_js_error(bad_input(format!("missing `{key}`"))))?;
+    let arr: Float64Array = v
+        .dyn_into()
+        .map_err(|_| to_js_error(bad_input(format!("`{key}` is not a Float64Array"))))?;
     Ok(arr.to_vec())
 }
 
@@ -201,7 +222,11 @@ pub(crate) fn chart<'a, DB: DrawingBackend>(
 }
 
 /// Draws the legend of the labelled series.
-pub(crate) fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>, s: Scale, at: SeriesLabelPosition) -> Result<()> {
+pub(crate) fn legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    s: Scale,
+    at: SeriesLabelPosition,
+) -> Result<()> {
     chart
         .configure_series_labels()
         .position(at)
@@ -221,7 +246,11 @@ pub(crate) fn colorbar<DB: DrawingBackend>(
     label: &str,
     color: &dyn Fn(f64) -> RGBColor,
 ) -> Result<()> {
-    let hi = if hi > lo { hi } else { lo + 1e-300_f64.max(lo.abs() * 1e-12) };
+    let hi = if hi > lo {
+        hi
+    } else {
+        lo + 1e-300_f64.max(lo.abs() * 1e-12)
+    };
     let mut chart = ChartBuilder::on(bar)
         .margin_top(s.px(40.0))
         .margin_bottom(s.px(46.0))
@@ -248,7 +277,12 @@ pub(crate) fn colorbar<DB: DrawingBackend>(
         .map_err(drawn)?;
     let (w, _) = bar.dim_in_pixel();
     let style = s.font(10.0).pos(Pos::new(HPos::Center, VPos::Top));
-    bar.draw(&Text::new(label.to_string(), (w as i32 / 2, s.px(20.0) as i32), style)).map_err(drawn)?;
+    bar.draw(&Text::new(
+        label.to_string(),
+        (w as i32 / 2, s.px(20.0) as i32),
+        style,
+    ))
+    .map_err(drawn)?;
     Ok(())
 }
 
@@ -265,13 +299,18 @@ pub(crate) fn sequential(t: f64) -> RGBColor {
 }
 
 /// Reads a number that JSON may carry as null (a withheld value, NaN in Rust).
-pub(crate) fn nullable<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+pub(crate) fn nullable<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<f64, D::Error> {
     Ok(<Option<f64> as serde::Deserialize>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 /// The runs of consecutive finite points, as paths: a curve is broken, not bridged, where a
 /// value is withheld (a gait on masked nodes).
-pub(crate) fn finite_runs(points: impl Iterator<Item = (f64, f64)>, style: ShapeStyle) -> Vec<PathElement<(f64, f64)>> {
+pub(crate) fn finite_runs(
+    points: impl Iterator<Item = (f64, f64)>,
+    style: ShapeStyle,
+) -> Vec<PathElement<(f64, f64)>> {
     let (mut runs, mut run) = (Vec::new(), Vec::new());
     for (x, y) in points {
         if x.is_finite() && y.is_finite() {
@@ -281,16 +320,26 @@ pub(crate) fn finite_runs(points: impl Iterator<Item = (f64, f64)>, style: Shape
         }
     }
     runs.push(run);
-    runs.into_iter().filter(|r| !r.is_empty()).map(|r| PathElement::new(r, style)).collect()
+    runs.into_iter()
+        .filter(|r| !r.is_empty())
+        .map(|r| PathElement::new(r, style))
+        .collect()
 }
 
 /// Largest |v| over the finite values (1e-300 if none).
 pub(crate) fn abs_max(values: &[f64]) -> f64 {
-    values.iter().filter(|v| v.is_finite()).fold(0.0f64, |a, v| a.max(v.abs())).max(1e-300)
+    values
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, |a, v| a.max(v.abs()))
+        .max(1e-300)
 }
 
 /// Splits `root` into the plot and a colour-bar strip of 72 CSS px on the right.
-pub(crate) fn with_bar<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: Scale) -> (DrawingArea<DB, Shift>, DrawingArea<DB, Shift>) {
+pub(crate) fn with_bar<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: Scale,
+) -> (DrawingArea<DB, Shift>, DrawingArea<DB, Shift>) {
     root.split_horizontally(root.dim_in_pixel().0 as i32 - s.px(72.0) as i32)
 }
 

@@ -16,8 +16,19 @@ pub(crate) struct Modes {
 
 impl Plot for Modes {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, s: Scale) -> Result<()> {
-        let ymax = self.modes.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-9) * 1.15;
-        let axes = Axes { title: "Curvature modes", x_desc: "s / L (head → tail)", y_desc: "mode value (κλs per unit w)", y_area: 48.0 };
+        let ymax = self
+            .modes
+            .iter()
+            .flatten()
+            .fold(0.0f64, |a, v| a.max(v.abs()))
+            .max(1e-9)
+            * 1.15;
+        let axes = Axes {
+            title: "Curvature modes",
+            x_desc: "s / L (head → tail)",
+            y_desc: "mode value (κλs per unit w)",
+            y_area: 48.0,
+        };
         let mut c = chart(root, s, &axes, 0f64..1f64, -ymax..ymax, true)?;
         for (i, mode) in self.modes.iter().enumerate() {
             let color = PALETTE[i % PALETTE.len()];
@@ -27,7 +38,9 @@ impl Plot for Modes {
             c.draw_series(LineSeries::new(pts, color.stroke_width(s.px(2.0))))
                 .map_err(drawn)?
                 .label(format!("v{} ({:.1}%)", i + 1, 100.0 * share))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(3)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(3))
+                });
         }
         legend(&mut c, s, SeriesLabelPosition::UpperLeft)
     }
@@ -42,7 +55,10 @@ pub fn plot_modes(target: JsValue, pca: JsValue) -> std::result::Result<JsValue,
 
 #[cfg(test)]
 mod tests {
-    use super::super::{svg, testing::{count, has_dom}};
+    use super::super::{
+        svg,
+        testing::{count, has_dom},
+    };
     use super::*;
     use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -51,7 +67,10 @@ mod tests {
         if !has_dom() {
             return;
         }
-        let m = Modes { modes: vec![vec![0.0, 1.0, 0.0], vec![1.0, 0.0, -1.0]], variance_fraction: vec![0.6, 0.4] };
+        let m = Modes {
+            modes: vec![vec![0.0, 1.0, 0.0], vec![1.0, 0.0, -1.0]],
+            variance_fraction: vec![0.6, 0.4],
+        };
         let out = svg(&m, 400, 300).unwrap();
         // One polyline per mode plus one per legend entry.
         assert!(count(&out, "polyline") >= 2, "{out}");

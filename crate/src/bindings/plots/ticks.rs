@@ -29,7 +29,10 @@ pub(crate) fn tick(v: f64, lo: f64, hi: f64) -> String {
         return if text == "-0" { "0".to_string() } else { text };
     }
     let m = v / 10f64.powi(exponent);
-    format!("{}e{exponent}", trim(format!("{m:.*}", (digits + exponent).clamp(0, 6) as usize)))
+    format!(
+        "{}e{exponent}",
+        trim(format!("{m:.*}", (digits + exponent).clamp(0, 6) as usize))
+    )
 }
 
 /// "0.2500" → "0.25", "4.0" → "4".

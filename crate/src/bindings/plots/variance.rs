@@ -20,24 +20,55 @@ pub(crate) struct Variance {
 impl Plot for Variance {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, s: Scale) -> Result<()> {
         let n = self.variance_fraction.len().min(SHOWN);
-        let axes = Axes { title: "Variance explained", x_desc: "mode k", y_desc: "share of variance (%)", y_area: 44.0 };
+        let axes = Axes {
+            title: "Variance explained",
+            x_desc: "mode k",
+            y_desc: "share of variance (%)",
+            y_area: 44.0,
+        };
         let mut c = chart(root, s, &axes, 0.4f64..n as f64 + 0.6, 0f64..105f64, true)?;
-        let bars = self.variance_fraction.iter().take(n).enumerate().map(|(k, v)| {
-            let x = k as f64 + 1.0;
-            Rectangle::new([(x - 0.35, 0.0), (x + 0.35, 100.0 * v)], PALETTE[0].filled())
-        });
+        let bars = self
+            .variance_fraction
+            .iter()
+            .take(n)
+            .enumerate()
+            .map(|(k, v)| {
+                let x = k as f64 + 1.0;
+                Rectangle::new(
+                    [(x - 0.35, 0.0), (x + 0.35, 100.0 * v)],
+                    PALETTE[0].filled(),
+                )
+            });
         let blue = PALETTE[0];
-        c.draw_series(bars).map_err(drawn)?.label("mode").legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 12, y + 4)], blue.filled()));
+        c.draw_series(bars)
+            .map_err(drawn)?
+            .label("mode")
+            .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 12, y + 4)], blue.filled()));
         let mut total = 0.0;
-        let cumulative: Vec<(f64, f64)> = self.variance_fraction.iter().take(n).enumerate().map(|(k, v)| {
-            total += v;
-            (k as f64 + 1.0, 100.0 * total)
-        }).collect();
+        let cumulative: Vec<(f64, f64)> = self
+            .variance_fraction
+            .iter()
+            .take(n)
+            .enumerate()
+            .map(|(k, v)| {
+                total += v;
+                (k as f64 + 1.0, 100.0 * total)
+            })
+            .collect();
         let red = PALETTE[1];
-        c.draw_series(LineSeries::new(cumulative.clone(), red.stroke_width(s.px(2.0)))).map_err(drawn)?
-            .label("cumulative")
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], red.stroke_width(3)));
-        c.draw_series(cumulative.into_iter().map(|p| Circle::new(p, s.px(3.0), red.filled()))).map_err(drawn)?;
+        c.draw_series(LineSeries::new(
+            cumulative.clone(),
+            red.stroke_width(s.px(2.0)),
+        ))
+        .map_err(drawn)?
+        .label("cumulative")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], red.stroke_width(3)));
+        c.draw_series(
+            cumulative
+                .into_iter()
+                .map(|p| Circle::new(p, s.px(3.0), red.filled())),
+        )
+        .map_err(drawn)?;
         legend(&mut c, s, SeriesLabelPosition::MiddleRight)
     }
 }
@@ -47,14 +78,19 @@ impl Plot for Variance {
 pub fn plot_variance(target: JsValue, pca: JsValue) -> std::result::Result<JsValue, JsError> {
     let p: Variance = read(pca, "pca report")?;
     if p.variance_fraction.is_empty() {
-        return Err(JsError::new("invalid parameter `plot input`: no variance fractions"));
+        return Err(JsError::new(
+            "invalid parameter `plot input`: no variance fractions",
+        ));
     }
     render(target, &p)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::{svg, testing::{count, has_dom}};
+    use super::super::{
+        svg,
+        testing::{count, has_dom},
+    };
     use super::*;
     use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -64,7 +100,14 @@ mod tests {
             return;
         }
         let fractions: Vec<f64> = (0..12).map(|k| 0.5f64.powi(k + 1)).collect();
-        let out = svg(&Variance { variance_fraction: fractions }, 400, 300).unwrap();
+        let out = svg(
+            &Variance {
+                variance_fraction: fractions,
+            },
+            400,
+            300,
+        )
+        .unwrap();
         // 8 bars + the legend swatch + the white background and legend box rectangles.
         assert!(count(&out, "rect") >= 9, "{}", count(&out, "rect"));
     }

@@ -22,8 +22,15 @@ impl Block5 {
         let len = m * m * b * b;
         // SSOR relaxation ω ≈ 2 / (1 + c π h): c = 3.5 minimised the iterations on 41² and
         // 101² C. elegans connections (ω = 1.8 on 101²: half the iterations of ω = 1).
-        let omega = (2.0 / (1.0 + 3.5 * std::f64::consts::PI / (m.max(2) - 1) as f64)).clamp(1.0, 1.95);
-        Block5 { m, b, omega, diag: vec![0.0; len], off: [0, 1, 2, 3].map(|_| vec![0.0; len]) }
+        let omega =
+            (2.0 / (1.0 + 3.5 * std::f64::consts::PI / (m.max(2) - 1) as f64)).clamp(1.0, 1.95);
+        Block5 {
+            m,
+            b,
+            omega,
+            diag: vec![0.0; len],
+            off: [0, 1, 2, 3].map(|_| vec![0.0; len]),
+        }
     }
 
     /// Adds the 2b × 2b element matrix `local` of the edge n0 → n1 (n1 = n0 + m for `dir` 0,
@@ -57,7 +64,10 @@ impl Block5 {
     fn gemv(&self, blocks: &[f64], at: usize, x: &[f64], k: usize, out: &mut [f64], sign: f64) {
         let b = self.b;
         for r in 0..b {
-            out[r] += sign * (0..b).map(|c| blocks[at + r * b + c] * x[k + c]).sum::<f64>();
+            out[r] += sign
+                * (0..b)
+                    .map(|c| blocks[at + r * b + c] * x[k + c])
+                    .sum::<f64>();
         }
     }
 
@@ -84,7 +94,10 @@ impl Block5 {
             return [r[0] / d[0], 0.0];
         }
         let det = d[0] * d[3] - d[1] * d[2];
-        [(d[3] * r[0] - d[1] * r[1]) / det, (d[0] * r[1] - d[2] * r[0]) / det]
+        [
+            (d[3] * r[0] - d[1] * r[1]) / det,
+            (d[0] * r[1] - d[2] * r[0]) / det,
+        ]
     }
 
     /// z = M⁻¹ r for the symmetric Gauss–Seidel preconditioner.

@@ -12,8 +12,11 @@ pub type ObjectiveFn<'a> = dyn Fn(&[f64]) -> Option<(f64, Vec<f64>)> + 'a;
 /// BFGS ascent of `eval` from `p`; returns the final point and the iterations used.
 pub fn bfgs(eval: &ObjectiveFn, mut p: Vec<f64>, iterations: usize) -> (Vec<f64>, usize) {
     let n = p.len();
-    let Some((mut j, mut g)) = eval(&p) else { return (p, 0) };
-    let mut hinv = DMatrix::<f64>::identity(n, n) / g.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
+    let Some((mut j, mut g)) = eval(&p) else {
+        return (p, 0);
+    };
+    let mut hinv =
+        DMatrix::<f64>::identity(n, n) / g.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
     for it in 0..iterations {
         let gv = DVector::from_vec(g.clone());
         let mut dir = &hinv * &gv;
@@ -36,7 +39,9 @@ pub fn bfgs(eval: &ObjectiveFn, mut p: Vec<f64>, iterations: usize) -> (Vec<f64>
                 break None;
             }
         };
-        let Some((trial, jt, gt)) = accepted else { return (p, it) };
+        let Some((trial, jt, gt)) = accepted else {
+            return (p, it);
+        };
         let s = DVector::from_iterator(n, trial.iter().zip(&p).map(|(a, b)| a - b));
         // Ascent on J is descent on −J: y = −(g_new − g_old).
         let y = DVector::from_iterator(n, g.iter().zip(&gt).map(|(a, b)| a - b));

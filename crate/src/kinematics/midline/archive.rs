@@ -14,7 +14,11 @@ use std::io::Read;
 pub const MAX_ENTRY: u64 = 1 << 30;
 
 fn bad(file: &str, message: String) -> Error {
-    Error::Parse { file: file.to_string(), line: None, message }
+    Error::Parse {
+        file: file.to_string(),
+        line: None,
+        message,
+    }
 }
 
 /// The entries of a zip archive as `(name for messages, uncompressed bytes)`.
@@ -23,7 +27,9 @@ pub fn entries(file: &str, bytes: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
         .map_err(|e| bad(file, format!("a zip archive that cannot be read: {e}")))?;
     let mut out = Vec::new();
     for i in 0..zip.len() {
-        let mut entry = zip.by_index(i).map_err(|e| bad(file, format!("zip entry {}: {e}", i + 1)))?;
+        let mut entry = zip
+            .by_index(i)
+            .map_err(|e| bad(file, format!("zip entry {}: {e}", i + 1)))?;
         let name = super::sniff::snippet(entry.name());
         if entry.is_dir() || name.starts_with("__MACOSX/") {
             continue;
@@ -35,13 +41,25 @@ pub fn entries(file: &str, bytes: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
             .read_to_end(&mut data)
             .map_err(|e| bad(file, format!("zip entry `{name}`: {e}")))?;
         if data.len() as u64 > MAX_ENTRY {
-            return Err(bad(file, format!("zip entry `{name}` is larger than {MAX_ENTRY} bytes uncompressed")));
+            return Err(bad(
+                file,
+                format!("zip entry `{name}` is larger than {MAX_ENTRY} bytes uncompressed"),
+            ));
         }
         out.push((name, data));
     }
     match out.len() {
-        0 => Err(Error::Data { file: file.to_string(), message: "the zip archive holds no file".into() }),
-        1 => Ok(out.into_iter().map(|(_, d)| (file.to_string(), d)).collect()),
-        _ => Ok(out.into_iter().map(|(n, d)| (format!("{file}:{n}"), d)).collect()),
+        0 => Err(Error::Data {
+            file: file.to_string(),
+            message: "the zip archive holds no file".into(),
+        }),
+        1 => Ok(out
+            .into_iter()
+            .map(|(_, d)| (file.to_string(), d))
+            .collect()),
+        _ => Ok(out
+            .into_iter()
+            .map(|(n, d)| (format!("{file}:{n}"), d))
+            .collect()),
     }
 }

@@ -26,37 +26,71 @@ struct Columns {
 }
 
 fn no_rows(file: &str) -> Error {
-    Error::Data { file: file.to_string(), message: "no data rows".to_string() }
+    Error::Data {
+        file: file.to_string(),
+        message: "no data rows".to_string(),
+    }
 }
 
 fn parse_err(file: &str, line: usize, message: String) -> Error {
-    Error::Parse { file: file.to_string(), line: Some(line), message }
+    Error::Parse {
+        file: file.to_string(),
+        line: Some(line),
+        message,
+    }
 }
 
 fn find_columns(file: &str, header: &[String], opts: &ReadOptions) -> Result<Columns> {
-    let lower: Vec<String> = header.iter().map(|h| h.trim().to_ascii_lowercase()).collect();
+    let lower: Vec<String> = header
+        .iter()
+        .map(|h| h.trim().to_ascii_lowercase())
+        .collect();
     // A repeated name would make "the column named x" depend on which copy is read.
     for (j, h) in lower.iter().enumerate().filter(|(_, h)| !h.is_empty()) {
         if let Some(i) = lower[..j].iter().position(|g| g == h) {
             let name = header[j].trim();
-            return Err(parse_err(file, 1, format!("columns {} and {} of the header are both named `{name}`; rename one", i + 1, j + 1)));
+            return Err(parse_err(
+                file,
+                1,
+                format!(
+                    "columns {} and {} of the header are both named `{name}`; rename one",
+                    i + 1,
+                    j + 1
+                ),
+            ));
         }
     }
     let named = |name: &str| lower.iter().position(|h| h == name);
     let pick = |over: &Option<String>, what: &str, auto: Option<usize>| -> Result<usize> {
         match over {
             Some(name) => named(&name.trim().to_ascii_lowercase()).ok_or_else(|| {
-                parse_err(file, 1, format!("column `{name}` (given for {what}) is not in the header"))
+                parse_err(
+                    file,
+                    1,
+                    format!("column `{name}` (given for {what}) is not in the header"),
+                )
             }),
-            None => auto.ok_or_else(|| parse_err(file, 1, format!("no {what} column in the header"))),
+            None => {
+                auto.ok_or_else(|| parse_err(file, 1, format!("no {what} column in the header")))
+            }
         }
     };
     let time_auto = named("t").or_else(|| named("time"));
-    let frame = pick(&opts.frame_col, "frame (`frame`, `t` or `time`)", named("frame").or(time_auto))?;
+    let frame = pick(
+        &opts.frame_col,
+        "frame (`frame`, `t` or `time`)",
+        named("frame").or(time_auto),
+    )?;
     let point = pick(&opts.point_col, "point (`point`)", named("point"))?;
     // The contract's rule is "the first name starting with x/y"; files such as `mxmm,mymm`
     // (the lamprey data) fall back to the first other column whose name contains x/y.
-    let taken = [named("frame"), time_auto, named("point"), named("trial"), named("id")];
+    let taken = [
+        named("frame"),
+        time_auto,
+        named("point"),
+        named("trial"),
+        named("id"),
+    ];
     let starts = |c: char| {
         lower.iter().position(|h| h.starts_with(c)).or_else(|| {
             (0..lower.len()).find(|i| !taken.contains(&Some(*i)) && lower[*i].contains(c))
@@ -66,25 +100,46 @@ fn find_columns(file: &str, header: &[String], opts: &ReadOptions) -> Result<Col
     let y = pick(&opts.y_col, "y (a name starting with `y`)", starts('y'))?;
     let trial = named("trial").or_else(|| named("id"));
     let time = time_auto.filter(|&t| t != frame);
-    Ok(Columns { frame, time, point, x, y, trial })
+    Ok(Columns {
+        frame,
+        time,
+        point,
+        x,
+        y,
+        trial,
+    })
 }
 
 fn number(file: &str, line: usize, field: &str, cell: &[u8]) -> Result<Option<f64>> {
     if let Some(v) = decimal::parse(cell) {
-        return coordinate(field, v).map(Some).map_err(|m| parse_err(file, line, m));
+        return coordinate(field, v)
+            .map(Some)
+            .map_err(|m| parse_err(file, line, m));
     }
     // The text is UTF-8 and fields split at ASCII bytes, so a cell is UTF-8 too.
     // A cell that starts with a digit, sign or point and ends with a digit or point is not
     // a missing-value word and has no white space to trim: parse it straight away.
-    let plain = matches!(cell.first(), Some(b'0'..=b'9' | b'-' | b'+' | b'.')) && matches!(cell.last(), Some(b'0'..=b'9' | b'.'));
+    let plain = matches!(cell.first(), Some(b'0'..=b'9' | b'-' | b'+' | b'.'))
+        && matches!(cell.last(), Some(b'0'..=b'9' | b'.'));
     let cell = std::str::from_utf8(cell).unwrap_or("");
     if !plain && is_missing(cell) {
         return Ok(None);
     }
-    let v: f64 = if plain { cell.parse() } else { cell.trim().parse() }.map_err(|_| {
-        parse_err(file, line, format!("field `{field}`: `{}` is not a number", snippet(cell)))
+    let v: f64 = if plain {
+        cell.parse()
+    } else {
+        cell.trim().parse()
+    }
+    .map_err(|_| {
+        parse_err(
+            file,
+            line,
+            format!("field `{field}`: `{}` is not a number", snippet(cell)),
+        )
     })?;
-    coordinate(field, v).map(Some).map_err(|m| parse_err(file, line, m))
+    coordinate(field, v)
+        .map(Some)
+        .map_err(|m| parse_err(file, line, m))
 }
 
 fn required(file: &str, line: usize, field: &str, cell: &[u8]) -> Result<f64> {
@@ -135,14 +190,26 @@ impl Acc {
             }
             self.points = order.iter().map(|&i| self.points[i]).collect();
         }
-        let t = if frame_is_time { Some(self.frame) } else { self.t };
-        Ok(RawFrame { frame: self.frame, t, line: self.line, points: self.points })
+        let t = if frame_is_time {
+            Some(self.frame)
+        } else {
+            self.t
+        };
+        Ok(RawFrame {
+            frame: self.frame,
+            t,
+            line: self.line,
+            points: self.points,
+        })
     }
 }
 
 /// The length unit a column name ends in (`x_px`, `mxmm`, `x (mm)`), if any.
 fn unit_suffix(name: &str) -> Option<String> {
-    let n = name.trim().trim_end_matches([')', ']']).to_ascii_lowercase();
+    let n = name
+        .trim()
+        .trim_end_matches([')', ']'])
+        .to_ascii_lowercase();
     ["px", "pixels", "mm", "um", "µm", "cm"]
         .into_iter()
         .find(|u| n.len() > u.len() && n.ends_with(u))
@@ -156,7 +223,11 @@ pub fn read(file: &str, text: &str, opts: &ReadOptions) -> Result<Vec<Trial>> {
 
 /// [`read`], plus the length unit named by the x column (see `unit_suffix`): the
 /// chunked reader (`LongCsv`) fed the whole text as one chunk.
-pub fn read_with_units(file: &str, text: &str, opts: &ReadOptions) -> Result<(Vec<Trial>, Option<String>)> {
+pub fn read_with_units(
+    file: &str,
+    text: &str,
+    opts: &ReadOptions,
+) -> Result<(Vec<Trial>, Option<String>)> {
     let mut records = Records::new(file, LongCsv::new(file, opts));
     records.push(text.as_bytes())?;
     records.finish()?.finish()
@@ -202,7 +273,9 @@ impl LongCsv {
         let file = self.file.as_str();
         let Some(header) = self.header else {
             // No header at all: the header's own error (no frame column).
-            return Err(find_columns(file, &[], &self.opts).err().unwrap_or_else(|| no_rows(file)));
+            return Err(find_columns(file, &[], &self.opts)
+                .err()
+                .unwrap_or_else(|| no_rows(file)));
         };
         if self.frames.is_empty() {
             return Err(no_rows(file));
@@ -222,7 +295,11 @@ impl LongCsv {
             raw.sort_by(|a, b| a.frame.total_cmp(&b.frame));
             trials.push(Trial {
                 file: file.to_string(),
-                name: if tname.is_empty() { file.to_string() } else { format!("{file}:{tname}") },
+                name: if tname.is_empty() {
+                    file.to_string()
+                } else {
+                    format!("{file}:{tname}")
+                },
                 frames: raw,
             });
         }
@@ -235,8 +312,10 @@ impl LongCsv {
             _ => match self.trial_index.get(key) {
                 Some(&ti) => ti,
                 None => {
-                    self.trial_index.insert(key.to_vec(), self.trial_names.len());
-                    self.trial_names.push(String::from_utf8_lossy(key).into_owned());
+                    self.trial_index
+                        .insert(key.to_vec(), self.trial_names.len());
+                    self.trial_names
+                        .push(String::from_utf8_lossy(key).into_owned());
                     self.frames.push(Vec::new());
                     self.trial_names.len() - 1
                 }
@@ -279,7 +358,14 @@ impl Rows for LongCsv {
                 *self.frame_index.entry((ti, bits)).or_insert_with(|| {
                     // Frames of one file mostly have the same point count: size for it once.
                     let m = frames.last().map_or(0, |a: &Acc| a.points.len());
-                    frames.push(Acc { frame, t, line, keys: None, points: Vec::with_capacity(m), in_order: true });
+                    frames.push(Acc {
+                        frame,
+                        t,
+                        line,
+                        keys: None,
+                        points: Vec::with_capacity(m),
+                        in_order: true,
+                    });
                     frames.len() - 1
                 })
             }
@@ -291,8 +377,18 @@ impl Rows for LongCsv {
         }
         if let Some(prev) = acc.points.len().checked_sub(1).map(|j| acc.key(j)) {
             if prev == point {
-                let point_name = self.header.as_ref().map_or("", |h| h.names[h.cols.point].as_str());
-                return Err(parse_err(&self.file, line, format!("field `{point_name}`: point {point} appears twice in frame {}", acc.frame)));
+                let point_name = self
+                    .header
+                    .as_ref()
+                    .map_or("", |h| h.names[h.cols.point].as_str());
+                return Err(parse_err(
+                    &self.file,
+                    line,
+                    format!(
+                        "field `{point_name}`: point {point} appears twice in frame {}",
+                        acc.frame
+                    ),
+                ));
             }
             acc.in_order &= prev < point;
         }

@@ -11,8 +11,8 @@
 
 /// 10^0 … 10^22, the powers of ten that f64 holds exactly.
 const POW10: [f64; 23] = [
-    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19,
-    1e20, 1e21, 1e22,
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
 /// Digits of a decimal whose integer value always fits a u64.
@@ -42,7 +42,11 @@ pub(super) fn parse(cell: &[u8]) -> Option<f64> {
         return None;
     }
     // An integer needs no division (x / 1 is x).
-    let v = if frac == 0 { w as f64 } else { w as f64 / POW10[frac] };
+    let v = if frac == 0 {
+        w as f64
+    } else {
+        w as f64 / POW10[frac]
+    };
     Some(if negative { -v } else { v })
 }
 
@@ -66,19 +70,47 @@ mod tests {
 
     /// `parse` is `None` or `str::parse` to the bit.
     fn agrees(cell: &str) -> bool {
-        parse(cell.as_bytes()).is_none_or(|v| cell.parse::<f64>().is_ok_and(|w| w.to_bits() == v.to_bits()))
+        parse(cell.as_bytes()).is_none_or(|v| {
+            cell.parse::<f64>()
+                .is_ok_and(|w| w.to_bits() == v.to_bits())
+        })
     }
 
     #[test]
     fn plain_decimals_are_read_as_str_parse_reads_them() {
         // What long CSV files hold takes the fast path (else the test would compare nothing).
-        for cell in ["0", "-0", "-0.0", "12", "0.983136", "-1.883808", "0.1", "9007199254740992", "1.234567890123456"] {
+        for cell in [
+            "0",
+            "-0",
+            "-0.0",
+            "12",
+            "0.983136",
+            "-1.883808",
+            "0.1",
+            "9007199254740992",
+            "1.234567890123456",
+        ] {
             assert!(parse(cell.as_bytes()).is_some(), "{cell} is plain");
             assert!(agrees(cell), "{cell}");
         }
         assert_eq!(parse(b"-0").map(f64::to_bits), Some((-0.0f64).to_bits()));
         // Past the exact range (w > 2⁵³, 20 digits, 23 decimals) and other syntax: left to str::parse.
-        for cell in ["9007199254740993", "1.234567890123456789", "12345678901234567890", "0.0000000000000000000001", "1e5", "+1", ".5", "5.", "-", "", "1.2.3", "NaN", "1,5", " 1"] {
+        for cell in [
+            "9007199254740993",
+            "1.234567890123456789",
+            "12345678901234567890",
+            "0.0000000000000000000001",
+            "1e5",
+            "+1",
+            ".5",
+            "5.",
+            "-",
+            "",
+            "1.2.3",
+            "NaN",
+            "1,5",
+            " 1",
+        ] {
             assert!(parse(cell.as_bytes()).is_none(), "{cell} is not plain");
         }
         // Random decimals of 1 to 19 digits with the point anywhere, both signs: each one
@@ -87,7 +119,9 @@ mod tests {
         let mut fast = 0;
         for _ in 0..200_000 {
             let digits = 1 + (rng.next_u64() % 19) as usize;
-            let mut cell: String = (0..digits).map(|_| char::from(b'0' + (rng.next_u64() % 10) as u8)).collect();
+            let mut cell: String = (0..digits)
+                .map(|_| char::from(b'0' + (rng.next_u64() % 10) as u8))
+                .collect();
             let point = (rng.next_u64() % digits as u64) as usize;
             if point > 0 {
                 cell.insert(point, '.');

@@ -16,7 +16,11 @@ use super::{coordinate, is_missing, RawFrame, Trial};
 use crate::error::{Error, Result};
 
 fn perr(file: &str, line: usize, message: String) -> Error {
-    Error::Parse { file: file.to_string(), line: Some(line), message }
+    Error::Parse {
+        file: file.to_string(),
+        line: Some(line),
+        message,
+    }
 }
 
 struct Part {
@@ -70,12 +74,21 @@ pub(super) struct Dlc {
 }
 
 fn label(row: Option<&Vec<String>>) -> String {
-    row.and_then(|r| r.first()).map_or(String::new(), |c| c.to_ascii_lowercase())
+    row.and_then(|r| r.first())
+        .map_or(String::new(), |c| c.to_ascii_lowercase())
 }
 
 impl Dlc {
     pub(super) fn new(file: &str, min_likelihood: f64) -> Self {
-        Dlc { file: file.to_string(), min_likelihood, head: Vec::with_capacity(4), layout: None, trials: Vec::new(), dropped: 0, row: 0 }
+        Dlc {
+            file: file.to_string(),
+            min_likelihood,
+            head: Vec::with_capacity(4),
+            layout: None,
+            trials: Vec::new(),
+            dropped: 0,
+            row: 0,
+        }
     }
 
     /// The trials and the points dropped for low likelihood.
@@ -84,7 +97,10 @@ impl Dlc {
             self.layout = Some(layout(&self.file, &self.head)?);
         }
         if self.trials.iter().all(|t| t.frames.is_empty()) {
-            return Err(Error::Data { file: self.file, message: "no data rows after the header".into() });
+            return Err(Error::Data {
+                file: self.file,
+                message: "no data rows after the header".into(),
+            });
         }
         Ok((self.trials, self.dropped))
     }
@@ -94,7 +110,8 @@ impl Rows for Dlc {
     fn row(&mut self, line: usize, rec: &Record) -> Result<()> {
         let file = self.file.as_str();
         let Some(lay) = &self.layout else {
-            self.head.push((0..rec.len()).map(|i| rec.text(i).to_string()).collect());
+            self.head
+                .push((0..rec.len()).map(|i| rec.text(i).to_string()).collect());
             if self.head.len() == 4 || label(self.head.last()) == "coords" {
                 let lay = layout(file, &self.head)?;
                 self.trials = lay
@@ -102,7 +119,11 @@ impl Rows for Dlc {
                     .iter()
                     .map(|(ind, _)| Trial {
                         file: file.to_string(),
-                        name: if ind.is_empty() { file.to_string() } else { format!("{file}:{ind}") },
+                        name: if ind.is_empty() {
+                            file.to_string()
+                        } else {
+                            format!("{file}:{ind}")
+                        },
                         frames: Vec::new(),
                     })
                     .collect();
@@ -113,7 +134,11 @@ impl Rows for Dlc {
         // The frame is the index column's number; image paths and files without an index
         // column count data rows from 0.
         let first = lay.first;
-        let index = if first > 0 { rec.text(first - 1).parse::<f64>().ok() } else { None };
+        let index = if first > 0 {
+            rec.text(first - 1).parse::<f64>().ok()
+        } else {
+            None
+        };
         let frame = index.filter(|f| f.is_finite()).unwrap_or(self.row as f64);
         self.row += 1;
         let cell = |c: usize, what: &str, bp: &str| -> Result<Option<f64>> {
@@ -121,11 +146,18 @@ impl Rows for Dlc {
             if is_missing(s) {
                 return Ok(None);
             }
-            let v: f64 = s
-                .parse()
-                .map_err(|_| perr(file, line, format!("field `{bp}.{what}`: `{}` is not a number", snippet(s))))?;
+            let v: f64 = s.parse().map_err(|_| {
+                perr(
+                    file,
+                    line,
+                    format!("field `{bp}.{what}`: `{}` is not a number", snippet(s)),
+                )
+            })?;
             // The field name is formatted only for a message.
-            coordinate("", v).or_else(|_| coordinate(&format!("{bp}.{what}"), v)).map(Some).map_err(|m| perr(file, line, m))
+            coordinate("", v)
+                .or_else(|_| coordinate(&format!("{bp}.{what}"), v))
+                .map(Some)
+                .map_err(|m| perr(file, line, m))
         };
         for ((_, parts), trial) in lay.inds.iter().zip(self.trials.iter_mut()) {
             let mut points = Vec::with_capacity(parts.len());
@@ -144,7 +176,12 @@ impl Rows for Dlc {
                     _ => None,
                 });
             }
-            trial.frames.push(RawFrame { frame, t: None, line, points });
+            trial.frames.push(RawFrame {
+                frame,
+                t: None,
+                line,
+                points,
+            });
         }
         Ok(())
     }
@@ -153,12 +190,20 @@ impl Rows for Dlc {
 /// The column layout from the header rows (`scorer`, `individuals`?, `bodyparts`, `coords`).
 fn layout(file: &str, rows: &[Vec<String>]) -> Result<Layout> {
     if label(rows.first()) != "scorer" {
-        return Err(perr(file, 1, "a DeepLabCut CSV starts with a `scorer` row".into()));
+        return Err(perr(
+            file,
+            1,
+            "a DeepLabCut CSV starts with a `scorer` row".into(),
+        ));
     }
     let multi = label(rows.get(1)) == "individuals";
     let (bp_row, coord_row) = if multi { (2, 3) } else { (1, 2) };
     if label(rows.get(bp_row)) != "bodyparts" || label(rows.get(coord_row)) != "coords" {
-        return Err(perr(file, bp_row + 1, "expected the header rows `bodyparts` then `coords`".into()));
+        return Err(perr(
+            file,
+            bp_row + 1,
+            "expected the header rows `bodyparts` then `coords`".into(),
+        ));
     }
     let cell = |r: usize, c: usize| rows[r].get(c).map(String::as_str);
     let coords = &rows[coord_row];
@@ -169,7 +214,11 @@ fn layout(file: &str, rows: &[Vec<String>]) -> Result<Layout> {
     // (individual, body part) groups in column order.
     let mut groups: Vec<(String, String, [Option<usize>; 3])> = Vec::new();
     for c in first..coords.len() {
-        let ind = if multi { snippet(cell(1, c).unwrap_or("")) } else { String::new() };
+        let ind = if multi {
+            snippet(cell(1, c).unwrap_or(""))
+        } else {
+            String::new()
+        };
         let bp = snippet(cell(bp_row, c).unwrap_or(""));
         let slot = match cell(coord_row, c) {
             Some("x") => 0,
@@ -177,7 +226,14 @@ fn layout(file: &str, rows: &[Vec<String>]) -> Result<Layout> {
             Some("likelihood") => 2,
             other => {
                 let other = snippet(other.unwrap_or(""));
-                return Err(perr(file, coord_row + 1, format!("field `coords`, column {}: `{other}` is not x, y or likelihood", c + 1)));
+                return Err(perr(
+                    file,
+                    coord_row + 1,
+                    format!(
+                        "field `coords`, column {}: `{other}` is not x, y or likelihood",
+                        c + 1
+                    ),
+                ));
             }
         };
         let g = match groups.iter().position(|g| g.0 == ind && g.1 == bp) {
@@ -188,15 +244,27 @@ fn layout(file: &str, rows: &[Vec<String>]) -> Result<Layout> {
             }
         };
         if groups[g].2[slot].replace(c).is_some() {
-            return Err(perr(file, coord_row + 1, format!("field `coords`: body part `{bp}` repeats a coordinate")));
+            return Err(perr(
+                file,
+                coord_row + 1,
+                format!("field `coords`: body part `{bp}` repeats a coordinate"),
+            ));
         }
     }
     let mut inds: Vec<(String, Vec<(String, Part)>)> = Vec::new();
     for (ind, bp, [x, y, l]) in groups {
         let (Some(x), Some(y)) = (x, y) else {
-            return Err(perr(file, coord_row + 1, format!("field `coords`: body part `{bp}` lacks x or y")));
+            return Err(perr(
+                file,
+                coord_row + 1,
+                format!("field `coords`: body part `{bp}` lacks x or y"),
+            ));
         };
-        let part = Part { x, y, likelihood: l };
+        let part = Part {
+            x,
+            y,
+            likelihood: l,
+        };
         match inds.iter_mut().find(|i| i.0 == ind) {
             Some(i) => i.1.push((bp, part)),
             None => inds.push((ind, vec![(bp, part)])),

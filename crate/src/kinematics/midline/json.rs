@@ -16,8 +16,8 @@
 //! file level) when given; `name` defaults to `trial N`. `units` is informational: lengths
 //! are reported in it. Errors name the trial, the frame and the point.
 
-use super::wcon::parse_json;
 use super::sniff::snippet;
+use super::wcon::parse_json;
 use super::{RawFrame, Trial, MAX_COORDINATE};
 use crate::error::{Error, Result};
 use serde_json::Value;
@@ -26,7 +26,11 @@ use serde_json::Value;
 pub const FORMAT: &str = "geophase-midlines/1";
 
 fn err(file: &str, message: String) -> Error {
-    Error::Parse { file: file.to_string(), line: None, message }
+    Error::Parse {
+        file: file.to_string(),
+        line: None,
+        message,
+    }
 }
 
 fn coord(v: &Value) -> Option<std::result::Result<f64, ()>> {
@@ -53,11 +57,18 @@ fn trials(file: &str, root: &Value) -> Result<Vec<Trial>> {
     let format = root.get("format").and_then(Value::as_str);
     if format != Some(FORMAT) {
         let got = format.map(snippet).unwrap_or_else(|| "nothing".into());
-        return Err(err(file, format!("field `format`: expected \"{FORMAT}\", got {got:?}")));
+        return Err(err(
+            file,
+            format!("field `format`: expected \"{FORMAT}\", got {got:?}"),
+        ));
     }
     let fps = match root.get("fps") {
         None | Some(Value::Null) => None,
-        Some(v) => Some(v.as_f64().filter(|f| *f > 0.0 && f.is_finite()).ok_or_else(|| err(file, "field `fps`: not a number > 0".into()))?),
+        Some(v) => Some(
+            v.as_f64()
+                .filter(|f| *f > 0.0 && f.is_finite())
+                .ok_or_else(|| err(file, "field `fps`: not a number > 0".into()))?,
+        ),
     };
     let trials = root
         .get("trials")
@@ -65,9 +76,16 @@ fn trials(file: &str, root: &Value) -> Result<Vec<Trial>> {
         .ok_or_else(|| err(file, "field `trials`: missing or not an array".into()))?;
     let mut out = Vec::with_capacity(trials.len());
     for (ti, tr) in trials.iter().enumerate() {
-        let name = tr.get("name").and_then(Value::as_str).map(snippet).unwrap_or(format!("trial {}", ti + 1));
+        let name = tr
+            .get("name")
+            .and_then(Value::as_str)
+            .map(snippet)
+            .unwrap_or(format!("trial {}", ti + 1));
         let at = |m: String| err(file, format!("trial {} ({name}): {m}", ti + 1));
-        let frames = tr.get("frames").and_then(Value::as_array).ok_or_else(|| at("field `frames`: missing or not an array".into()))?;
+        let frames = tr
+            .get("frames")
+            .and_then(Value::as_array)
+            .ok_or_else(|| at("field `frames`: missing or not an array".into()))?;
         let times: Option<Vec<f64>> = match tr.get("t") {
             None | Some(Value::Null) => None,
             Some(Value::Array(a)) if a.len() == frames.len() => Some(
@@ -76,7 +94,12 @@ fn trials(file: &str, root: &Value) -> Result<Vec<Trial>> {
                     .collect::<Option<_>>()
                     .ok_or_else(|| at("field `t`: not all finite numbers".into()))?,
             ),
-            Some(_) => return Err(at(format!("field `t`: must be an array of {} numbers", frames.len()))),
+            Some(_) => {
+                return Err(at(format!(
+                    "field `t`: must be an array of {} numbers",
+                    frames.len()
+                )))
+            }
         };
         let mut raw = Vec::with_capacity(frames.len());
         for (fi, fr) in frames.iter().enumerate() {
@@ -98,9 +121,18 @@ fn trials(file: &str, root: &Value) -> Result<Vec<Trial>> {
                 _ => return Err(at(format!("frame {fi}: expected an array of points or null"))),
             };
             let t = times.as_ref().map(|t| t[fi]).or(fps.map(|f| fi as f64 / f));
-            raw.push(RawFrame { frame: fi as f64, t, line: fi + 1, points });
+            raw.push(RawFrame {
+                frame: fi as f64,
+                t,
+                line: fi + 1,
+                points,
+            });
         }
-        out.push(Trial { file: file.to_string(), name: format!("{file}:{name}"), frames: raw });
+        out.push(Trial {
+            file: file.to_string(),
+            name: format!("{file}:{name}"),
+            frames: raw,
+        });
     }
     Ok(out)
 }

@@ -136,7 +136,12 @@ impl Format {
 }
 
 /// Reads one file into trials, in the given format or the detected one.
-pub fn read(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions) -> Result<Vec<Trial>> {
+pub fn read(
+    file: &str,
+    text: &str,
+    format: Option<Format>,
+    opts: &ReadOptions,
+) -> Result<Vec<Trial>> {
     read_text(file, text, format, opts).map(|l| l.trials)
 }
 
@@ -171,16 +176,33 @@ fn read_text(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions)
             (t, Some("px".to_string()))
         }
         Format::Json => json::read_with_units(file, text)?,
-        Format::Hdf5(_) => return Err(Error::NotMidline { file: file.to_string(), what: "text, not an HDF5 file".into() }),
+        Format::Hdf5(_) => {
+            return Err(Error::NotMidline {
+                file: file.to_string(),
+                what: "text, not an HDF5 file".into(),
+            })
+        }
     };
-    Ok(Loaded { trials, format, units, dropped_low_likelihood: dropped, fps: None, nodes: None })
+    Ok(Loaded {
+        trials,
+        format,
+        units,
+        dropped_low_likelihood: dropped,
+        fps: None,
+        nodes: None,
+    })
 }
 
 /// Reads one file from its raw bytes: refuses what is not midline text with a message that
 /// says what it is, opens zip archives (one [`Loaded`] per entry), drops a UTF-8 byte order
 /// mark, then reads the text as [`read`] does.
 /// This is [`stream::Reader`] fed one chunk.
-pub fn read_bytes(file: &str, bytes: &[u8], format: Option<Format>, opts: &ReadOptions) -> Result<Vec<Loaded>> {
+pub fn read_bytes(
+    file: &str,
+    bytes: &[u8],
+    format: Option<Format>,
+    opts: &ReadOptions,
+) -> Result<Vec<Loaded>> {
     let mut reader = stream::Reader::new(file, format, opts);
     reader.push(bytes);
     reader.finish()
@@ -188,8 +210,17 @@ pub fn read_bytes(file: &str, bytes: &[u8], format: Option<Format>, opts: &ReadO
 
 /// [`read_bytes`] on bytes that are all there: the path of [`stream::Reader`] for what it
 /// does not parse as it arrives, and for zip entries (`open_zip` false: no nested archive).
-pub(super) fn read_whole(file: &str, bytes: &[u8], format: Option<Format>, opts: &ReadOptions, open_zip: bool) -> Result<Vec<Loaded>> {
-    let not = |what: &str| Error::NotMidline { file: file.to_string(), what: what.to_string() };
+pub(super) fn read_whole(
+    file: &str,
+    bytes: &[u8],
+    format: Option<Format>,
+    opts: &ReadOptions,
+    open_zip: bool,
+) -> Result<Vec<Loaded>> {
+    let not = |what: &str| Error::NotMidline {
+        file: file.to_string(),
+        what: what.to_string(),
+    };
     match sniff::kind(bytes) {
         sniff::Kind::Empty => Err(not("empty")),
         sniff::Kind::Foreign(what) => Err(not(what)),
@@ -232,21 +263,40 @@ pub(super) fn read_hdf5(file: &str, bytes: Vec<u8>, opts: &ReadOptions) -> Resul
 /// Keeps the nodes `wanted` of every frame, in that order (the midline through named body
 /// parts); refuses a name the file does not have, and a file that names no nodes.
 pub fn select_nodes(loaded: &mut Loaded, wanted: &[String]) -> Result<()> {
-    let file = loaded.trials.first().map_or(String::new(), |t| t.file.clone());
+    let file = loaded
+        .trials
+        .first()
+        .map_or(String::new(), |t| t.file.clone());
     let Some(have) = &loaded.nodes else {
-        return Err(Error::param("nodes", format!("{file} ({}) does not name its points; --nodes needs a file with node names", loaded.format.name())));
+        return Err(Error::param(
+            "nodes",
+            format!(
+                "{file} ({}) does not name its points; --nodes needs a file with node names",
+                loaded.format.name()
+            ),
+        ));
     };
     let idx = wanted
         .iter()
         .map(|w| {
             have.iter().position(|h| h == w).ok_or_else(|| {
-                Error::param("nodes", format!("{file} has no node `{}` (its nodes: {})", sniff::snippet(w), have.join(", ")))
+                Error::param(
+                    "nodes",
+                    format!(
+                        "{file} has no node `{}` (its nodes: {})",
+                        sniff::snippet(w),
+                        have.join(", ")
+                    ),
+                )
             })
         })
         .collect::<Result<Vec<_>>>()?;
     for t in &mut loaded.trials {
         for f in t.frames.iter_mut().filter(|f| !f.points.is_empty()) {
-            f.points = idx.iter().map(|&i| f.points.get(i).copied().flatten()).collect();
+            f.points = idx
+                .iter()
+                .map(|&i| f.points.get(i).copied().flatten())
+                .collect();
         }
     }
     loaded.nodes = Some(wanted.to_vec());

@@ -48,7 +48,9 @@ pub fn orient(trial: &mut Trial, head: Head) -> bool {
                     continue;
                 };
                 let m = p.len() as f64;
-                let c = p.iter().fold([0.0, 0.0], |a, q| [a[0] + q[0] / m, a[1] + q[1] / m]);
+                let c = p
+                    .iter()
+                    .fold([0.0, 0.0], |a, q| [a[0] + q[0] / m, a[1] + q[1] / m]);
                 if let Some(c0) = prev {
                     let d = [p[0][0] - p[p.len() - 1][0], p[0][1] - p[p.len() - 1][1]];
                     score += (c[0] - c0[0]) * d[0] + (c[1] - c0[1]) * d[1];
@@ -68,14 +70,23 @@ pub fn orient(trial: &mut Trial, head: Head) -> bool {
 /// in time (frame number when there is no time), between the present values on both sides.
 /// Returns the number of point values filled.
 pub fn fill_gaps(trial: &mut Trial, max_gap: usize) -> usize {
-    let n = trial.frames.iter().map(|f| f.points.len()).max().unwrap_or(0);
+    let n = trial
+        .frames
+        .iter()
+        .map(|f| f.points.len())
+        .max()
+        .unwrap_or(0);
     if max_gap == 0 || n == 0 {
         return 0;
     }
     for f in trial.frames.iter_mut().filter(|f| f.points.is_empty()) {
         f.points = vec![None; n];
     }
-    let time: Vec<f64> = trial.frames.iter().map(|f| f.t.unwrap_or(f.frame)).collect();
+    let time: Vec<f64> = trial
+        .frames
+        .iter()
+        .map(|f| f.t.unwrap_or(f.frame))
+        .collect();
     let mut filled = 0;
     for j in 0..n {
         let mut last: Option<usize> = None;
@@ -87,12 +98,19 @@ pub fn fill_gaps(trial: &mut Trial, max_gap: usize) -> usize {
                 let gap = k - a - 1;
                 if (1..=max_gap).contains(&gap) {
                     let (pa, pb) = (trial.frames[a].points[j], trial.frames[k].points[j]);
-                    let (Some(pa), Some(pb)) = (pa, pb) else { continue };
+                    let (Some(pa), Some(pb)) = (pa, pb) else {
+                        continue;
+                    };
                     let span = time[k] - time[a];
                     for i in a + 1..k {
-                        let w = if span.abs() > 0.0 { (time[i] - time[a]) / span } else { 0.5 };
+                        let w = if span.abs() > 0.0 {
+                            (time[i] - time[a]) / span
+                        } else {
+                            0.5
+                        };
                         if let Some(slot) = trial.frames[i].points.get_mut(j) {
-                            *slot = Some([pa[0] + w * (pb[0] - pa[0]), pa[1] + w * (pb[1] - pa[1])]);
+                            *slot =
+                                Some([pa[0] + w * (pb[0] - pa[0]), pa[1] + w * (pb[1] - pa[1])]);
                             filled += 1;
                         }
                     }

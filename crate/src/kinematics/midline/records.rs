@@ -40,7 +40,11 @@ impl Record<'_> {
     /// Field `i`, trimmed of ASCII white space (`None` past the last field).
     pub(super) fn get(&self, i: usize) -> Option<&[u8]> {
         let end = *self.ends.get(i)?;
-        let start = if i == 0 { 0 } else { self.ends[i - 1] + self.gap };
+        let start = if i == 0 {
+            0
+        } else {
+            self.ends[i - 1] + self.gap
+        };
         Some(self.data[start..end].trim_ascii())
     }
 
@@ -94,7 +98,11 @@ impl<S: Rows> Records<S> {
     pub(super) fn new(file: &str, sink: S) -> Self {
         Records {
             core: csv_core::Reader::new(),
-            record: Buffer { data: vec![0; 1024], ends: vec![0; 16], len: 0 },
+            record: Buffer {
+                data: vec![0; 1024],
+                ends: vec![0; 16],
+                len: 0,
+            },
             out: 0,
             cuts: Vec::new(),
             line: 1,
@@ -129,7 +137,10 @@ impl<S: Rows> Records<S> {
             if self.start.is_none() {
                 // csv_core skips line ends between records; skip them here, so that the
                 // record's line is that of its first byte.
-                let skip = input.iter().take_while(|b| matches!(b, b'\r' | b'\n')).count();
+                let skip = input
+                    .iter()
+                    .take_while(|b| matches!(b, b'\r' | b'\n'))
+                    .count();
                 self.count_lines(&input[..skip]);
                 input = &input[skip..];
                 if input.is_empty() && !eof {
@@ -140,7 +151,11 @@ impl<S: Rows> Records<S> {
                         // The line and its line end are consumed.
                         let line = self.line;
                         self.count_lines(&input[..=len]);
-                        let record = Record { data: &input[..len], ends: &self.cuts, gap: 1 };
+                        let record = Record {
+                            data: &input[..len],
+                            ends: &self.cuts,
+                            gap: 1,
+                        };
                         Self::check_width(&self.file, &mut self.fields, line, &record)?;
                         self.sink.row(line, &record)?;
                         input = &input[len + 1..];
@@ -150,7 +165,9 @@ impl<S: Rows> Records<S> {
                 self.start = Some(self.line);
             }
             let rec = &mut self.record;
-            let (res, nin, nout, nend) = self.core.read_record(input, &mut rec.data[self.out..], &mut rec.ends[rec.len..]);
+            let (res, nin, nout, nend) =
+                self.core
+                    .read_record(input, &mut rec.data[self.out..], &mut rec.ends[rec.len..]);
             self.count_lines(&input[..nin]);
             let rec = &mut self.record;
             input = &input[nin..];
@@ -162,7 +179,11 @@ impl<S: Rows> Records<S> {
                 R::OutputEndsFull => rec.ends.resize(2 * rec.ends.len(), 0),
                 R::Record => {
                     let line = self.start.take().unwrap_or(self.line);
-                    let record = Record { data: &rec.data, ends: &rec.ends[..rec.len], gap: 0 };
+                    let record = Record {
+                        data: &rec.data,
+                        ends: &rec.ends[..rec.len],
+                        gap: 0,
+                    };
                     Self::check_width(&self.file, &mut self.fields, line, &record)?;
                     let result = self.sink.row(line, &record);
                     (self.out, rec.len) = (0, 0);
@@ -201,17 +222,27 @@ impl<S: Rows> Records<S> {
     }
 
     /// Refuses a record whose field count differs from the first record's.
-    fn check_width(file: &str, fields: &mut Option<usize>, line: usize, record: &Record) -> Result<()> {
+    fn check_width(
+        file: &str,
+        fields: &mut Option<usize>,
+        line: usize,
+        record: &Record,
+    ) -> Result<()> {
         let expected = *fields.get_or_insert(record.len());
         if record.len() != expected {
-            let message = format!("malformed CSV: a row of {} fields, the first row has {expected}", record.len());
-            return Err(Error::Parse { file: file.to_string(), line: Some(line), message });
+            let message = format!(
+                "malformed CSV: a row of {} fields, the first row has {expected}",
+                record.len()
+            );
+            return Err(Error::Parse {
+                file: file.to_string(),
+                line: Some(line),
+                message,
+            });
         }
         Ok(())
     }
 }
-
-
 
 #[cfg(test)]
 mod tests {
@@ -226,7 +257,12 @@ mod tests {
 
     impl Rows for Collect {
         fn row(&mut self, line: usize, record: &Record) -> Result<()> {
-            self.0.push((line, (0..record.len()).map(|i| record.get(i).unwrap_or(b"").to_vec()).collect()));
+            self.0.push((
+                line,
+                (0..record.len())
+                    .map(|i| record.get(i).unwrap_or(b"").to_vec())
+                    .collect(),
+            ));
             Ok(())
         }
     }
@@ -234,7 +270,11 @@ mod tests {
     /// The records of `text` pushed in chunks of `size` bytes (the first one holding a byte
     /// order mark whole, as the callers guarantee), with or without the plain-line path; an
     /// error as its text.
-    fn records(text: &[u8], size: usize, plain_lines: bool) -> std::result::Result<Vec<Row>, String> {
+    fn records(
+        text: &[u8],
+        size: usize,
+        plain_lines: bool,
+    ) -> std::result::Result<Vec<Row>, String> {
         let mut r = Records::new("t.csv", Collect::default());
         r.plain_lines = plain_lines;
         let (head, rest) = text.split_at(size.max(3).min(text.len()));
@@ -248,12 +288,26 @@ mod tests {
     fn cr_lf_crlf_and_mixed_line_ends_each_end_one_line() {
         // Old Mac (CR), Unix (LF), Windows (CRLF) and a mix, also with a CRLF split between
         // chunks and a blank CR line: the records are on lines 1..=5 of what an editor shows.
-        let texts: [&[u8]; 4] = [b"a,b\r1,2\r3,4\r\r5,6\r7,8", b"a,b\n1,2\n3,4\n\n5,6\n7,8\n", b"a,b\r\n1,2\r\n3,4\r\n\r\n5,6\r\n7,8\r\n", b"a,b\r1,2\n3,4\r\n\r5,6\n7,8"];
+        let texts: [&[u8]; 4] = [
+            b"a,b\r1,2\r3,4\r\r5,6\r7,8",
+            b"a,b\n1,2\n3,4\n\n5,6\n7,8\n",
+            b"a,b\r\n1,2\r\n3,4\r\n\r\n5,6\r\n7,8\r\n",
+            b"a,b\r1,2\n3,4\r\n\r5,6\n7,8",
+        ];
         for text in texts {
             for plain in [true, false] {
                 for size in 1..=text.len() {
-                    let lines: Vec<usize> = records(text, size, plain).unwrap().iter().map(|r| r.0).collect();
-                    assert_eq!(lines, [1, 2, 3, 5, 6], "{:?} in chunks of {size}", String::from_utf8_lossy(text));
+                    let lines: Vec<usize> = records(text, size, plain)
+                        .unwrap()
+                        .iter()
+                        .map(|r| r.0)
+                        .collect();
+                    assert_eq!(
+                        lines,
+                        [1, 2, 3, 5, 6],
+                        "{:?} in chunks of {size}",
+                        String::from_utf8_lossy(text)
+                    );
                 }
             }
         }
@@ -276,9 +330,17 @@ mod tests {
         ];
         for text in texts {
             let want = records(text, text.len(), false);
-            assert!(want.as_ref().map_or(true, |r| !r.is_empty()), "the text gives records or an error");
+            assert!(
+                want.as_ref().map_or(true, |r| !r.is_empty()),
+                "the text gives records or an error"
+            );
             for size in 1..=text.len() {
-                assert_eq!(records(text, size, true), want, "chunks of {size} bytes of {:?}", String::from_utf8_lossy(text));
+                assert_eq!(
+                    records(text, size, true),
+                    want,
+                    "chunks of {size} bytes of {:?}",
+                    String::from_utf8_lossy(text)
+                );
             }
         }
         // The plain path's reading of the first text, so that the comparison compares something:

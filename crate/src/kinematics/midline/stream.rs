@@ -127,7 +127,9 @@ impl Reader {
             Mode::Head | Mode::Whole if sniff::kind(&self.bytes) == Kind::Hdf5 => {
                 return super::read_hdf5(&self.file, self.bytes, &self.opts).map(|l| vec![l]);
             }
-            Mode::Head | Mode::Whole => return read_whole(&self.file, &self.bytes, self.format, &self.opts, true),
+            Mode::Head | Mode::Whole => {
+                return read_whole(&self.file, &self.bytes, self.format, &self.opts, true)
+            }
             Mode::Csv(r) => {
                 let (trials, units) = r.finish()?.finish()?;
                 (trials, units, 0, Format::Csv)
@@ -137,7 +139,14 @@ impl Reader {
                 (trials, Some("px".to_string()), dropped, Format::Dlc)
             }
         };
-        Ok(vec![Loaded { trials, format, units, dropped_low_likelihood: dropped, fps: None, nodes: None }])
+        Ok(vec![Loaded {
+            trials,
+            format,
+            units,
+            dropped_low_likelihood: dropped,
+            fps: None,
+            nodes: None,
+        }])
     }
 
     /// How to read the file, from its head: `None` while the head cannot tell yet.
@@ -153,7 +162,9 @@ impl Reader {
                 let probe = &body[..body.len().min(LOOK_LIMIT)];
                 match std::str::from_utf8(probe) {
                     Ok(t) => t,
-                    Err(e) if e.error_len().is_none() => std::str::from_utf8(&probe[..e.valid_up_to()]).ok()?,
+                    Err(e) if e.error_len().is_none() => {
+                        std::str::from_utf8(&probe[..e.valid_up_to()]).ok()?
+                    }
                     // Not UTF-8: read whole, which says so.
                     Err(_) => return Some(Mode::Whole),
                 }
@@ -162,17 +173,29 @@ impl Reader {
         if text.trim_start_matches('\u{feff}').trim_start().len() < sniff::PROBE {
             return None; // more white space than the probe: not yet known
         }
-        Some(match self.format.unwrap_or_else(|| Format::detect(&self.file, text)) {
-            Format::Csv => Mode::Csv(Records::new(&self.file, LongCsv::new(&self.file, &self.opts))),
-            Format::Dlc => Mode::Dlc(Records::new(&self.file, Dlc::new(&self.file, self.opts.min_likelihood))),
-            Format::Wcon | Format::Json | Format::Hdf5(_) => Mode::Whole,
-        })
+        Some(
+            match self
+                .format
+                .unwrap_or_else(|| Format::detect(&self.file, text))
+            {
+                Format::Csv => Mode::Csv(Records::new(
+                    &self.file,
+                    LongCsv::new(&self.file, &self.opts),
+                )),
+                Format::Dlc => Mode::Dlc(Records::new(
+                    &self.file,
+                    Dlc::new(&self.file, self.opts.min_likelihood),
+                )),
+                Format::Wcon | Format::Json | Format::Hdf5(_) => Mode::Whole,
+            },
+        )
     }
 
     /// Starts parsing with the head.
     fn start(&mut self, head: &[u8]) {
         // One byte order mark belongs to the file, not to the text (as in `read_bytes`).
-        self.utf8.check(&head[..head.len() - sniff::strip_bom(head).len()]);
+        self.utf8
+            .check(&head[..head.len() - sniff::strip_bom(head).len()]);
         self.parse(sniff::strip_bom(head));
     }
 
@@ -220,7 +243,9 @@ impl Utf8 {
         }
         if let Some(mut bytes) = self.pending.take() {
             // Complete the cut character from the chunk's first bytes, then check it whole.
-            let need = utf8_width(bytes[0]).saturating_sub(bytes.len()).min(chunk.len());
+            let need = utf8_width(bytes[0])
+                .saturating_sub(bytes.len())
+                .min(chunk.len());
             bytes.extend_from_slice(&chunk[..need]);
             chunk = &chunk[need..];
             match std::str::from_utf8(&bytes) {

@@ -22,13 +22,41 @@ struct Prefix {
 }
 
 const PREFIXES: [Prefix; 7] = [
-    Prefix { full: "centi", short: &["c"], factor: 1e-2 },
-    Prefix { full: "milli", short: &["m"], factor: 1e-3 },
-    Prefix { full: "micro", short: &["u", "µ", "μ"], factor: 1e-6 },
-    Prefix { full: "nano", short: &["n"], factor: 1e-9 },
-    Prefix { full: "kilo", short: &["k"], factor: 1e3 },
-    Prefix { full: "mega", short: &["M"], factor: 1e6 },
-    Prefix { full: "giga", short: &["G"], factor: 1e9 },
+    Prefix {
+        full: "centi",
+        short: &["c"],
+        factor: 1e-2,
+    },
+    Prefix {
+        full: "milli",
+        short: &["m"],
+        factor: 1e-3,
+    },
+    Prefix {
+        full: "micro",
+        short: &["u", "µ", "μ"],
+        factor: 1e-6,
+    },
+    Prefix {
+        full: "nano",
+        short: &["n"],
+        factor: 1e-9,
+    },
+    Prefix {
+        full: "kilo",
+        short: &["k"],
+        factor: 1e3,
+    },
+    Prefix {
+        full: "mega",
+        short: &["M"],
+        factor: 1e6,
+    },
+    Prefix {
+        full: "giga",
+        short: &["G"],
+        factor: 1e9,
+    },
 ];
 
 /// One unit a midline needs: its full names (also in the plural), its symbols, and its value
@@ -40,21 +68,53 @@ struct Base {
 }
 
 const fn unit(factor: f64, length: i32, time: i32) -> Unit {
-    Unit { factor, length, time }
+    Unit {
+        factor,
+        length,
+        time,
+    }
 }
 
 const BASES: [Base; 6] = [
-    Base { full: &["metre", "meter"], short: &["m"], unit: unit(1e3, 1, 0) },
-    Base { full: &["inch"], short: &["in"], unit: unit(25.4, 1, 0) },
-    Base { full: &["second"], short: &["s", "sec"], unit: unit(1.0, 0, 1) },
-    Base { full: &["minute"], short: &["min"], unit: unit(60.0, 0, 1) },
-    Base { full: &["hour"], short: &["h"], unit: unit(3600.0, 0, 1) },
-    Base { full: &["day"], short: &["d"], unit: unit(86400.0, 0, 1) },
+    Base {
+        full: &["metre", "meter"],
+        short: &["m"],
+        unit: unit(1e3, 1, 0),
+    },
+    Base {
+        full: &["inch"],
+        short: &["in"],
+        unit: unit(25.4, 1, 0),
+    },
+    Base {
+        full: &["second"],
+        short: &["s", "sec"],
+        unit: unit(1.0, 0, 1),
+    },
+    Base {
+        full: &["minute"],
+        short: &["min"],
+        unit: unit(60.0, 0, 1),
+    },
+    Base {
+        full: &["hour"],
+        short: &["h"],
+        unit: unit(3600.0, 0, 1),
+    },
+    Base {
+        full: &["day"],
+        short: &["d"],
+        unit: unit(86400.0, 0, 1),
+    },
 ];
 
 /// A full unit name, singular or plural (`inches`, `metres`).
 fn full_base(w: &str) -> Option<Unit> {
-    let w = w.strip_suffix("es").filter(|s| *s == "inch").or_else(|| w.strip_suffix('s')).unwrap_or(w);
+    let w = w
+        .strip_suffix("es")
+        .filter(|s| *s == "inch")
+        .or_else(|| w.strip_suffix('s'))
+        .unwrap_or(w);
     BASES.iter().find(|b| b.full.contains(&w)).map(|b| b.unit)
 }
 
@@ -65,18 +125,33 @@ fn short_base(w: &str) -> Option<Unit> {
 
 fn word(w: &str) -> Option<Unit> {
     if let Ok(v) = w.parse::<f64>() {
-        return v.is_finite().then_some(Unit { factor: v, length: 0, time: 0 });
+        return v.is_finite().then_some(Unit {
+            factor: v,
+            length: 0,
+            time: 0,
+        });
     }
     if w == "micron" || w == "microns" {
-        return Some(Unit { factor: 1e-3, length: 1, time: 0 });
+        return Some(Unit {
+            factor: 1e-3,
+            length: 1,
+            time: 0,
+        });
     }
     if w == "%" {
-        return Some(Unit { factor: 0.01, length: 0, time: 0 });
+        return Some(Unit {
+            factor: 0.01,
+            length: 0,
+            time: 0,
+        });
     }
     if let Some(u) = short_base(w).or_else(|| full_base(w)) {
         return Some(u);
     }
-    let scaled = |u: Unit, p: f64| Unit { factor: u.factor * p, ..u };
+    let scaled = |u: Unit, p: f64| Unit {
+        factor: u.factor * p,
+        ..u
+    };
     for p in &PREFIXES {
         if let Some(u) = w.strip_prefix(p.full).and_then(full_base) {
             return Some(scaled(u, p.factor));
@@ -95,7 +170,11 @@ fn word(w: &str) -> Option<Unit> {
 /// Parses a WCON unit expression; `None` if any part is not understood.
 pub fn parse(expr: &str) -> Option<Unit> {
     let e = expr.trim();
-    let mut acc = Unit { factor: 1.0, length: 0, time: 0 };
+    let mut acc = Unit {
+        factor: 1.0,
+        length: 0,
+        time: 0,
+    };
     if e.is_empty() || e == "1" {
         return Some(acc);
     }

@@ -9,14 +9,18 @@
 //! convert to seconds and millimetres ([`super::units`]), so the report's lengths are in mm.
 //! Errors name the file, the data record (1-based) and the field.
 
-use super::units::{self, Unit};
 use super::sniff::snippet;
+use super::units::{self, Unit};
 use super::{coordinate, RawFrame, Trial};
 use crate::error::{Error, Result};
 use serde_json::Value;
 
 fn err(file: &str, message: String) -> Error {
-    Error::Parse { file: file.to_string(), line: None, message }
+    Error::Parse {
+        file: file.to_string(),
+        line: None,
+        message,
+    }
 }
 
 /// Parses JSON text, turning syntax errors into a [`Error::Parse`] with the line.
@@ -28,7 +32,13 @@ pub fn parse_json(file: &str, text: &str) -> Result<Value> {
     })
 }
 
-fn unit(file: &str, units: &serde_json::Map<String, Value>, key: &str, length: i32, time: i32) -> Result<f64> {
+fn unit(
+    file: &str,
+    units: &serde_json::Map<String, Value>,
+    key: &str,
+    length: i32,
+    time: i32,
+) -> Result<f64> {
     let Some(v) = units.get(key) else {
         return if key.starts_with('o') {
             Ok(1.0)
@@ -36,18 +46,38 @@ fn unit(file: &str, units: &serde_json::Map<String, Value>, key: &str, length: i
             Err(err(file, format!("`units` has no entry for `{key}`")))
         };
     };
-    let s = v.as_str().ok_or_else(|| err(file, format!("units, field `{key}`: not a string")))?;
+    let s = v
+        .as_str()
+        .ok_or_else(|| err(file, format!("units, field `{key}`: not a string")))?;
     match units::parse(s) {
-        Some(Unit { factor, length: l, time: t }) if l == length && t == time => Ok(factor),
-        Some(_) => Err(err(file, format!("units, field `{key}`: `{}` is not a {}", snippet(s), if time == 1 { "time" } else { "length" }))),
-        None => Err(err(file, format!("units, field `{key}`: unknown unit `{}`", snippet(s)))),
+        Some(Unit {
+            factor,
+            length: l,
+            time: t,
+        }) if l == length && t == time => Ok(factor),
+        Some(_) => Err(err(
+            file,
+            format!(
+                "units, field `{key}`: `{}` is not a {}",
+                snippet(s),
+                if time == 1 { "time" } else { "length" }
+            ),
+        )),
+        None => Err(err(
+            file,
+            format!("units, field `{key}`: unknown unit `{}`", snippet(s)),
+        )),
     }
 }
 
 fn num(v: &Value) -> std::result::Result<Option<f64>, &'static str> {
     match v {
         Value::Null => Ok(None),
-        Value::Number(n) => n.as_f64().filter(|x| x.is_finite()).map(Some).ok_or("not a finite number"),
+        Value::Number(n) => n
+            .as_f64()
+            .filter(|x| x.is_finite())
+            .map(Some)
+            .ok_or("not a finite number"),
         _ => Err("not a number or null"),
     }
 }
@@ -76,25 +106,35 @@ fn coords(v: &Value) -> std::result::Result<Vec<Option<f64>>, &'static str> {
 /// Reads a WCON file into one trial per worm `id`.
 pub fn read(file: &str, text: &str) -> Result<Vec<Trial>> {
     let root = parse_json(file, text)?;
-    let obj = root.as_object().ok_or_else(|| err(file, "the top level is not a JSON object".into()))?;
+    let obj = root
+        .as_object()
+        .ok_or_else(|| err(file, "the top level is not a JSON object".into()))?;
     let units = obj
         .get("units")
         .and_then(Value::as_object)
         .ok_or_else(|| err(file, "no `units` object".into()))?;
-    let data = obj.get("data").ok_or_else(|| err(file, "no `data` field".into()))?;
+    let data = obj
+        .get("data")
+        .ok_or_else(|| err(file, "no `data` field".into()))?;
     let records: Vec<&Value> = match data {
         Value::Array(a) => a.iter().collect(),
         one => vec![one],
     };
     let ft = unit(file, units, "t", 0, 1)?;
     let (fx, fy) = (unit(file, units, "x", 1, 0)?, unit(file, units, "y", 1, 0)?);
-    let (fox, foy) = (unit(file, units, "ox", 1, 0)?, unit(file, units, "oy", 1, 0)?);
+    let (fox, foy) = (
+        unit(file, units, "ox", 1, 0)?,
+        unit(file, units, "oy", 1, 0)?,
+    );
     let mut ids: Vec<String> = Vec::new();
     let mut trials: Vec<Vec<RawFrame>> = Vec::new();
     for (ri, rec) in records.iter().enumerate() {
         let r = ri + 1;
-        let at = |field: &str, m: String| err(file, format!("data record {r}, field `{field}`: {m}"));
-        let rec = rec.as_object().ok_or_else(|| err(file, format!("data record {r} is not an object")))?;
+        let at =
+            |field: &str, m: String| err(file, format!("data record {r}, field `{field}`: {m}"));
+        let rec = rec
+            .as_object()
+            .ok_or_else(|| err(file, format!("data record {r} is not an object")))?;
         let id = match rec.get("id") {
             Some(Value::String(s)) => s.clone(),
             Some(Value::Number(n)) => n.to_string(),
@@ -112,13 +152,18 @@ pub fn read(file: &str, text: &str) -> Result<Vec<Trial>> {
         }
         let n = ts.len();
         let field = |name: &str| -> Result<Option<Vec<&Value>>> {
-            rec.get(name).map(|v| per_time(v, n, arrayed).map_err(|m| at(name, m))).transpose()
+            rec.get(name)
+                .map(|v| per_time(v, n, arrayed).map_err(|m| at(name, m)))
+                .transpose()
         };
         let xs = field("x")?.ok_or_else(|| at("x", "missing".into()))?;
         let ys = field("y")?.ok_or_else(|| at("y", "missing".into()))?;
         let (ox, oy) = (field("ox")?, field("oy")?);
         if ox.is_some() != oy.is_some() {
-            return Err(at(if ox.is_some() { "oy" } else { "ox" }, "origins must come in pairs".into()));
+            return Err(at(
+                if ox.is_some() { "oy" } else { "ox" },
+                "origins must come in pairs".into(),
+            ));
         }
         let heads = field("head")?;
         let ti = match ids.iter().position(|i| *i == id) {
@@ -133,7 +178,10 @@ pub fn read(file: &str, text: &str) -> Result<Vec<Trial>> {
             let x = coords(xs[i]).map_err(|m| at("x", format!("time {i}: {m}")))?;
             let y = coords(ys[i]).map_err(|m| at("y", format!("time {i}: {m}")))?;
             if x.len() != y.len() {
-                return Err(at("y", format!("time {i}: {} values, but `x` has {}", y.len(), x.len())));
+                return Err(at(
+                    "y",
+                    format!("time {i}: {} values, but `x` has {}", y.len(), x.len()),
+                ));
             }
             let o = |f: &Option<Vec<&Value>>, name: &str| -> Result<Option<f64>> {
                 match f {
@@ -148,7 +196,9 @@ pub fn read(file: &str, text: &str) -> Result<Vec<Trial>> {
                 .map(|(x, y)| match (x, y, dx, dy) {
                     (Some(x), Some(y), Some(dx), Some(dy)) => {
                         let p = [x * fx + dx * fox, y * fy + dy * foy];
-                        let check = |name: &str, v: f64| coordinate(name, v).map_err(|m| at(name, format!("time {i}: {m}")));
+                        let check = |name: &str, v: f64| {
+                            coordinate(name, v).map_err(|m| at(name, format!("time {i}: {m}")))
+                        };
                         Ok(Some([check("x", p[0])?, check("y", p[1])?]))
                     }
                     _ => Ok(None),
@@ -157,21 +207,38 @@ pub fn read(file: &str, text: &str) -> Result<Vec<Trial>> {
             match heads.as_ref().map(|h| h[i].as_str()) {
                 Some(Some("R")) => points.reverse(),
                 Some(Some("L" | "?")) | None => {}
-                _ => return Err(at("head", format!("time {i}: expected \"L\", \"R\" or \"?\""))),
+                _ => {
+                    return Err(at(
+                        "head",
+                        format!("time {i}: expected \"L\", \"R\" or \"?\""),
+                    ))
+                }
             }
             let t = ts[i].map(|t| t * ft);
-            trials[ti].push(RawFrame { frame: t.unwrap_or(f64::NAN), t, line: r, points });
+            trials[ti].push(RawFrame {
+                frame: t.unwrap_or(f64::NAN),
+                t,
+                line: r,
+                points,
+            });
         }
     }
     if trials.is_empty() {
-        return Err(Error::Data { file: file.to_string(), message: "`data` holds no records".into() });
+        return Err(Error::Data {
+            file: file.to_string(),
+            message: "`data` holds no records".into(),
+        });
     }
     Ok(ids
         .into_iter()
         .zip(trials)
         .map(|(id, mut frames)| {
             frames.sort_by(|a, b| a.frame.total_cmp(&b.frame));
-            Trial { file: file.to_string(), name: format!("{file}:{id}"), frames }
+            Trial {
+                file: file.to_string(),
+                name: format!("{file}:{id}"),
+                frames,
+            }
         })
         .collect())
 }

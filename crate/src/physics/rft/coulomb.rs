@@ -16,7 +16,10 @@
 //! shape-change speed): friction then grows smoothly from 0 over |v| ≲ ε instead of jumping, so
 //! the Newton Jacobian is finite; for |v| ≫ ε the law is Coulomb's to O(ε²).
 
-use super::{direction, opposing, require_force_unit, require_regularization, smooth_sign, ForceLaw, NodeContext, SegmentForce};
+use super::{
+    direction, opposing, require_force_unit, require_regularization, smooth_sign, ForceLaw,
+    NodeContext, SegmentForce,
+};
 use crate::error::{require_non_negative, Error, Result};
 
 /// Hu et al. 2009 anisotropic Coulomb friction.
@@ -32,7 +35,13 @@ pub struct Coulomb {
 impl Coulomb {
     /// Friction with coefficients μ_f, μ_b, μ_t ≥ 0 (not all zero), weight W > 0 per unit
     /// length and regularisation ε.
-    pub fn new(mu_forward: f64, mu_backward: f64, mu_transverse: f64, weight: f64, eps: f64) -> Result<Self> {
+    pub fn new(
+        mu_forward: f64,
+        mu_backward: f64,
+        mu_transverse: f64,
+        weight: f64,
+        eps: f64,
+    ) -> Result<Self> {
         let law = Coulomb {
             mu_forward: require_non_negative("mu_forward", mu_forward)?,
             mu_backward: require_non_negative("mu_backward", mu_backward)?,
@@ -49,12 +58,18 @@ impl Coulomb {
         if law.mu_forward == 0.0 && law.mu_backward == 0.0 {
             return Err(Error::param("mu_forward", "mu_forward or mu_backward must be > 0 for Coulomb friction, both are 0 (nothing resists sliding along the body)"));
         }
-        require_force_unit("weight", law.force_unit(), &format!("weight {weight} times friction {}", law.mu_max()))?;
+        require_force_unit(
+            "weight",
+            law.force_unit(),
+            &format!("weight {weight} times friction {}", law.mu_max()),
+        )?;
         Ok(law)
     }
 
     fn mu_max(&self) -> f64 {
-        self.mu_forward.max(self.mu_backward).max(self.mu_transverse)
+        self.mu_forward
+            .max(self.mu_backward)
+            .max(self.mu_transverse)
     }
 }
 
@@ -101,7 +116,10 @@ mod tests {
         let law = Coulomb::new(0.1, 0.3, 0.5, 2.0, 1e-6).unwrap();
         let t = [1.0, 0.0];
         let f = law.force([3.0, 4.0], t, NodeContext::FULL).f;
-        assert!((f[0] + 2.0 * 0.1 * 0.6).abs() < 1e-9 && (f[1] + 2.0 * 0.5 * 0.8).abs() < 1e-9, "{f:?}");
+        assert!(
+            (f[0] + 2.0 * 0.1 * 0.6).abs() < 1e-9 && (f[1] + 2.0 * 0.5 * 0.8).abs() < 1e-9,
+            "{f:?}"
+        );
         let b = law.force([-3.0, 4.0], t, NodeContext::FULL).f;
         assert!((b[0] - 2.0 * 0.3 * 0.6).abs() < 1e-9, "{b:?}");
     }

@@ -85,7 +85,10 @@ impl D {
     /// Builds the value from its chain-rule parts: value `v`, derivative `dv` of the outer
     /// function at `self`.
     fn chain(self, v: f64, dv: f64) -> D {
-        D { v, d: pair::scale(self.d, dv) }
+        D {
+            v,
+            d: pair::scale(self.d, dv),
+        }
     }
 
     /// √x (x > 0 by construction where it is used: every argument carries a + ε² or + 1).
@@ -132,21 +135,30 @@ impl D {
 impl Add for D {
     type Output = D;
     fn add(self, o: D) -> D {
-        D { v: self.v + o.v, d: pair::add(self.d, o.d) }
+        D {
+            v: self.v + o.v,
+            d: pair::add(self.d, o.d),
+        }
     }
 }
 
 impl Sub for D {
     type Output = D;
     fn sub(self, o: D) -> D {
-        D { v: self.v - o.v, d: pair::sub(self.d, o.d) }
+        D {
+            v: self.v - o.v,
+            d: pair::sub(self.d, o.d),
+        }
     }
 }
 
 impl Mul for D {
     type Output = D;
     fn mul(self, o: D) -> D {
-        D { v: self.v * o.v, d: pair::mix(self.d, o.v, o.d, self.v) }
+        D {
+            v: self.v * o.v,
+            d: pair::mix(self.d, o.v, o.d, self.v),
+        }
     }
 }
 
@@ -154,28 +166,40 @@ impl Div for D {
     type Output = D;
     fn div(self, o: D) -> D {
         let q = self.v / o.v;
-        D { v: q, d: pair::quot(self.d, o.d, q, o.v) }
+        D {
+            v: q,
+            d: pair::quot(self.d, o.d, q, o.v),
+        }
     }
 }
 
 impl Neg for D {
     type Output = D;
     fn neg(self) -> D {
-        D { v: -self.v, d: pair::neg(self.d) }
+        D {
+            v: -self.v,
+            d: pair::neg(self.d),
+        }
     }
 }
 
 impl Add<f64> for D {
     type Output = D;
     fn add(self, o: f64) -> D {
-        D { v: self.v + o, d: self.d }
+        D {
+            v: self.v + o,
+            d: self.d,
+        }
     }
 }
 
 impl Mul<f64> for D {
     type Output = D;
     fn mul(self, o: f64) -> D {
-        D { v: self.v * o, d: pair::scale(self.d, o) }
+        D {
+            v: self.v * o,
+            d: pair::scale(self.d, o),
+        }
     }
 }
 
@@ -216,12 +240,30 @@ pub(crate) fn check_gradient_pairs_bit_for_bit() {
     let values: [f64; 8] = [0.3, -0.7, 1.0, -2.5e-3, 7.25e5, 1e-310, 3.0e-9, -41.0];
     for (i, &x) in values.iter().enumerate() {
         for (j, &y) in values.iter().enumerate() {
-            let a = D { v: x.abs() + 0.1, d: [y, values[(i + j) % values.len()]] };
-            let b = D { v: y, d: [values[(i + 3) % values.len()], x] };
+            let a = D {
+                v: x.abs() + 0.1,
+                d: [y, values[(i + j) % values.len()]],
+            };
+            let b = D {
+                v: y,
+                d: [values[(i + 3) % values.len()], x],
+            };
             let k = values[(j + 5) % values.len()];
-            let got = [(a + b).d, (a - b).d, (a * b).d, (a / b).d, (-a).d, (a * k).d, a.sqrt().d];
+            let got = [
+                (a + b).d,
+                (a - b).d,
+                (a * b).d,
+                (a / b).d,
+                (-a).d,
+                (a * k).d,
+                a.sqrt().d,
+            ];
             for (g, want) in got.iter().zip(scalar_rules(a, b, k)) {
-                assert_eq!(g.map(f64::to_bits), want.map(f64::to_bits), "a {a:?} b {b:?} k {k}: {g:?} vs {want:?}");
+                assert_eq!(
+                    g.map(f64::to_bits),
+                    want.map(f64::to_bits),
+                    "a {a:?} b {b:?} k {k}: {g:?} vs {want:?}"
+                );
             }
         }
     }
@@ -254,8 +296,14 @@ mod tests {
     #[test]
     fn gradients_match_finite_differences() {
         let f = |x: f64, y: f64| {
-            let vx = D { v: x, d: [1.0, 0.0] };
-            let vy = D { v: y, d: [0.0, 1.0] };
+            let vx = D {
+                v: x,
+                d: [1.0, 0.0],
+            };
+            let vy = D {
+                v: y,
+                d: [0.0, 1.0],
+            };
             let r = (vx * vx + vy * vy + 0.01).sqrt();
             (vx / r).sin() * (vy / r).abs() + vy.atan2(vx).cos() * 2.0 - 1.0 / (1.0 + vx * vx)
         };
@@ -263,6 +311,9 @@ mod tests {
         let g = f(x, y);
         let fx = (f(x + h, y).v - f(x - h, y).v) / (2.0 * h);
         let fy = (f(x, y + h).v - f(x, y - h).v) / (2.0 * h);
-        assert!((g.d[0] - fx).abs() < 1e-8 && (g.d[1] - fy).abs() < 1e-8, "{g:?} {fx} {fy}");
+        assert!(
+            (g.d[0] - fx).abs() < 1e-8 && (g.d[1] - fy).abs() < 1e-8,
+            "{g:?} {fx} {fy}"
+        );
     }
 }

@@ -22,7 +22,10 @@
 //! Newton's Jacobian is continuous.
 
 use super::dual::D;
-use super::{direction, opposing, require_force_unit, require_regularization, smooth_abs, ForceLaw, NodeContext, SegmentForce};
+use super::{
+    direction, opposing, require_force_unit, require_regularization, smooth_abs, ForceLaw,
+    NodeContext, SegmentForce,
+};
 use crate::error::{require_finite, require_positive, Error, Result};
 
 /// Depth (cm) at which the default coefficients were measured.
@@ -42,13 +45,26 @@ pub struct GranularSubsurface {
 impl GranularSubsurface {
     /// A fit with explicit coefficients. Requires C_S, C_F, γ > 0 and C_F + C_L ≥ 0 (otherwise
     /// the drag along the body would push the segment forwards at ψ = 0).
-    pub fn with_coefficients(c_s: f64, c_f: f64, c_l: f64, gamma: f64, depth: f64, eps: f64) -> Result<Self> {
+    pub fn with_coefficients(
+        c_s: f64,
+        c_f: f64,
+        c_l: f64,
+        gamma: f64,
+        depth: f64,
+        eps: f64,
+    ) -> Result<Self> {
         require_positive("c_s", c_s)?;
         require_positive("c_f", c_f)?;
         require_finite("c_l", c_l)?;
         require_positive("gamma", gamma)?;
         if c_f + c_l < 0.0 {
-            return Err(Error::param("c_l", format!("c_f + c_l must be >= 0 (drag must oppose motion), got {}", c_f + c_l)));
+            return Err(Error::param(
+                "c_l",
+                format!(
+                    "c_f + c_l must be >= 0 (drag must oppose motion), got {}",
+                    c_f + c_l
+                ),
+            ));
         }
         let depth = require_positive("depth", depth)?;
         let law = GranularSubsurface {
@@ -59,7 +75,14 @@ impl GranularSubsurface {
             depth_factor: depth / REFERENCE_DEPTH,
             eps: require_regularization(eps)?,
         };
-        require_force_unit("depth", law.force_unit(), &format!("forces scale as depth / {REFERENCE_DEPTH} cm, {:e} at depth {depth} cm", law.depth_factor))?;
+        require_force_unit(
+            "depth",
+            law.force_unit(),
+            &format!(
+                "forces scale as depth / {REFERENCE_DEPTH} cm, {:e} at depth {depth} cm",
+                law.depth_factor
+            ),
+        )?;
         Ok(law)
     }
 }
@@ -117,7 +140,10 @@ mod tests {
             let f = law.force([psi.cos(), psi.sin()], t, NodeContext::FULL).f;
             let par = 1.34 * psi.cos() - 0.82 * (1.0 - psi.sin());
             let perp = 3.21 * (2.79 * psi.sin()).atan().sin();
-            assert!((f[0] + par).abs() < 1e-9 && (f[1] + perp).abs() < 1e-9, "{psi} {f:?}");
+            assert!(
+                (f[0] + par).abs() < 1e-9 && (f[1] + perp).abs() < 1e-9,
+                "{psi} {f:?}"
+            );
         }
     }
 
@@ -128,8 +154,12 @@ mod tests {
 
     #[test]
     fn scales_linearly_with_depth() {
-        let a = maladen(7.6, 1e-3).unwrap().force([0.3, 1.0], [1.0, 0.0], NodeContext::FULL);
-        let b = maladen(15.2, 1e-3).unwrap().force([0.3, 1.0], [1.0, 0.0], NodeContext::FULL);
+        let a = maladen(7.6, 1e-3)
+            .unwrap()
+            .force([0.3, 1.0], [1.0, 0.0], NodeContext::FULL);
+        let b = maladen(15.2, 1e-3)
+            .unwrap()
+            .force([0.3, 1.0], [1.0, 0.0], NodeContext::FULL);
         assert!((b.f[1] - 2.0 * a.f[1]).abs() < 1e-12);
     }
 

@@ -32,7 +32,10 @@
 //! ψ = 0 and π/2 over a width ε so that Newton's Jacobian is continuous.
 
 use super::dual::D;
-use super::{direction, opposing, require_force_unit, require_regularization, smooth_abs, smooth_sign, ForceLaw, NodeContext, SegmentForce};
+use super::{
+    direction, opposing, require_force_unit, require_regularization, smooth_abs, smooth_sign,
+    ForceLaw, NodeContext, SegmentForce,
+};
 use crate::error::{require_non_negative, require_positive, Result};
 
 /// Depth (cm) of the fitted plate measurements.
@@ -60,7 +63,14 @@ pub struct GranularSurface {
 impl GranularSurface {
     /// Surface RFT at `depth` (cm) with skin friction `mu_skin`, belly friction `mu_forward` /
     /// `mu_backward`, weight per unit length `weight` and regularisation `eps`.
-    pub fn new(depth: f64, mu_skin: f64, mu_forward: f64, mu_backward: f64, weight: f64, eps: f64) -> Result<Self> {
+    pub fn new(
+        depth: f64,
+        mu_skin: f64,
+        mu_forward: f64,
+        mu_backward: f64,
+        weight: f64,
+        eps: f64,
+    ) -> Result<Self> {
         let d = require_positive("depth", depth)? / REFERENCE_DEPTH;
         let law = GranularSurface {
             depth_factor: d * d,
@@ -73,7 +83,11 @@ impl GranularSurface {
         // Wall forces scale as (depth / 0.8 cm)², which underflows below depth ≈ 1e-154 cm; with
         // no belly force left either, nothing balances the body.
         let why = format!("wall forces scale as (depth / {REFERENCE_DEPTH} cm)², {:e} at depth {depth} cm, and the belly force is weight {weight} times friction {}", law.depth_factor, law.belly_mu());
-        let name = if law.weight * law.belly_mu() == 0.0 { "depth" } else { "weight" };
+        let name = if law.weight * law.belly_mu() == 0.0 {
+            "depth"
+        } else {
+            "weight"
+        };
         require_force_unit(name, law.force_unit(), &why)?;
         Ok(law)
     }
@@ -146,11 +160,17 @@ mod tests {
     fn reproduces_the_fit_without_belly_friction() {
         let g = GranularSurface::new(REFERENCE_DEPTH, 0.2, 0.0, 0.0, 0.0, 1e-9).unwrap();
         let psi = 0.6f64;
-        let f = g.force([psi.cos(), psi.sin()], [1.0, 0.0], NodeContext::FULL).f;
+        let f = g
+            .force([psi.cos(), psi.sin()], [1.0, 0.0], NodeContext::FULL)
+            .f;
         let fn_ = 0.15 * (1.0 + 0.198 / (0.00389 + psi.sin().powi(2)).sqrt()) * psi.sin();
         let x = 1.232 * psi;
-        let ft = 0.00593 + 0.01974 * x.cos() - 0.001129 * x.sin() - 0.008861 * (2.0 * x).cos() + 0.004105 * (2.0 * x).sin();
-        assert!((f[0] + ft).abs() < 1e-9 && (f[1] + fn_).abs() < 1e-9, "{f:?} {ft} {fn_}");
+        let ft = 0.00593 + 0.01974 * x.cos() - 0.001129 * x.sin() - 0.008861 * (2.0 * x).cos()
+            + 0.004105 * (2.0 * x).sin();
+        assert!(
+            (f[0] + ft).abs() < 1e-9 && (f[1] + fn_).abs() < 1e-9,
+            "{f:?} {ft} {fn_}"
+        );
     }
 
     #[test]
@@ -162,11 +182,17 @@ mod tests {
     #[test]
     fn belly_friction_is_direction_dependent_and_load_weighted() {
         let g = GranularSurface::new(0.8, 0.0, 0.1, 0.3, 1.0, 1e-6).unwrap();
-        let ctx = NodeContext { contact: 1.0, load: 2.0 };
+        let ctx = NodeContext {
+            contact: 1.0,
+            load: 2.0,
+        };
         let fwd = g.force([1.0, 0.0], [1.0, 0.0], ctx).f[0];
         let back = g.force([-1.0, 0.0], [1.0, 0.0], ctx).f[0];
         // The wall term along the body vanishes with mu_skin = 0: only belly friction remains.
-        assert!((fwd + 0.2).abs() < 1e-6 && (back - 0.6).abs() < 1e-6, "{fwd} {back}");
+        assert!(
+            (fwd + 0.2).abs() < 1e-6 && (back - 0.6).abs() < 1e-6,
+            "{fwd} {back}"
+        );
     }
 
     #[test]

@@ -49,7 +49,10 @@ pub struct NodeContext {
 
 impl NodeContext {
     /// Full, uniform contact: every node feels the whole force and an equal weight share.
-    pub const FULL: NodeContext = NodeContext { contact: 1.0, load: 1.0 };
+    pub const FULL: NodeContext = NodeContext {
+        contact: 1.0,
+        load: 1.0,
+    };
 }
 
 /// Force and its Jacobian for one segment.
@@ -132,8 +135,14 @@ pub fn normal(t: [f64; 2]) -> [f64; 2] {
 
 /// Regularised direction cosines (ĉ, ŝ) = (v·t, v·n) / √(|v|² + ε²), differentiable in v.
 pub(crate) fn direction(v: [f64; 2], t: [f64; 2], eps: f64) -> (D, D) {
-    let vx = D { v: v[0], d: [1.0, 0.0] };
-    let vy = D { v: v[1], d: [0.0, 1.0] };
+    let vx = D {
+        v: v[0],
+        d: [1.0, 0.0],
+    };
+    let vy = D {
+        v: v[1],
+        d: [0.0, 1.0],
+    };
     let vt = vx * t[0] + vy * t[1];
     let vn = vx * (-t[1]) + vy * t[0];
     // Dividing by a constant m first changes neither the cosines nor their derivatives, and
@@ -160,7 +169,10 @@ pub(crate) fn opposing(p: D, q: D, t: [f64; 2]) -> SegmentForce {
     let n = normal(t);
     let f = [-p.v * t[0] - q.v * n[0], -p.v * t[1] - q.v * n[1]];
     let row = |i: usize| [0, 1].map(|j| -p.d[j] * t[i] - q.d[j] * n[i]);
-    SegmentForce { f, dfdv: [row(0), row(1)] }
+    SegmentForce {
+        f,
+        dfdv: [row(0), row(1)],
+    }
 }
 
 /// Checks a regularisation width: finite, in (0, 0.1].
@@ -168,13 +180,21 @@ pub fn require_regularization(eps: f64) -> Result<f64> {
     if eps.is_finite() && eps > 0.0 && eps <= 0.1 {
         Ok(eps)
     } else {
-        Err(Error::param("regularization", format!("must be in (0, 0.1], got {eps}")))
+        Err(Error::param(
+            "regularization",
+            format!("must be in (0, 0.1], got {eps}"),
+        ))
     }
 }
 
 /// Central-difference Jacobian, for tests of the analytic ones.
 #[cfg(test)]
-pub(crate) fn fd_jacobian(law: &dyn ForceLaw, v: [f64; 2], t: [f64; 2], ctx: NodeContext) -> [[f64; 2]; 2] {
+pub(crate) fn fd_jacobian(
+    law: &dyn ForceLaw,
+    v: [f64; 2],
+    t: [f64; 2],
+    ctx: NodeContext,
+) -> [[f64; 2]; 2] {
     let h = 1e-7;
     let mut j = [[0.0; 2]; 2];
     for c in 0..2 {
@@ -193,8 +213,15 @@ pub(crate) fn fd_jacobian(law: &dyn ForceLaw, v: [f64; 2], t: [f64; 2], ctx: Nod
 /// symmetric, degree-0 homogeneity, analytic Jacobian = finite differences.
 #[cfg(test)]
 pub(crate) fn check_rate_independent(law: &dyn ForceLaw, odd: bool) {
-    assert_eq!(law.is_odd(), odd, "is_odd() must say what the symmetry check tests");
-    let ctx = NodeContext { contact: 0.7, load: 1.3 };
+    assert_eq!(
+        law.is_odd(),
+        odd,
+        "is_odd() must say what the symmetry check tests"
+    );
+    let ctx = NodeContext {
+        contact: 0.7,
+        load: 1.3,
+    };
     let t = [0.6, 0.8];
     for k in 0..24 {
         let phi = 0.1 + k as f64 * std::f64::consts::TAU / 24.0;
@@ -204,7 +231,10 @@ pub(crate) fn check_rate_independent(law: &dyn ForceLaw, odd: bool) {
         assert!(power < 0.0, "force must dissipate: {sf:?} at {v:?}");
         let big = law.force([v[0] * 10.0, v[1] * 10.0], t, ctx).f;
         for i in 0..2 {
-            assert!((big[i] - sf.f[i]).abs() < 1e-5 * (1.0 + sf.f[i].abs()), "degree 0: {big:?} {sf:?}");
+            assert!(
+                (big[i] - sf.f[i]).abs() < 1e-5 * (1.0 + sf.f[i].abs()),
+                "degree 0: {big:?} {sf:?}"
+            );
         }
         if odd {
             // Exact, not approximate: the connection relies on ξ(−α̇) = −ξ(α̇) bit for bit.
@@ -214,21 +244,33 @@ pub(crate) fn check_rate_independent(law: &dyn ForceLaw, odd: bool) {
         let fd = fd_jacobian(law, v, t, ctx);
         for r in 0..2 {
             for c in 0..2 {
-                assert!((fd[r][c] - sf.dfdv[r][c]).abs() < 1e-6 * (1.0 + fd[r][c].abs()), "{fd:?} {sf:?}");
+                assert!(
+                    (fd[r][c] - sf.dfdv[r][c]).abs() < 1e-6 * (1.0 + fd[r][c].abs()),
+                    "{fd:?} {sf:?}"
+                );
             }
         }
     }
     check_mirror_symmetric(law);
     let zero = law.force([0.0, 0.0], t, ctx).f;
-    assert!(zero[0].abs() < 1e-12 && zero[1].abs() < 1e-12, "f(0) = 0: {zero:?}");
+    assert!(
+        zero[0].abs() < 1e-12 && zero[1].abs() < 1e-12,
+        "f(0) = 0: {zero:?}"
+    );
 }
 
 /// f(Mv, Mt) = M f(v, t) bit for bit, M = diag(1, −1), for a law that says it is mirror
 /// symmetric (the connection's mirrored rows rely on it).
 #[cfg(test)]
 pub(crate) fn check_mirror_symmetric(law: &dyn ForceLaw) {
-    assert!(law.is_mirror_symmetric(), "every law here has no handedness");
-    let ctx = NodeContext { contact: 0.4, load: 0.9 };
+    assert!(
+        law.is_mirror_symmetric(),
+        "every law here has no handedness"
+    );
+    let ctx = NodeContext {
+        contact: 0.4,
+        load: 0.9,
+    };
     let mirror = |a: [f64; 2]| [a[0], -a[1]];
     for k in 0..24 {
         let (phi, tau) = (0.3 + k as f64 * 0.61, 0.1 - k as f64 * 0.37);

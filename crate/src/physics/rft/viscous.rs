@@ -18,7 +18,9 @@ pub struct Viscous {
 impl Viscous {
     /// Drag with ratio c_⊥/c_∥ = `drag_ratio` > 0.
     pub fn new(drag_ratio: f64) -> Result<Self> {
-        Ok(Viscous { drag_ratio: require_positive("drag_ratio", drag_ratio)? })
+        Ok(Viscous {
+            drag_ratio: require_positive("drag_ratio", drag_ratio)?,
+        })
     }
 
     /// c_⊥/c_∥.
@@ -32,9 +34,15 @@ impl ForceLaw for Viscous {
         let n = normal(t);
         let (vt, vn) = components(v, t);
         let (cp, cn) = (ctx.contact, ctx.contact * self.drag_ratio);
-        let f = [-cp * vt * t[0] - cn * vn * n[0], -cp * vt * t[1] - cn * vn * n[1]];
+        let f = [
+            -cp * vt * t[0] - cn * vn * n[0],
+            -cp * vt * t[1] - cn * vn * n[1],
+        ];
         let k = |i: usize, j: usize| -(cp * t[i] * t[j] + cn * n[i] * n[j]);
-        SegmentForce { f, dfdv: [[k(0, 0), k(0, 1)], [k(1, 0), k(1, 1)]] }
+        SegmentForce {
+            f,
+            dfdv: [[k(0, 0), k(0, 1)], [k(1, 0), k(1, 1)]],
+        }
     }
 
     fn is_linear(&self) -> bool {

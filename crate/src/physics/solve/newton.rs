@@ -36,16 +36,33 @@ impl Problem<'_> {
     /// (nearly) static, as the contact patches of sidewinding are, where the regularised
     /// friction is steepest. Only the last stage (the real problem) must converge to
     /// [`TOLERANCE`].
-    pub(super) fn continuation(&self, start: Vector3<f64>, rejected: &mut u64) -> Option<Vector3<f64>> {
+    pub(super) fn continuation(
+        &self,
+        start: Vector3<f64>,
+        rejected: &mut u64,
+    ) -> Option<Vector3<f64>> {
         if !self.law.rate_independent() {
             return None;
         }
         let (mut gain, mut factor) = (FIRST_GAIN, MAX_STAGE_FACTOR);
-        let mut xi = self.newton(start, gain, STAGE_TOLERANCE, STAGE_ITERATIONS, true, rejected).0;
+        let mut xi = self
+            .newton(
+                start,
+                gain,
+                STAGE_TOLERANCE,
+                STAGE_ITERATIONS,
+                true,
+                rejected,
+            )
+            .0;
         loop {
             let next = (gain * factor).min(1.0);
             let last = next >= 1.0;
-            let (tol, iters) = if last { (TOLERANCE, MAX_ITERATIONS) } else { (STAGE_TOLERANCE, STAGE_ITERATIONS) };
+            let (tol, iters) = if last {
+                (TOLERANCE, MAX_ITERATIONS)
+            } else {
+                (STAGE_TOLERANCE, STAGE_ITERATIONS)
+            };
             let (x, converged) = self.newton(xi, next, tol, iters, true, rejected);
             if converged {
                 if last {
@@ -91,7 +108,9 @@ impl Problem<'_> {
                 return (xi, true);
             }
             let jac = self.jacobian(&slopes);
-            let Some(step) = jac.lu().solve(&(-r)) else { return (xi, false) };
+            let Some(step) = jac.lu().solve(&(-r)) else {
+                return (xi, false);
+            };
             let mut t = first;
             loop {
                 let trial = xi + step * t;
@@ -111,7 +130,9 @@ impl Problem<'_> {
                     if !rescue {
                         return (xi, false);
                     }
-                    if let Some((x, rr, ss)) = self.damped_step(&xi, &r, &jac, gain, &mut trial_slopes, rejected) {
+                    if let Some((x, rr, ss)) =
+                        self.damped_step(&xi, &r, &jac, gain, &mut trial_slopes, rejected)
+                    {
                         (xi, r, scale) = (x, rr, ss);
                         std::mem::swap(&mut slopes, &mut trial_slopes);
                         break;

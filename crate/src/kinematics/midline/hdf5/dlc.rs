@@ -41,10 +41,19 @@ struct Column {
 }
 
 fn labels(h5: &H5, path: &str, attr: &str) -> Result<Vec<Vec<String>>> {
-    let text = h5.attr_string(path, attr).ok_or_else(|| h5.fail(path, format!("attribute `{attr}` (the column labels) is missing")))?;
-    let value = pickle::decode(text.as_bytes()).map_err(|e| h5.fail(path, format!("attribute `{attr}`: {e}")))?;
+    let text = h5.attr_string(path, attr).ok_or_else(|| {
+        h5.fail(
+            path,
+            format!("attribute `{attr}` (the column labels) is missing"),
+        )
+    })?;
+    let value = pickle::decode(text.as_bytes())
+        .map_err(|e| h5.fail(path, format!("attribute `{attr}`: {e}")))?;
     let Value::List(cols) = value else {
-        return Err(h5.fail(path, format!("attribute `{attr}` is not a list of column labels")));
+        return Err(h5.fail(
+            path,
+            format!("attribute `{attr}` is not a list of column labels"),
+        ));
     };
     cols.into_iter()
         .map(|c| match c {
@@ -53,11 +62,17 @@ fn labels(h5: &H5, path: &str, attr: &str) -> Result<Vec<Vec<String>>> {
                 .map(|p| match p {
                     Value::Str(s) => Ok(s),
                     Value::Int(i) => Ok(i.to_string()),
-                    _ => Err(h5.fail(path, format!("attribute `{attr}`: a column label is not text"))),
+                    _ => Err(h5.fail(
+                        path,
+                        format!("attribute `{attr}`: a column label is not text"),
+                    )),
                 })
                 .collect(),
             Value::Str(s) => Ok(vec![s]),
-            _ => Err(h5.fail(path, format!("attribute `{attr}`: a column label is not a tuple"))),
+            _ => Err(h5.fail(
+                path,
+                format!("attribute `{attr}`: a column label is not a tuple"),
+            )),
         })
         .collect()
 }
@@ -68,19 +83,38 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
     let table = h5.table(&path)?;
     let mut blocks = Vec::new();
     let mut columns = Vec::new();
-    for name in table.field_names().iter().filter(|n| n.starts_with("values_block_")) {
+    for name in table
+        .field_names()
+        .iter()
+        .filter(|n| n.starts_with("values_block_"))
+    {
         let labels = labels(h5, &path, &format!("{name}_kind"))?;
         let (values, width) = table.block(h5, name)?;
         if labels.len() != width {
-            return Err(h5.fail(&path, format!("{name} has {width} columns but {} labels", labels.len())));
+            return Err(h5.fail(
+                &path,
+                format!("{name} has {width} columns but {} labels", labels.len()),
+            ));
         }
         for (pos, l) in labels.into_iter().enumerate() {
-            let (individual, part, coord) = match l.as_slice() {
-                [_, bp, c] => (String::new(), bp.clone(), c.clone()),
-                [_, ind, bp, c] => (ind.clone(), bp.clone(), c.clone()),
-                other => return Err(h5.fail(&path, format!("column label {other:?} is not (scorer, [individual,] bodypart, coord)"))),
-            };
-            columns.push(Column { block: blocks.len(), pos, individual, part, coord });
+            let (individual, part, coord) =
+                match l.as_slice() {
+                    [_, bp, c] => (String::new(), bp.clone(), c.clone()),
+                    [_, ind, bp, c] => (ind.clone(), bp.clone(), c.clone()),
+                    other => return Err(h5.fail(
+                        &path,
+                        format!(
+                            "column label {other:?} is not (scorer, [individual,] bodypart, coord)"
+                        ),
+                    )),
+                };
+            columns.push(Column {
+                block: blocks.len(),
+                pos,
+                individual,
+                part,
+                coord,
+            });
         }
         blocks.push((values, width));
     }
@@ -94,7 +128,12 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
             "x" => 0,
             "y" => 1,
             "likelihood" => 2,
-            other => return Err(h5.fail(&path, format!("column coordinate `{other}` is not x, y or likelihood"))),
+            other => {
+                return Err(h5.fail(
+                    &path,
+                    format!("column coordinate `{other}` is not x, y or likelihood"),
+                ))
+            }
         };
         let i = match inds.iter().position(|i| i.0 == col.individual) {
             Some(i) => i,
@@ -112,17 +151,30 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
             }
         };
         if parts[p].1[slot].replace(c).is_some() {
-            return Err(h5.fail(&path, format!("body part `{}` repeats coordinate `{}`", col.part, col.coord)));
+            return Err(h5.fail(
+                &path,
+                format!(
+                    "body part `{}` repeats coordinate `{}`",
+                    col.part, col.coord
+                ),
+            ));
         }
     }
     if inds.len() > 1 {
         inds.retain(|(ind, _)| ind != UNIQUE_INDIVIDUAL);
     }
-    let index = if table.has("index") { table.column(h5, "index").ok() } else { None };
+    let index = if table.has("index") {
+        table.column(h5, "index").ok()
+    } else {
+        None
+    };
     let value = |row: usize, c: usize| -> f64 {
         let col = &columns[c];
         let (values, width) = &blocks[col.block];
-        values.get(row * width + col.pos).copied().unwrap_or(f64::NAN)
+        values
+            .get(row * width + col.pos)
+            .copied()
+            .unwrap_or(f64::NAN)
     };
     let mut dropped = 0;
     let mut trials = Vec::with_capacity(inds.len());
@@ -146,13 +198,22 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
                     None => None,
                 });
             }
-            let f = index.as_ref().map(|i| i[row]).filter(|f| f.is_finite()).unwrap_or(row as f64);
+            let f = index
+                .as_ref()
+                .map(|i| i[row])
+                .filter(|f| f.is_finite())
+                .unwrap_or(row as f64);
             frames.push(frame(f, None, row, points));
         }
         trials.push(trial(h5, Some(ind), frames));
     }
-    let names: Vec<String> = inds.first().map(|(_, p)| p.iter().map(|p| p.0.clone()).collect()).unwrap_or_default();
-    let same = inds.iter().all(|(_, p)| p.iter().map(|p| &p.0).eq(names.iter()));
+    let names: Vec<String> = inds
+        .first()
+        .map(|(_, p)| p.iter().map(|p| p.0.clone()).collect())
+        .unwrap_or_default();
+    let same = inds
+        .iter()
+        .all(|(_, p)| p.iter().map(|p| &p.0).eq(names.iter()));
     Ok(Pose {
         trials,
         units: Some("px".into()),

@@ -58,7 +58,11 @@ pub struct Table {
 }
 
 fn fail(file: &str, path: &str, why: impl std::fmt::Display) -> Error {
-    Error::Parse { file: file.to_string(), line: None, message: format!("dataset `{path}`: {why}") }
+    Error::Parse {
+        file: file.to_string(),
+        line: None,
+        message: format!("dataset `{path}`: {why}"),
+    }
 }
 
 impl H5 {
@@ -73,7 +77,10 @@ impl H5 {
             line: None,
             message: format!("not a readable HDF5 file ({e}); is it truncated?"),
         })?;
-        Ok(H5 { file: file.to_string(), inner })
+        Ok(H5 {
+            file: file.to_string(),
+            inner,
+        })
     }
 
     /// The error for dataset or group `path`.
@@ -97,20 +104,31 @@ impl H5 {
     }
 
     fn need(&self, path: &str) -> Result<Dataset> {
-        self.inner.dataset(path).map_err(|e| self.fail(path, format!("cannot be opened ({e})")))
+        self.inner
+            .dataset(path)
+            .map_err(|e| self.fail(path, format!("cannot be opened ({e})")))
     }
 
     /// The names of the root group's members (groups, then datasets), for messages.
     pub fn top_level(&self) -> Vec<String> {
         match self.inner.root_group().and_then(|g| g.member_names()) {
-            Ok((groups, datasets)) => groups.into_iter().map(|g| format!("{g}/")).chain(datasets).collect(),
+            Ok((groups, datasets)) => groups
+                .into_iter()
+                .map(|g| format!("{g}/"))
+                .chain(datasets)
+                .collect(),
             Err(_) => Vec::new(),
         }
     }
 
     /// The shape of dataset `path`.
     pub fn shape(&self, path: &str) -> Result<Vec<usize>> {
-        Ok(self.need(path)?.shape().iter().map(|&d| d as usize).collect())
+        Ok(self
+            .need(path)?
+            .shape()
+            .iter()
+            .map(|&d| d as usize)
+            .collect())
     }
 
     /// Numeric dataset `path` as `f64` (integers, floats, bitfields, enums).
@@ -125,27 +143,43 @@ impl H5 {
         let Datatype::Compound { size, fields } = ds.dtype().clone() else {
             return Err(self.fail(path, "is not a table (compound type)"));
         };
-        let bytes = ds.read_raw_bytes().map_err(|e| self.fail(path, format!("cannot be read ({e})")))?;
+        let bytes = ds
+            .read_raw_bytes()
+            .map_err(|e| self.fail(path, format!("cannot be read ({e})")))?;
         let size = size as usize;
         let rows = if size == 0 { 0 } else { bytes.len() / size };
-        let fields = fields.into_iter().map(|f| (f.name, f.byte_offset as usize, f.datatype)).collect();
-        Ok(Table { path: path.to_string(), rows, size, fields, bytes })
+        let fields = fields
+            .into_iter()
+            .map(|f| (f.name, f.byte_offset as usize, f.datatype))
+            .collect();
+        Ok(Table {
+            path: path.to_string(),
+            rows,
+            size,
+            fields,
+            bytes,
+        })
     }
 
     /// String dataset `path` (fixed or variable length), one string per element.
     pub fn strings(&self, path: &str) -> Result<Vec<String>> {
-        self.need(path)?.read_strings().map_err(|e| self.fail(path, format!("is not readable as text ({e})")))
+        self.need(path)?
+            .read_strings()
+            .map_err(|e| self.fail(path, format!("is not readable as text ({e})")))
     }
 
     /// Attribute `name` of the object (group or dataset) at `path`, as a number.
     pub fn attr_f64(&self, path: &str, name: &str) -> Option<f64> {
-        self.attribute(path, name).and_then(|a| a.read_as_f64().ok())
+        self.attribute(path, name)
+            .and_then(|a| a.read_as_f64().ok())
     }
 
     /// Attribute `name` of the object at `path`, as text (a string, or the first of several).
     pub fn attr_string(&self, path: &str, name: &str) -> Option<String> {
         let a = self.attribute(path, name)?;
-        a.read_string().ok().or_else(|| a.read_strings().ok().and_then(|s| s.into_iter().next()))
+        a.read_string()
+            .ok()
+            .or_else(|| a.read_strings().ok().and_then(|s| s.into_iter().next()))
     }
 
     /// Attribute `name` of the object at `path`, as a list of strings.
@@ -163,18 +197,34 @@ impl H5 {
 
     /// The child groups of the group at `path` (names), in the file's order.
     pub fn child_groups(&self, path: &str) -> Vec<String> {
-        self.group(path).and_then(|g| g.member_names().ok()).map(|(g, _)| g).unwrap_or_default()
+        self.group(path)
+            .and_then(|g| g.member_names().ok())
+            .map(|(g, _)| g)
+            .unwrap_or_default()
     }
 }
 
 fn array_of(file: &str, path: &str, ds: &Dataset) -> Result<Array> {
     let dt = ds.dtype().clone();
-    let width = scalar_width(&dt).ok_or_else(|| fail(file, path, format!("is not numeric ({})", type_name(&dt))))?;
-    let bytes = ds.read_raw_bytes().map_err(|e| fail(file, path, format!("cannot be read ({e})")))?;
-    let data: Vec<f64> = bytes.chunks_exact(width).map(|b| number(&dt, b).unwrap_or(f64::NAN)).collect();
+    let width = scalar_width(&dt)
+        .ok_or_else(|| fail(file, path, format!("is not numeric ({})", type_name(&dt))))?;
+    let bytes = ds
+        .read_raw_bytes()
+        .map_err(|e| fail(file, path, format!("cannot be read ({e})")))?;
+    let data: Vec<f64> = bytes
+        .chunks_exact(width)
+        .map(|b| number(&dt, b).unwrap_or(f64::NAN))
+        .collect();
     let shape: Vec<usize> = ds.shape().iter().map(|&d| d as usize).collect();
     if shape.iter().product::<usize>() != data.len() {
-        return Err(fail(file, path, format!("holds {} values, its shape {shape:?} says otherwise", data.len())));
+        return Err(fail(
+            file,
+            path,
+            format!(
+                "holds {} values, its shape {shape:?} says otherwise",
+                data.len()
+            ),
+        ));
     }
     Ok(Array { shape, data })
 }
@@ -182,7 +232,9 @@ fn array_of(file: &str, path: &str, ds: &Dataset) -> Result<Array> {
 /// Bytes of one value of a numeric type, `None` for other types.
 fn scalar_width(dt: &Datatype) -> Option<usize> {
     match dt {
-        Datatype::FixedPoint { size, .. } | Datatype::Bitfield { size, .. } if matches!(size, 1 | 2 | 4 | 8) => {
+        Datatype::FixedPoint { size, .. } | Datatype::Bitfield { size, .. }
+            if matches!(size, 1 | 2 | 4 | 8) =>
+        {
             Some(*size as usize)
         }
         Datatype::FloatingPoint { size, .. } if matches!(size, 4 | 8) => Some(*size as usize),
@@ -224,12 +276,22 @@ pub fn number(dt: &Datatype, b: &[u8]) -> Option<f64> {
         Some(w)
     };
     match dt {
-        Datatype::FloatingPoint { size: 8, byte_order } if b.len() == 8 => Some(f64::from_le_bytes(le(byte_order, b)?)),
-        Datatype::FloatingPoint { size: 4, byte_order } if b.len() == 4 => {
+        Datatype::FloatingPoint {
+            size: 8,
+            byte_order,
+        } if b.len() == 8 => Some(f64::from_le_bytes(le(byte_order, b)?)),
+        Datatype::FloatingPoint {
+            size: 4,
+            byte_order,
+        } if b.len() == 4 => {
             let w = le(byte_order, b)?;
             Some(f32::from_le_bytes([w[0], w[1], w[2], w[3]]) as f64)
         }
-        Datatype::FixedPoint { size, signed, byte_order } if b.len() == *size as usize => {
+        Datatype::FixedPoint {
+            size,
+            signed,
+            byte_order,
+        } if b.len() == *size as usize => {
             let w = le(byte_order, b)?;
             let u = u64::from_le_bytes(w);
             let bits = 8 * b.len() as u32;
@@ -255,7 +317,10 @@ impl Table {
             .iter()
             .find(|f| f.0 == name)
             .map(|f| (f.1, &f.2))
-            .ok_or_else(|| Error::Data { file: String::new(), message: format!("table `{}` has no field `{name}`", self.path) })
+            .ok_or_else(|| Error::Data {
+                file: String::new(),
+                message: format!("table `{}` has no field `{name}`", self.path),
+            })
     }
 
     /// True if the table has field `name`.
@@ -265,31 +330,52 @@ impl Table {
 
     /// The bytes of record `row` (empty past the end).
     fn record(&self, row: usize) -> &[u8] {
-        self.bytes.get(row * self.size..(row + 1) * self.size).unwrap_or(&[])
+        self.bytes
+            .get(row * self.size..(row + 1) * self.size)
+            .unwrap_or(&[])
     }
 
     /// Numeric field `name` of every record (`NaN` where a value cannot be decoded).
     pub fn column(&self, h5: &H5, name: &str) -> Result<Vec<f64>> {
-        let (off, dt) = self.field(name).map_err(|_| h5.fail(&self.path, format!("has no field `{name}`")))?;
-        let w = scalar_width(dt).ok_or_else(|| h5.fail(&self.path, format!("field `{name}` is not numeric")))?;
-        Ok((0..self.rows).map(|r| self.record(r).get(off..off + w).and_then(|b| number(dt, b)).unwrap_or(f64::NAN)).collect())
+        let (off, dt) = self
+            .field(name)
+            .map_err(|_| h5.fail(&self.path, format!("has no field `{name}`")))?;
+        let w = scalar_width(dt)
+            .ok_or_else(|| h5.fail(&self.path, format!("field `{name}` is not numeric")))?;
+        Ok((0..self.rows)
+            .map(|r| {
+                self.record(r)
+                    .get(off..off + w)
+                    .and_then(|b| number(dt, b))
+                    .unwrap_or(f64::NAN)
+            })
+            .collect())
     }
 
     /// Field `name` holding an array of numbers (pandas' `values_block_k`): per record its
     /// values, flattened, and the count per record.
     pub fn block(&self, h5: &H5, name: &str) -> Result<(Vec<f64>, usize)> {
-        let (off, dt) = self.field(name).map_err(|_| h5.fail(&self.path, format!("has no field `{name}`")))?;
+        let (off, dt) = self
+            .field(name)
+            .map_err(|_| h5.fail(&self.path, format!("has no field `{name}`")))?;
         let (base, count) = match dt {
-            Datatype::Array { base, dims } => (base.as_ref(), dims.iter().product::<u64>() as usize),
+            Datatype::Array { base, dims } => {
+                (base.as_ref(), dims.iter().product::<u64>() as usize)
+            }
             other => (other, 1),
         };
-        let w = scalar_width(base).ok_or_else(|| h5.fail(&self.path, format!("field `{name}` is not numeric")))?;
+        let w = scalar_width(base)
+            .ok_or_else(|| h5.fail(&self.path, format!("field `{name}` is not numeric")))?;
         let mut out = Vec::with_capacity(self.rows.saturating_mul(count));
         for r in 0..self.rows {
             let rec = self.record(r);
             for k in 0..count {
                 let at = off + k * w;
-                out.push(rec.get(at..at + w).and_then(|b| number(base, b)).unwrap_or(f64::NAN));
+                out.push(
+                    rec.get(at..at + w)
+                        .and_then(|b| number(base, b))
+                        .unwrap_or(f64::NAN),
+                );
             }
         }
         Ok((out, count))
@@ -297,7 +383,14 @@ impl Table {
 
     /// Field `name` as text where it is a fixed-length string (`None` per record otherwise).
     pub fn text(&self, name: &str) -> Vec<Option<String>> {
-        let Ok((off, Datatype::String { size: hdf5_reader::StringSize::Fixed(n), .. })) = self.field(name) else {
+        let Ok((
+            off,
+            Datatype::String {
+                size: hdf5_reader::StringSize::Fixed(n),
+                ..
+            },
+        )) = self.field(name)
+        else {
             return vec![None; self.rows];
         };
         let n = *n as usize;
@@ -323,13 +416,28 @@ mod tests {
 
     #[test]
     fn numbers_decode_in_both_byte_orders() {
-        let i16be = Datatype::FixedPoint { size: 2, signed: true, byte_order: ByteOrder::BigEndian };
+        let i16be = Datatype::FixedPoint {
+            size: 2,
+            signed: true,
+            byte_order: ByteOrder::BigEndian,
+        };
         assert_eq!(number(&i16be, &[0xFF, 0xFE]), Some(-2.0));
-        let u32le = Datatype::FixedPoint { size: 4, signed: false, byte_order: ByteOrder::LittleEndian };
+        let u32le = Datatype::FixedPoint {
+            size: 4,
+            signed: false,
+            byte_order: ByteOrder::LittleEndian,
+        };
         assert_eq!(number(&u32le, &[1, 0, 0, 0x80]), Some(2147483649.0));
-        let f32be = Datatype::FloatingPoint { size: 4, byte_order: ByteOrder::BigEndian };
+        let f32be = Datatype::FloatingPoint {
+            size: 4,
+            byte_order: ByteOrder::BigEndian,
+        };
         assert_eq!(number(&f32be, &1.5f32.to_be_bytes()), Some(1.5));
-        let i64le = Datatype::FixedPoint { size: 8, signed: true, byte_order: ByteOrder::LittleEndian };
+        let i64le = Datatype::FixedPoint {
+            size: 8,
+            signed: true,
+            byte_order: ByteOrder::LittleEndian,
+        };
         assert_eq!(number(&i64le, &(-1i64).to_le_bytes()), Some(-1.0));
         assert_eq!(number(&i64le, &[0; 4]), None);
     }

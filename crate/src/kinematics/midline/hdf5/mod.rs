@@ -101,11 +101,17 @@ pub fn detect(h5: &H5) -> Result<Layout> {
     if h5.attr_string("/", "neurodata_type").as_deref() == Some("NWBFile") {
         return Ok(Layout::Nwb);
     }
-    if h5.shape("/skeletons").is_ok_and(|s| s.len() == 3 && s[2] == 2) {
+    if h5
+        .shape("/skeletons")
+        .is_ok_and(|s| s.len() == 3 && s[2] == 2)
+    {
         return Ok(Layout::WormPose);
     }
     if h5.group("/metadata").is_some() && h5.has("/videos_json") {
-        return Err(Error::NotMidline { file: h5.file.clone(), what: "a SLEAP file without instance tables (images only?)".into() });
+        return Err(Error::NotMidline {
+            file: h5.file.clone(),
+            what: "a SLEAP file without instance tables (images only?)".into(),
+        });
     }
     let mut top = h5.top_level();
     top.truncate(12);
@@ -133,7 +139,10 @@ pub fn read(file: &str, bytes: Vec<u8>, opts: &ReadOptions) -> Result<(Layout, P
         Layout::WormPose => wormpose::read(&h5)?,
     };
     if pose.trials.iter().all(|t| t.frames.is_empty()) {
-        return Err(Error::Data { file: file.to_string(), message: format!("{}: no frames with pose data", layout.name()) });
+        return Err(Error::Data {
+            file: file.to_string(),
+            message: format!("{}: no frames with pose data", layout.name()),
+        });
     }
     Ok((layout, pose))
 }
@@ -151,8 +160,18 @@ pub(crate) fn point(h5: &H5, path: &str, x: f64, y: f64) -> Result<Option<[f64; 
 }
 
 /// A frame of a trial read from record `row` (0-based) of its dataset.
-pub(crate) fn frame(frame: f64, t: Option<f64>, row: usize, points: Vec<Option<[f64; 2]>>) -> RawFrame {
-    RawFrame { frame, t, line: row + 1, points }
+pub(crate) fn frame(
+    frame: f64,
+    t: Option<f64>,
+    row: usize,
+    points: Vec<Option<[f64; 2]>>,
+) -> RawFrame {
+    RawFrame {
+        frame,
+        t,
+        line: row + 1,
+        points,
+    }
 }
 
 /// A trial of file `h5` named `file:name` (or the file's name alone).
@@ -176,7 +195,8 @@ pub(crate) fn rate(v: Option<f64>) -> Option<f64> {
 pub(crate) fn unit_name(u: &str) -> String {
     match u.trim().to_ascii_lowercase().as_str() {
         "pixels" | "pixel" | "px" => "px".into(),
-        "micrometers" | "micrometres" | "micrometer" | "micrometre" | "microns" | "um" | "µm" | "μm" => "µm".into(),
+        "micrometers" | "micrometres" | "micrometer" | "micrometre" | "microns" | "um" | "µm"
+        | "μm" => "µm".into(),
         "millimeters" | "millimetres" | "mm" => "mm".into(),
         "meters" | "metres" | "m" => "m".into(),
         other => other.to_string(),

@@ -25,7 +25,11 @@ fn containers(h5: &H5, path: &str, depth: usize, out: &mut Vec<String>) {
         return;
     }
     for g in h5.child_groups(path) {
-        let child = if path == "/" { format!("/{g}") } else { format!("{path}/{g}") };
+        let child = if path == "/" {
+            format!("/{g}")
+        } else {
+            format!("{path}/{g}")
+        };
         if kind(h5, &child).as_deref() == Some("PoseEstimation") {
             out.push(child);
         } else if !child.starts_with("/specifications") {
@@ -58,16 +62,28 @@ pub fn read(h5: &H5) -> Result<Pose> {
         });
     }
     let mut trials = Vec::new();
-    let (mut units, mut fps, mut nodes_all): (Option<String>, Option<f64>, Option<Vec<String>>) = (None, None, None);
+    let (mut units, mut fps, mut nodes_all): (Option<String>, Option<f64>, Option<Vec<String>>) =
+        (None, None, None);
     for pe in found {
-        let series: Vec<String> =
-            h5.child_groups(&pe).into_iter().filter(|g| kind(h5, &format!("{pe}/{g}")).as_deref() == Some("PoseEstimationSeries")).collect();
+        let series: Vec<String> = h5
+            .child_groups(&pe)
+            .into_iter()
+            .filter(|g| kind(h5, &format!("{pe}/{g}")).as_deref() == Some("PoseEstimationSeries"))
+            .collect();
         if series.is_empty() {
             return Err(h5.fail(&pe, "PoseEstimation has no PoseEstimationSeries"));
         }
         let order = node_order(h5, &pe);
-        let mut names: Vec<String> = order.iter().filter(|n| series.contains(n)).cloned().collect();
-        let rest: Vec<String> = series.iter().filter(|s| !names.contains(s)).cloned().collect();
+        let mut names: Vec<String> = order
+            .iter()
+            .filter(|n| series.contains(n))
+            .cloned()
+            .collect();
+        let rest: Vec<String> = series
+            .iter()
+            .filter(|s| !names.contains(s))
+            .cloned()
+            .collect();
         names.extend(rest);
         let mut columns = Vec::with_capacity(names.len());
         let mut times: Option<Vec<f64>> = None;
@@ -75,16 +91,25 @@ pub fn read(h5: &H5) -> Result<Pose> {
             let path = format!("{pe}/{name}/data");
             let data = h5.array(&path)?;
             let [n, d] = data.shape[..] else {
-                return Err(h5.fail(&path, format!("shape {:?} is not (frames, 2 or 3)", data.shape)));
+                return Err(h5.fail(
+                    &path,
+                    format!("shape {:?} is not (frames, 2 or 3)", data.shape),
+                ));
             };
             if !(2..=3).contains(&d) {
                 return Err(h5.fail(&path, format!("has {d} coordinates per frame, not 2 or 3")));
             }
-            let conversion = h5.attr_f64(&path, "conversion").filter(|c| c.is_finite() && *c != 0.0).unwrap_or(1.0);
+            let conversion = h5
+                .attr_f64(&path, "conversion")
+                .filter(|c| c.is_finite() && *c != 0.0)
+                .unwrap_or(1.0);
             let unit = h5.attr_string(&path, "unit").map(|u| unit_name(&u));
             if let (Some(a), Some(b)) = (&units, &unit) {
                 if a != b {
-                    return Err(h5.fail(&path, format!("unit `{b}` differs from the `{a}` of other series")));
+                    return Err(h5.fail(
+                        &path,
+                        format!("unit `{b}` differs from the `{a}` of other series"),
+                    ));
                 }
             }
             units = units.or(unit);
@@ -96,15 +121,27 @@ pub fn read(h5: &H5) -> Result<Pose> {
                     return Err(h5.fail(&path, format!("has {n} frames, the first series {first}")));
                 }
             }
-            let xy: Vec<f64> = data.data.chunks_exact(d).flat_map(|r| [r[0] * conversion, r[1] * conversion]).collect();
+            let xy: Vec<f64> = data
+                .data
+                .chunks_exact(d)
+                .flat_map(|r| [r[0] * conversion, r[1] * conversion])
+                .collect();
             columns.push((n, xy));
         }
         let n = columns[0].0;
         let times = times.unwrap_or_default();
         let mut frames = Vec::with_capacity(n);
         for k in 0..n {
-            let points = columns.iter().map(|(_, xy)| point(h5, &pe, xy[2 * k], xy[2 * k + 1])).collect::<Result<_>>()?;
-            frames.push(frame(k as f64, times.get(k).copied().filter(|t| t.is_finite()), k, points));
+            let points = columns
+                .iter()
+                .map(|(_, xy)| point(h5, &pe, xy[2 * k], xy[2 * k + 1]))
+                .collect::<Result<_>>()?;
+            frames.push(frame(
+                k as f64,
+                times.get(k).copied().filter(|t| t.is_finite()),
+                k,
+                points,
+            ));
         }
         let label = pe.rsplit('/').next().unwrap_or("");
         trials.push(trial(h5, Some(label), frames));
@@ -114,7 +151,13 @@ pub fn read(h5: &H5) -> Result<Pose> {
             _ => {}
         }
     }
-    Ok(Pose { trials, units, fps, nodes: nodes_all.filter(|n| !n.is_empty()), dropped_low_likelihood: 0 })
+    Ok(Pose {
+        trials,
+        units,
+        fps,
+        nodes: nodes_all.filter(|n| !n.is_empty()),
+        dropped_low_likelihood: 0,
+    })
 }
 
 /// Times (s) of the `n` frames of a series: `timestamps`, or `starting_time` + k / `rate`.

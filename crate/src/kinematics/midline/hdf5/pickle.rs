@@ -66,7 +66,10 @@ pub fn decode(bytes: &[u8]) -> Result<Value, String> {
     let mut at = 0;
     let line = |at: &mut usize| -> Result<&[u8], String> {
         let rest = &bytes[*at..];
-        let n = rest.iter().position(|&b| b == b'\n').ok_or("a pickle argument lacks its newline")?;
+        let n = rest
+            .iter()
+            .position(|&b| b == b'\n')
+            .ok_or("a pickle argument lacks its newline")?;
         *at += n + 1;
         Ok(&rest[..n])
     };
@@ -78,16 +81,21 @@ pub fn decode(bytes: &[u8]) -> Result<Value, String> {
         stack.push(arena.len() - 1);
         Ok(())
     };
-    let since_mark = |stack: &mut Vec<usize>, marks: &mut Vec<usize>| -> Result<Vec<usize>, String> {
-        let m = marks.pop().ok_or("an opcode needs a MARK that is not there")?;
-        Ok(stack.split_off(m.min(stack.len())))
-    };
+    let since_mark =
+        |stack: &mut Vec<usize>, marks: &mut Vec<usize>| -> Result<Vec<usize>, String> {
+            let m = marks
+                .pop()
+                .ok_or("an opcode needs a MARK that is not there")?;
+            Ok(stack.split_off(m.min(stack.len())))
+        };
     while at < bytes.len() {
         let op = bytes[at];
         let pos = at;
         at += 1;
         if let Some(what) = code_opcode(op) {
-            return Err(format!("opcode {what} at byte {pos}: refused, only data is read from a pickle"));
+            return Err(format!(
+                "opcode {what} at byte {pos}: refused, only data is read from a pickle"
+            ));
         }
         match op {
             b'.' => {
@@ -97,14 +105,19 @@ pub fn decode(bytes: &[u8]) -> Result<Value, String> {
             b'(' => marks.push(stack.len()),
             b'N' => push(&mut arena, &mut stack, Node::Leaf(Value::None))?,
             b'I' | b'L' => {
-                let arg = std::str::from_utf8(line(&mut at)?).map_err(|_| "an integer is not text")?;
+                let arg =
+                    std::str::from_utf8(line(&mut at)?).map_err(|_| "an integer is not text")?;
                 let digits = arg.trim_end_matches('L');
-                let v = digits.parse::<i64>().map_err(|_| format!("integer `{arg}` at byte {pos} is not an i64"))?;
+                let v = digits
+                    .parse::<i64>()
+                    .map_err(|_| format!("integer `{arg}` at byte {pos} is not an i64"))?;
                 push(&mut arena, &mut stack, Node::Leaf(Value::Int(v)))?;
             }
             b'F' => {
                 let arg = std::str::from_utf8(line(&mut at)?).map_err(|_| "a float is not text")?;
-                let v = arg.parse::<f64>().map_err(|_| format!("float `{arg}` at byte {pos}"))?;
+                let v = arg
+                    .parse::<f64>()
+                    .map_err(|_| format!("float `{arg}` at byte {pos}"))?;
                 push(&mut arena, &mut stack, Node::Leaf(Value::Float(v)))?;
             }
             b'V' => {
@@ -157,8 +170,11 @@ pub fn decode(bytes: &[u8]) -> Result<Value, String> {
                 }
             }
             b'p' | b'g' => {
-                let arg = std::str::from_utf8(line(&mut at)?).map_err(|_| "a memo index is not text")?;
-                let key = arg.parse::<u64>().map_err(|_| format!("memo index `{arg}` at byte {pos}"))?;
+                let arg =
+                    std::str::from_utf8(line(&mut at)?).map_err(|_| "a memo index is not text")?;
+                let key = arg
+                    .parse::<u64>()
+                    .map_err(|_| format!("memo index `{arg}` at byte {pos}"))?;
                 memo_op(op == b'p', key, &mut stack, &mut memo, pos)?;
             }
             b'q' | b'h' => {
@@ -169,18 +185,30 @@ pub fn decode(bytes: &[u8]) -> Result<Value, String> {
             b'0' => {
                 stack.pop().ok_or("POP on an empty stack")?;
             }
-            other => return Err(format!("opcode 0x{other:02X} at byte {pos} is not a data opcode this reader knows")),
+            other => {
+                return Err(format!(
+                    "opcode 0x{other:02X} at byte {pos} is not a data opcode this reader knows"
+                ))
+            }
         }
     }
     Err("the pickle ends without STOP (truncated?)".into())
 }
 
-fn memo_op(put: bool, key: u64, stack: &mut Vec<usize>, memo: &mut HashMap<u64, usize>, pos: usize) -> Result<(), String> {
+fn memo_op(
+    put: bool,
+    key: u64,
+    stack: &mut Vec<usize>,
+    memo: &mut HashMap<u64, usize>,
+    pos: usize,
+) -> Result<(), String> {
     if put {
         let top = *stack.last().ok_or("PUT on an empty stack")?;
         memo.insert(key, top);
     } else {
-        let v = *memo.get(&key).ok_or_else(|| format!("GET at byte {pos} of memo {key}, never stored"))?;
+        let v = *memo
+            .get(&key)
+            .ok_or_else(|| format!("GET at byte {pos} of memo {key}, never stored"))?;
         stack.push(v);
     }
     Ok(())
@@ -188,11 +216,18 @@ fn memo_op(put: bool, key: u64, stack: &mut Vec<usize>, memo: &mut HashMap<u64, 
 
 fn build(arena: &[Node], at: usize, depth: usize) -> Result<Value, String> {
     if depth > MAX_DEPTH {
-        return Err(format!("nested deeper than {MAX_DEPTH} (or a list holds itself)"));
+        return Err(format!(
+            "nested deeper than {MAX_DEPTH} (or a list holds itself)"
+        ));
     }
     Ok(match &arena[at] {
         Node::Leaf(v) => v.clone(),
-        Node::List(items) => Value::List(items.iter().map(|&i| build(arena, i, depth + 1)).collect::<Result<_, _>>()?),
+        Node::List(items) => Value::List(
+            items
+                .iter()
+                .map(|&i| build(arena, i, depth + 1))
+                .collect::<Result<_, _>>()?,
+        ),
         Node::Dict(pairs) => Value::Dict(
             pairs
                 .iter()
@@ -213,8 +248,12 @@ fn raw_unicode_escape(b: &[u8]) -> Result<String, String> {
             _ => 0,
         };
         if width > 0 && i + 2 + width <= b.len() {
-            let hex = std::str::from_utf8(&b[i + 2..i + 2 + width]).map_err(|_| "bad \\u escape")?;
-            let c = u32::from_str_radix(hex, 16).ok().and_then(char::from_u32).ok_or("bad \\u escape")?;
+            let hex =
+                std::str::from_utf8(&b[i + 2..i + 2 + width]).map_err(|_| "bad \\u escape")?;
+            let c = u32::from_str_radix(hex, 16)
+                .ok()
+                .and_then(char::from_u32)
+                .ok_or("bad \\u escape")?;
             out.push(c);
             i += 2 + width;
         } else {
@@ -244,8 +283,12 @@ fn quoted(b: &[u8]) -> Result<String, String> {
                 b'\'' => ('\'', 2),
                 b'"' => ('"', 2),
                 b'x' if i + 3 < inner.len() => {
-                    let hex = std::str::from_utf8(&inner[i + 2..i + 4]).map_err(|_| "bad \\x escape")?;
-                    (u8::from_str_radix(hex, 16).map_err(|_| "bad \\x escape")? as char, 4)
+                    let hex =
+                        std::str::from_utf8(&inner[i + 2..i + 4]).map_err(|_| "bad \\x escape")?;
+                    (
+                        u8::from_str_radix(hex, 16).map_err(|_| "bad \\x escape")? as char,
+                        4,
+                    )
                 }
                 other => (other as char, 2),
             };
@@ -271,16 +314,22 @@ mod tests {
     fn pandas_column_labels_decode() {
         // `pickle.dumps([(1, [("sc", "snout", "x"), ("sc", "snout", "y")])], protocol=0)` as
         // pandas writes it, with memo PUTs and a GET of the repeated strings.
-        let p = b"(lp0\n(L1L\n(lp1\n(Vsc\np2\nVsnout\np3\nVx\np4\ntp5\na(g2\ng3\nVy\np6\ntp7\natp8\na.";
+        let p =
+            b"(lp0\n(L1L\n(lp1\n(Vsc\np2\nVsnout\np3\nVx\np4\ntp5\na(g2\ng3\nVy\np6\ntp7\natp8\na.";
         let v = decode(p).unwrap();
-        let cols = Value::List(vec![Value::List(vec![s("sc"), s("snout"), s("x")]), Value::List(vec![s("sc"), s("snout"), s("y")])]);
+        let cols = Value::List(vec![
+            Value::List(vec![s("sc"), s("snout"), s("x")]),
+            Value::List(vec![s("sc"), s("snout"), s("y")]),
+        ]);
         assert_eq!(v, Value::List(vec![Value::List(vec![Value::Int(1), cols])]));
     }
 
     #[test]
     fn a_list_stored_then_appended_is_one_list() {
         // PUT the empty list, append to it, then GET it: Python sees the appended list.
-        assert!(decode(b"(lp0\ng0\na.").unwrap_err().contains("holds itself"));
+        assert!(decode(b"(lp0\ng0\na.")
+            .unwrap_err()
+            .contains("holds itself"));
         let v = decode(b"(lp0\nI7\na(g0\nt.").unwrap();
         assert_eq!(v, Value::List(vec![Value::List(vec![Value::Int(7)])]));
     }
@@ -296,7 +345,15 @@ mod tests {
 
     #[test]
     fn malformed_pickles_are_errors() {
-        for p in [&b""[..], b"(l", b"a.", b"g9\n.", b"I12x\n.", b"(lp0\nag0\na(lp1\n.", b"S'unterminated\n."] {
+        for p in [
+            &b""[..],
+            b"(l",
+            b"a.",
+            b"g9\n.",
+            b"I12x\n.",
+            b"(lp0\nag0\na(lp1\n.",
+            b"S'unterminated\n.",
+        ] {
             assert!(decode(p).is_err(), "{:?}", String::from_utf8_lossy(p));
         }
         assert_eq!(decode(b"Vcaf\\u00e9\n.").unwrap(), s("café"));

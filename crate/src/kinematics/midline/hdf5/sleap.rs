@@ -26,11 +26,24 @@ const NAMES: [&str; 4] = ["frame", "track", "node", "xy"];
 
 fn axes(h5: &H5, path: &str, shape: &[usize], dims: &[String]) -> Result<Axes> {
     if shape.len() != 4 {
-        return Err(h5.fail(path, format!("has {} dimensions, (frame, track, node, xy) are 4", shape.len())));
+        return Err(h5.fail(
+            path,
+            format!(
+                "has {} dimensions, (frame, track, node, xy) are 4",
+                shape.len()
+            ),
+        ));
     }
     let order: Vec<usize> = if dims.len() == 4 {
         dims.iter()
-            .map(|d| NAMES.iter().position(|n| n == d).ok_or_else(|| h5.fail(path, format!("dims entry `{d}` is not frame, track, node or xy"))))
+            .map(|d| {
+                NAMES.iter().position(|n| n == d).ok_or_else(|| {
+                    h5.fail(
+                        path,
+                        format!("dims entry `{d}` is not frame, track, node or xy"),
+                    )
+                })
+            })
             .collect::<Result<_>>()?
     } else if shape[1] == 2 {
         vec![1, 3, 2, 0]
@@ -65,11 +78,20 @@ pub fn read(h5: &H5) -> Result<Pose> {
     let [n_frames, n_tracks, n_nodes, _] = ax.len;
     let nodes = h5.strings("/node_names")?;
     if nodes.len() != n_nodes {
-        return Err(h5.fail("/node_names", format!("names {} nodes, /tracks has {n_nodes}", nodes.len())));
+        return Err(h5.fail(
+            "/node_names",
+            format!("names {} nodes, /tracks has {n_nodes}", nodes.len()),
+        ));
     }
-    let names = if h5.has("/track_names") { h5.strings("/track_names")? } else { Vec::new() };
+    let names = if h5.has("/track_names") {
+        h5.strings("/track_names")?
+    } else {
+        Vec::new()
+    };
     let occupied = occupancy(h5, n_frames, n_tracks)?;
-    let at = |f: usize, t: usize, n: usize, c: usize| tracks.data[f * ax.stride[0] + t * ax.stride[1] + n * ax.stride[2] + c * ax.stride[3]];
+    let at = |f: usize, t: usize, n: usize, c: usize| {
+        tracks.data[f * ax.stride[0] + t * ax.stride[1] + n * ax.stride[2] + c * ax.stride[3]]
+    };
     let mut trials = Vec::with_capacity(n_tracks);
     for t in 0..n_tracks {
         let mut frames = Vec::new();
@@ -81,13 +103,24 @@ pub fn read(h5: &H5) -> Result<Pose> {
             if !here {
                 continue;
             }
-            let points = (0..n_nodes).map(|n| point(h5, path, at(f, t, n, 0), at(f, t, n, 1))).collect::<Result<_>>()?;
+            let points = (0..n_nodes)
+                .map(|n| point(h5, path, at(f, t, n, 0), at(f, t, n, 1)))
+                .collect::<Result<_>>()?;
             frames.push(frame(f as f64, None, f, points));
         }
-        let name = names.get(t).cloned().unwrap_or_else(|| format!("track {t}"));
+        let name = names
+            .get(t)
+            .cloned()
+            .unwrap_or_else(|| format!("track {t}"));
         trials.push(trial(h5, Some(&name), frames));
     }
-    Ok(Pose { trials, units: Some("px".into()), fps: None, nodes: Some(nodes), dropped_low_likelihood: 0 })
+    Ok(Pose {
+        trials,
+        units: Some("px".into()),
+        fps: None,
+        nodes: Some(nodes),
+        dropped_low_likelihood: 0,
+    })
 }
 
 type Occupied = Box<dyn Fn(usize, usize) -> bool>;
@@ -105,15 +138,34 @@ fn occupancy(h5: &H5, n_frames: usize, n_tracks: usize) -> Result<Option<Occupie
         (Some("track"), _) => false,
         (_, [a, b]) if *a == n_frames && *b == n_tracks => true,
         (_, [a, b]) if *a == n_tracks && *b == n_frames => false,
-        _ => return Err(h5.fail(path, format!("shape {:?} fits neither ({n_frames}, {n_tracks}) nor its transpose", occ.shape))),
+        _ => {
+            return Err(h5.fail(
+                path,
+                format!(
+                    "shape {:?} fits neither ({n_frames}, {n_tracks}) nor its transpose",
+                    occ.shape
+                ),
+            ))
+        }
     };
-    let want = if frame_first { [n_frames, n_tracks] } else { [n_tracks, n_frames] };
+    let want = if frame_first {
+        [n_frames, n_tracks]
+    } else {
+        [n_tracks, n_frames]
+    };
     if occ.shape != want {
-        return Err(h5.fail(path, format!("shape {:?}, /tracks needs {want:?}", occ.shape)));
+        return Err(h5.fail(
+            path,
+            format!("shape {:?}, /tracks needs {want:?}", occ.shape),
+        ));
     }
     let data = occ.data;
     Ok(Some(Box::new(move |f, t| {
-        let v = if frame_first { data[f * n_tracks + t] } else { data[t * n_frames + f] };
+        let v = if frame_first {
+            data[f * n_tracks + t]
+        } else {
+            data[t * n_frames + f]
+        };
         v != 0.0 && !v.is_nan()
     })))
 }

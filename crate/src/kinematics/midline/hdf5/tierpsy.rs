@@ -22,14 +22,37 @@ pub fn read(h5: &H5, skeletons: &str) -> Result<Pose> {
     let t = h5.table(TABLE)?;
     let worm = t.column(h5, "worm_index_joined")?;
     let frame_no = t.column(h5, "frame_number")?;
-    let id = if t.has("skeleton_id") { t.column(h5, "skeleton_id")? } else { (0..t.rows).map(|r| r as f64).collect() };
-    let has = if t.has("has_skeleton") { Some(t.column(h5, "has_skeleton")?) } else { None };
+    let id = if t.has("skeleton_id") {
+        t.column(h5, "skeleton_id")?
+    } else {
+        (0..t.rows).map(|r| r as f64).collect()
+    };
+    let has = if t.has("has_skeleton") {
+        Some(t.column(h5, "has_skeleton")?)
+    } else {
+        None
+    };
     let sk = h5.array(skeletons)?;
     let [n, m, 2] = sk.shape[..] else {
-        return Err(h5.fail(skeletons, format!("shape {:?} is not (skeletons, points, 2)", sk.shape)));
+        return Err(h5.fail(
+            skeletons,
+            format!("shape {:?} is not (skeletons, points, 2)", sk.shape),
+        ));
     };
     let fps = rate(h5.attr_f64(TABLE, "fps"));
-    let units = h5.attr_string(TABLE, "xy_units").map(|u| unit_name(&u)).or_else(|| Some(if skeletons == "/skeleton" { "px" } else { "µm" }.into()));
+    let units = h5
+        .attr_string(TABLE, "xy_units")
+        .map(|u| unit_name(&u))
+        .or_else(|| {
+            Some(
+                if skeletons == "/skeleton" {
+                    "px"
+                } else {
+                    "µm"
+                }
+                .into(),
+            )
+        });
     let mut worms: BTreeMap<i64, Vec<usize>> = BTreeMap::new();
     for r in 0..t.rows {
         worms.entry(worm[r] as i64).or_default().push(r);
@@ -46,7 +69,16 @@ pub fn read(h5: &H5, skeletons: &str) -> Result<Pose> {
                 if s >= n {
                     return Err(h5.fail(TABLE, format!("record {r}: skeleton_id {s} is beyond the {n} skeletons of {skeletons}")));
                 }
-                (0..m).map(|j| point(h5, skeletons, sk.data[(s * m + j) * 2], sk.data[(s * m + j) * 2 + 1])).collect::<Result<_>>()?
+                (0..m)
+                    .map(|j| {
+                        point(
+                            h5,
+                            skeletons,
+                            sk.data[(s * m + j) * 2],
+                            sk.data[(s * m + j) * 2 + 1],
+                        )
+                    })
+                    .collect::<Result<_>>()?
             } else {
                 vec![None; m]
             };
@@ -55,7 +87,13 @@ pub fn read(h5: &H5, skeletons: &str) -> Result<Pose> {
         }
         trials.push(trial(h5, Some(&format!("worm {w}")), frames));
     }
-    Ok(Pose { trials, units, fps, nodes: None, dropped_low_likelihood: 0 })
+    Ok(Pose {
+        trials,
+        units,
+        fps,
+        nodes: None,
+        dropped_low_likelihood: 0,
+    })
 }
 
 /// `microns_per_pixel` of a Tierpsy file, where it states one.

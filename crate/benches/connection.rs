@@ -4,11 +4,11 @@
 //! only (criterion); run `cargo bench -p geophase --bench connection`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use geophase::geometry::Grid;
 use geophase::physics::ModelParams;
 use geophase::physics::SolverStats;
 use geophase::physics::Substrate;
 use geophase::physics::{local_connection, ConnectionField};
+use geophase::shape::Grid;
 use std::time::Duration;
 
 fn connection(c: &mut Criterion) {

@@ -6,9 +6,10 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use geophase::geometry::minimum_perturbation;
-use geophase::geometry::{Circle, Ellipse, Gait, Grid, HeightFunction, MpcParams, Polyline};
+use geophase::geometry::{HeightFunction, MpcParams};
 use geophase::physics::ConnectionField;
 use geophase::physics::{ModelParams, SolverStats};
+use geophase::shape::{Circle, Ellipse, Gait, Grid, Polyline};
 use std::f64::consts::TAU;
 
 fn field(m: usize) -> ConnectionField {

@@ -6,11 +6,12 @@
 //! `cargo run -p geophase --example directional -- [grid] [K,K,...] [preset,...]`
 //! (defaults 31, 8,12,16,24,32, every preset). Prints one markdown table.
 
-use geophase::geometry::{
-    body_velocity_integral, directional_integral, Circle, Grid, MpcParams, SampledModel,
-    RANGE_MARGIN,
+use geophase::analysis::{
+    body_velocity_integral, directional_integral, SampledModel, RANGE_MARGIN,
 };
+use geophase::geometry::MpcParams;
 use geophase::physics::{presets, DirectionalField, ModelParams, Representation, SolverStats};
+use geophase::shape::{Circle, Grid};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -1,7 +1,7 @@
 //! Prints the paper's presets next to the predictions at the animal's amplitude:
 //! `cargo run --release --example presets -p geophase`.
 
-use geophase::geometry::{predict, PredictParams};
+use geophase::analysis::{predict, PredictParams};
 use geophase::physics::ModelParams;
 
 fn main() {

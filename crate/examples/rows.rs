@@ -4,8 +4,8 @@
 //! `cargo run --release -p geophase --example rows -- granular-subsurface 41 8 3`
 //! (substrate, grid size, range, calls). Release builds use LTO, as the wasm does.
 
-use geophase::geometry::Grid;
 use geophase::physics::{mirror, ConnectionField, ModelParams, SolverStats};
+use geophase::shape::Grid;
 use std::time::Instant;
 
 fn main() {

@@ -1,20 +1,25 @@
 //! geophase: geometric-phase analysis of undulatory locomotion.
 //!
 //! The pipeline of Rieser, Chong et al., *Geometric phase predicts locomotion performance in
-//! undulating living systems across scales* (PNAS 2024), one module per stage, in order:
+//! undulating living systems across scales* (PNAS 2024), one module per layer, bottom to top;
+//! a module imports only from its own layer and the ones below (`tests/rust/layout.rs` checks it):
 //!
-//! 1. [`kinematics`]: midlines → curvature κλ_s → PCA → shape variables (w₁, w₂) and templates;
-//! 2. [`physics`]: resistive force theory → body velocity ξ(α, α̇) → local connection A(α),
+//! 0. [`error`]: the one error type; [`se2`]: the group operations every layer shares;
+//! 1. [`shape`]: shape space itself: the grid, gaits α(t) and their extent;
+//! 2. [`kinematics`]: midlines → curvature κλ_s → PCA → shape variables (w₁, w₂) and templates;
+//!    observed locomotion;
+//! 3. [`physics`]: resistive force theory → body velocity ξ(α, α̇) → local connection A(α),
 //!    and direct RFT integration;
-//! 3. [`geometry`]: height functions (curl of A, in a chosen body frame) → Stokes integrals
-//!    over gaits → predicted displacement per cycle.
+//! 4. [`geometry`]: the mathematics on A: height functions (curl of A, in a chosen body
+//!    frame), Stokes integrals over gaits, the minimum-perturbation frame, gait optimisation;
+//! 5. [`analysis`]: what the commands compute from it: predicted displacement per cycle beside
+//!    direct RFT, curves, maps, bands, the error decomposition, calibration.
 //!
-//! [`se2`] holds the group operations all three share, [`error`] the one error type. Everything
-//! but `bindings` is pure Rust; `bindings`, compiled for wasm32 only (with its JS dependencies),
-//! is the only module that touches JavaScript.
+//! Everything but `bindings` is pure Rust; `bindings`, compiled for wasm32 only (with its JS
+//! dependencies), is the only module that touches JavaScript.
 //!
 //! ```
-//! use geophase::geometry::{predict, AnalysisOptions, PredictParams};
+//! use geophase::analysis::{predict, AnalysisOptions, PredictParams};
 //! use geophase::physics::ModelParams;
 //!
 //! let model = ModelParams { preset: Some("c-elegans".into()), ..Default::default() };
@@ -27,9 +32,11 @@
 pub mod error;
 pub mod se2;
 
+pub mod analysis;
 pub mod geometry;
 pub mod kinematics;
 pub mod physics;
+pub mod shape;
 
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;

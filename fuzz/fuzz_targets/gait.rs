@@ -3,7 +3,9 @@
 //! integrated over a fixed height function (a constant-curl field on a ±4 grid). Any panic is
 //! a bug; refusals (bad numbers, gaits leaving the grid, degenerate polygons) are expected.
 #![no_main]
-use geophase::geometry::{GaitSpec, Grid, HeightFunction, ScalarField};
+use geophase::analysis::GaitSpec;
+use geophase::shape::{Grid, ScalarField};
+use geophase::geometry::HeightFunction;
 use geophase::physics::ConnectionField;
 use std::sync::OnceLock;
 

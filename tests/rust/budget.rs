@@ -4,12 +4,13 @@
 //! The over-budget runs below would take days; each is refused before its first solve, so a
 //! regression shows up as a test that never ends, not as a wrong number.
 
-use geophase::geometry::{
+use geophase::analysis::{
     curve, gait_integral, height_map, optimize, predict, sweep, AnalysisOptions, CurveKind,
-    CurveParams, GaitIntegralParams, Grid, HeightParams, OptimizeParams, PredictParams,
-    SweepParams, Work, WORK_LIMIT,
+    CurveParams, GaitIntegralParams, HeightParams, OptimizeParams, PredictParams, SweepParams,
+    Work, WORK_LIMIT,
 };
 use geophase::physics::{ConnectionField, ModelParams, SolverStats, Substrate};
+use geophase::shape::Grid;
 use geophase::Error;
 
 /// The run at the largest accepted body (`segments` ≤ 2000): granular surface, a

@@ -5,13 +5,11 @@
 //! Every tolerance says where it comes from. Printed numbers (run with `--nocapture`) are the
 //! ones quoted in the closing note.
 
-use geophase::geometry::signed_area;
-use geophase::geometry::{
-    line_integral, minimum_perturbation, Circle, Ellipse, Gait, Grid, HeightFunction, MpcParams,
-    Polyline, ScalarField,
-};
+use geophase::geometry::{line_integral, minimum_perturbation, HeightFunction, MpcParams};
 use geophase::physics::ConnectionField;
 use geophase::se2::{compose, exp};
+use geophase::shape::signed_area;
+use geophase::shape::{Circle, Ellipse, Gait, Grid, Polyline, ScalarField};
 use geophase::Error;
 use std::f64::consts::{PI, TAU};
 

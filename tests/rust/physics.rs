@@ -1,13 +1,14 @@
 //! Physics tests from theory for every force law (issue 4): symmetry, reparametrisation and
 //! scale invariance, exactness of the regression for linear laws, solver residuals, validation.
 
-use geophase::geometry::{predict, AnalysisOptions, Circle, Gait, PredictParams};
+use geophase::analysis::{predict, AnalysisOptions, PredictParams};
 use geophase::physics::rft::{ForceLaw, NodeContext, SegmentForce, Viscous};
 use geophase::physics::{
     local_connection, residual, simulate, solve, Frame, ModelParams, ShapeBasis, SolverStats,
     Substrate, Swimmer, TOLERANCE,
 };
 use geophase::se2::compose;
+use geophase::shape::{Circle, Gait};
 
 /// Every law, with symmetric friction where `symmetric` (odd force laws).
 fn laws(symmetric: bool) -> Vec<(&'static str, ModelParams)> {

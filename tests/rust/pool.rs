@@ -6,17 +6,17 @@
 //! bit for bit, and every result computed from it (height maps, predict, curve) the same
 //! numbers exactly: the assertions are `==`, not tolerances.
 
+use geophase::analysis::{curve, curve_series, CurveKind, CurveParams};
+use geophase::analysis::{predict, predict_on, PredictParams};
+use geophase::analysis::{AnalysisOptions, SampledModel};
 use geophase::geometry::MpcParams;
-use geophase::geometry::{curve, curve_series, CurveKind, CurveParams};
-use geophase::geometry::{predict, predict_on, PredictParams};
-use geophase::geometry::{AnalysisOptions, SampledModel};
 use geophase::physics::{mirror, ConnectionField};
 use geophase::physics::{ModelParams, SolverStats};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 /// A model sampled in three bands of its sampled rows (all rows, or the upper half when the
 /// model is mirror-symmetric), assembled out of order.
-fn pooled(model: &ModelParams, grid: geophase::geometry::Grid) -> SampledModel {
+fn pooled(model: &ModelParams, grid: geophase::shape::Grid) -> SampledModel {
     let swimmer = model.build().unwrap();
     let mut stats = SolverStats::default();
     let rows = mirror::sampled_rows(&swimmer, grid.m());
@@ -48,7 +48,7 @@ fn ambiguity_probes_computed_with_the_bands_give_the_serial_report_and_counts() 
         ..Default::default()
     };
     let swimmer = model.build().unwrap();
-    let grid = geophase::geometry::Grid::symmetric(10.0, 25).unwrap();
+    let grid = geophase::shape::Grid::symmetric(10.0, 25).unwrap();
     let mut serial_stats = SolverStats::default();
     let (_, serial) =
         ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {})
@@ -190,7 +190,7 @@ fn the_flood_fed_in_rounds_and_pieces_finds_the_serial_ambiguous_nodes() {
         ..Default::default()
     };
     let swimmer = model.build().unwrap();
-    let grid = geophase::geometry::Grid::symmetric(12.0, 21).unwrap();
+    let grid = geophase::shape::Grid::symmetric(12.0, 21).unwrap();
     let mut serial_stats = SolverStats::default();
     let (_, serial) =
         ConnectionField::sample_with_report(&swimmer, grid, &mut serial_stats, &mut |_, _| {})

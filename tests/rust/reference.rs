@@ -2,9 +2,10 @@
 //!
 //! Every constant says where it comes from and why its tolerance is what it is.
 
-use geophase::geometry::AnalysisOptions;
-use geophase::geometry::{predict, Circle, Gait, PredictParams};
+use geophase::analysis::AnalysisOptions;
+use geophase::analysis::{predict, PredictParams};
 use geophase::physics::{simulate, ModelParams, SolverStats};
+use geophase::shape::{Circle, Gait};
 use std::f64::consts::PI;
 
 fn viscous(drag_ratio: f64, waves: f64, amplitude: f64) -> PredictParams {

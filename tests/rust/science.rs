@@ -1,17 +1,18 @@
 //! Science checks: the error decomposition, uncertainty bands and sidewinding descriptors
 //! (crate/src/geometry/{decomposition, bands, track}.rs) against theory and the paper.
 
-use geophase::geometry::Circle;
-use geophase::geometry::Grid;
+use geophase::analysis::track_angle;
+use geophase::analysis::RANGE_MARGIN;
+use geophase::analysis::{body_velocity_integral, decompose, mean_residual};
+use geophase::analysis::{predict, Displacement, PredictParams};
+use geophase::analysis::{runs, Band, Vary};
+use geophase::analysis::{AnalysisOptions, SampledModel};
 use geophase::geometry::MpcParams;
-use geophase::geometry::RANGE_MARGIN;
-use geophase::geometry::{body_velocity_integral, decompose, mean_residual};
-use geophase::geometry::{mean_contact_fraction, track_angle};
-use geophase::geometry::{predict, Displacement, PredictParams};
-use geophase::geometry::{runs, Band, Vary};
-use geophase::geometry::{AnalysisOptions, SampledModel};
+use geophase::physics::mean_contact_fraction;
 use geophase::physics::ModelParams;
 use geophase::physics::SolverStats;
+use geophase::shape::Circle;
+use geophase::shape::Grid;
 
 fn sampled(model: ModelParams, amplitude: f64, grid: usize) -> SampledModel {
     let grid = Grid::symmetric(RANGE_MARGIN * amplitude, grid).unwrap();
@@ -170,7 +171,7 @@ fn sidewinder_preset_puts_a_third_of_the_body_on_the_ground_on_average() {
     // SI "Changing substrate contact": about 34 % of the body on the ground. The preset's b is
     // derived from that mean for an infinite body; on the 1.5-wave body the phase average over
     // the animal's gait comes within 1 percentage point of it (the fraction swings ±11 points).
-    let b = geophase::geometry::offset_for_mean_contact(15.0, 0.34);
+    let b = geophase::physics::offset_for_mean_contact(15.0, 0.34);
     let s = ModelParams {
         preset: Some("sidewinder".into()),
         contact_b: Some(b),
@@ -249,8 +250,8 @@ fn for_an_odd_law_reversing_the_gait_reverses_the_directional_prediction() {
     let m = sampled(model, 4.3, 31);
     let f = directional(&m, 16);
     let gait = Circle::new(4.3, 0.5).unwrap();
-    let fwd = geophase::geometry::directional_integral(&m, &f, &gait, 200).unwrap();
-    let back = geophase::geometry::directional_integral(&m, &f, &gait.reversed(), 200).unwrap();
+    let fwd = geophase::analysis::directional_integral(&m, &f, &gait, 200).unwrap();
+    let back = geophase::analysis::directional_integral(&m, &f, &gait.reversed(), 200).unwrap();
     let scale = fwd[0].hypot(fwd[1]);
     assert!(
         (0..3).all(|r| (fwd[r] + back[r]).abs() < 1e-9 * scale),
@@ -287,7 +288,7 @@ fn the_family_height_function_integrates_to_the_directional_line_integral() {
             for rho in radii {
                 let gait = Circle::new(rho + centre, centre).unwrap();
                 let area = h.integrate(&gait).unwrap();
-                let line = geophase::geometry::directional_integral(&s, &f, &gait, 400).unwrap();
+                let line = geophase::analysis::directional_integral(&s, &f, &gait, 400).unwrap();
                 let scale = line[0].hypot(line[1]).max(line[2].abs());
                 let gap = (0..3)
                     .map(|r| (area[r] - line[r]).abs())
@@ -360,10 +361,10 @@ fn the_measured_track_angle_is_a_property_of_the_motion_in_the_world() {
     .unwrap();
     let mut st = SolverStats::default();
     let traj = geophase::physics::simulate(&s, &gait, 200, &mut st).unwrap();
-    let body = geophase::geometry::world_body(&s, &gait, &traj.poses, 3).unwrap();
-    let t = geophase::geometry::measure_track(&body);
+    let body = geophase::analysis::world_body(&s, &gait, &traj.poses, 3).unwrap();
+    let t = geophase::analysis::measure_track(&body);
     let (sn, cs) = 1.1f64.sin_cos();
-    let moved = geophase::geometry::WorldBody {
+    let moved = geophase::analysis::WorldBody {
         positions: body
             .positions
             .iter()
@@ -375,8 +376,8 @@ fn the_measured_track_angle_is_a_property_of_the_motion_in_the_world() {
             .collect(),
         ..body.clone()
     };
-    let u = geophase::geometry::measure_track(&moved);
-    let com = |b: &geophase::geometry::WorldBody, k: usize| {
+    let u = geophase::analysis::measure_track(&moved);
+    let com = |b: &geophase::analysis::WorldBody, k: usize| {
         let w: f64 = b.weights.iter().sum();
         [0, 1].map(|c| {
             b.positions[k]

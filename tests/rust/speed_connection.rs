@@ -17,8 +17,7 @@
 //! Regenerate (only when the physics is meant to change) with
 //! `GEOPHASE_WRITE_CONNECTION_REFERENCE=1 cargo test -p geophase --test speed_connection`.
 
-use geophase::geometry::Grid;
-use geophase::geometry::{DEFAULT_GRID, RANGE_MARGIN};
+use geophase::analysis::{DEFAULT_GRID, RANGE_MARGIN};
 use geophase::physics::local_connection;
 use geophase::physics::presets;
 use geophase::physics::ConnectionField;
@@ -26,6 +25,7 @@ use geophase::physics::ModelParams;
 use geophase::physics::SolverStats;
 use geophase::physics::Substrate;
 use geophase::physics::Swimmer;
+use geophase::shape::Grid;
 use serde_json::{json, Value};
 
 const FILE: &str = concat!(

@@ -5,12 +5,13 @@
 //! Every tolerance says where it comes from. Printed numbers (run with `--nocapture`) are the
 //! ones quoted in the closing note.
 
-use geophase::geometry::{
-    curve, gait_integral, height_map, minimum_perturbation, optimize, predict, AnalysisOptions,
-    Circle, CurveKind, CurveParams, Fourier, Gait, GaitIntegralParams, GaitSpec, Grid,
-    HeightParams, Mpc, MpcParams, Objective, OptimizeParams, Polyline, PredictParams,
+use geophase::analysis::{
+    curve, gait_integral, height_map, optimize, predict, AnalysisOptions, CurveKind, CurveParams,
+    GaitIntegralParams, GaitSpec, HeightParams, OptimizeParams, PredictParams,
 };
+use geophase::geometry::{minimum_perturbation, Mpc, MpcParams, Objective};
 use geophase::physics::{ConnectionField, Frame, ModelParams};
+use geophase::shape::{Circle, Fourier, Gait, Grid, Polyline};
 use geophase::Error;
 use std::f64::consts::TAU;
 
@@ -26,7 +27,7 @@ fn viscous(drag: f64, waves: f64, frame: Frame) -> ModelParams {
 #[test]
 fn mpc_shrinks_the_connection_of_a_swimmer() {
     let grid = Grid::symmetric(9.0, 41).unwrap();
-    let a = geophase::geometry::SampledModel::new(
+    let a = geophase::analysis::SampledModel::new(
         &viscous(1.5, 0.73, Frame::Mpc),
         grid,
         &MpcParams::default(),
@@ -54,7 +55,7 @@ fn mpc_shrinks_the_connection_of_a_swimmer() {
 }
 
 /// |(Δx, Δy)_GM − (Δx, Δy)_RFT| / |(Δx, Δy)_RFT|.
-fn relative_error(p: &geophase::geometry::Prediction) -> f64 {
+fn relative_error(p: &geophase::analysis::Prediction) -> f64 {
     (p.geometric.dx - p.rft.dx).hypot(p.geometric.dy - p.rft.dy) / p.rft.bl
 }
 
@@ -306,7 +307,7 @@ fn gait_specs_and_maps() {
 fn polyline_of_an_animal_path_matches_its_smooth_circle() {
     // A 400-vertex polygon on the amplitude-6 circle encloses (1 − O(1/N²)) of its area.
     let grid = Grid::symmetric(7.2, 51).unwrap();
-    let a = geophase::geometry::SampledModel::new(
+    let a = geophase::analysis::SampledModel::new(
         &viscous(2.0, 1.0, Frame::Mean),
         grid,
         &MpcParams::default(),
@@ -333,7 +334,7 @@ fn exp_map_correction_improves_turning_gaits_in_mpc() {
             ..Default::default()
         };
         let r = predict(&p).unwrap();
-        let err = |d: &geophase::geometry::Displacement| (d.dx - r.rft.dx).hypot(d.dy - r.rft.dy);
+        let err = |d: &geophase::analysis::Displacement| (d.dx - r.rft.dx).hypot(d.dy - r.rft.dy);
         println!(
             "x_c {xc}: GM err {:.5}, exp-map err {:.5}",
             err(&r.geometric),
@@ -354,7 +355,7 @@ fn mpc_does_not_depend_on_the_starting_frame() {
     // 121² (measured), hence 2e-2 on 61².
     let grid = Grid::symmetric(8.0, 61).unwrap();
     let mpc_from = |frame| {
-        let a = geophase::geometry::SampledModel::new(
+        let a = geophase::analysis::SampledModel::new(
             &viscous(2.0, 1.0, frame),
             grid,
             &MpcParams::default(),

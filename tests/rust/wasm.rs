@@ -3,8 +3,8 @@
 //! `#[wasm_bindgen_test(unsupported = test)]` makes each core test a plain `#[test]` natively.
 //! The binding tests exercise the exact JS-facing exports (only on wasm32).
 
-use geophase::geometry::AnalysisOptions;
-use geophase::geometry::{predict, PredictParams};
+use geophase::analysis::AnalysisOptions;
+use geophase::analysis::{predict, PredictParams};
 use geophase::physics::ModelParams;
 use wasm_bindgen_test::wasm_bindgen_test;
 

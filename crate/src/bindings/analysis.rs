@@ -5,7 +5,7 @@
 //! Protocol (page `www/pool.js`, CLI `www/cli/pool.mjs`):
 //! 1. `plan(command, params)` → `{..model, mpc, force, range, grid}`: the grid the command
 //!    would sample, refused when its work exceeds the budget without `force`
-//!    ([`crate::geometry::budget`]; `work(command, params)` gives the estimate beforehand);
+//!    ([`crate::analysis::budget`]; `work(command, params)` gives the estimate beforehand);
 //! 2. the pool splits `sampled_rows({..model, range, grid})` into bands, and each worker
 //!    computes `connection_rows({..model, range, grid}, start, end)` → `{start, end,
 //!    values, probes, solver}`, `values` a `Float64Array((end − start) · m · 7)` row-major over
@@ -28,13 +28,12 @@ use super::assembly::{bands_of, worker_model, worker_result};
 use super::geometry::gait_of;
 use super::physics::{height_object, keys, predict_params};
 use super::{from_js, from_json, js_error, to_js, to_json};
-use crate::geometry::budget::Work;
-use crate::geometry::curves::{curve_series, Curve, CurveParams};
-use crate::geometry::grid::Grid;
-use crate::geometry::maps::GaitSpec;
+use crate::analysis::budget::Work;
+use crate::analysis::curves::{curve_series, Curve, CurveParams};
+use crate::analysis::maps::GaitSpec;
+use crate::analysis::predict::{predict_on, Displacement};
+use crate::analysis::sampled::SampledModel;
 use crate::geometry::minimum_perturbation::MpcParams;
-use crate::geometry::predict::{predict_on, Displacement};
-use crate::geometry::sampled::SampledModel;
 use crate::physics::branches::Probe;
 use crate::physics::connection::{ConnectionField, SampleReport};
 use crate::physics::mirror;
@@ -43,6 +42,7 @@ use crate::physics::params::ModelParams;
 use crate::physics::simulate::{simulate, DEFAULT_STEPS};
 use crate::physics::solve::SolverStats;
 use crate::se2::conjugate;
+use crate::shape::grid::Grid;
 use js_sys::{Array, Float64Array, Reflect};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
@@ -318,7 +318,7 @@ impl Analysis {
         let Some(mpc) = &self.model.mpc else {
             return Ok(out.into());
         };
-        let gait = crate::geometry::gait::Circle::new(amplitude, offset).map_err(js_error)?;
+        let gait = crate::shape::gait::Circle::new(amplitude, offset).map_err(js_error)?;
         let net = super::animation::in_mpc_frame(mpc, &gait, steps, &mut positions, &mut poses)
             .map_err(js_error)?;
         let set = |k: &str, v: JsValue| {

@@ -6,13 +6,13 @@
 
 use super::physics::keys;
 use super::{from_js, js_error, to_js};
-use crate::geometry::gait::{Circle, Gait};
+use crate::analysis::predict::{Displacement, PredictParams};
 use crate::geometry::minimum_perturbation::Mpc;
-use crate::geometry::predict::{Displacement, PredictParams};
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
 use crate::physics::ModelParams;
 use crate::se2::{compose, inverse};
+use crate::shape::gait::{Circle, Gait};
 use js_sys::{Float64Array, Object, Reflect};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -159,7 +159,7 @@ pub fn animation(params: JsValue) -> Result<JsValue, JsError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::predict::predict;
+    use crate::analysis::predict::predict;
     use wasm_bindgen_test::wasm_bindgen_test;
 
     #[wasm_bindgen_test]
@@ -169,7 +169,7 @@ mod tests {
             ..Default::default()
         };
         let f = frames(&model, 6.0, 0.0, 100).unwrap();
-        let options = crate::geometry::options::AnalysisOptions {
+        let options = crate::analysis::options::AnalysisOptions {
             grid: 11,
             steps: 100,
             ..Default::default()

@@ -16,12 +16,12 @@
 
 use super::analysis::{grid_params, Analysis, GridParams};
 use super::{js_error, to_js};
-use crate::geometry::budget::Work;
-use crate::geometry::grid::Grid;
+use crate::analysis::budget::Work;
 use crate::physics::branches::{cold_probes as solve_cold, Flood, Probe};
 use crate::physics::connection::{ConnectionField, ConnectionRows, SampleReport};
 use crate::physics::model::Swimmer;
 use crate::physics::solve::SolverStats;
+use crate::shape::grid::Grid;
 use js_sys::{Array, Float64Array, Reflect};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;

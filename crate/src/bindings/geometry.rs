@@ -2,10 +2,10 @@
 
 use super::physics::{height_analysis, with_options};
 use super::{from_json, js_error, to_js, to_json};
-use crate::geometry::curves::{curve as curve_core, CurveParams};
-use crate::geometry::maps::{gait_integral as gait_integral_core, GaitIntegralParams, GaitSpec};
-use crate::geometry::optimize::{optimize as optimize_core, OptimizeParams};
-use crate::geometry::sweep::SweepParams;
+use crate::analysis::curves::{curve as curve_core, CurveParams};
+use crate::analysis::maps::{gait_integral as gait_integral_core, GaitIntegralParams, GaitSpec};
+use crate::analysis::optimization::{optimize as optimize_core, OptimizeParams};
+use crate::analysis::sweep::SweepParams;
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
@@ -102,11 +102,11 @@ pub(crate) fn optimize_params(json: serde_json::Value) -> Result<OptimizeParams,
 /// `analysis_options()` → the defaults of the options every geometric call shares, `{grid,
 /// range, steps, bracket, mpc, force}`, `range_margin`, the grid half-width per unit of gait
 /// extent used when no range is given, and `work_limit`, the work a run may take without
-/// `force` ([`crate::geometry::budget::WORK_LIMIT`]).
+/// `force` ([`crate::analysis::budget::WORK_LIMIT`]).
 #[wasm_bindgen]
 pub fn analysis_options() -> Result<JsValue, JsError> {
-    use crate::geometry::budget::WORK_LIMIT;
-    use crate::geometry::options::{AnalysisOptions, RANGE_MARGIN};
+    use crate::analysis::budget::WORK_LIMIT;
+    use crate::analysis::options::{AnalysisOptions, RANGE_MARGIN};
     #[derive(serde::Serialize)]
     struct Defaults {
         #[serde(flatten)]
@@ -115,7 +115,7 @@ pub fn analysis_options() -> Result<JsValue, JsError> {
         work_limit: u64,
         grid_nodes: (usize, usize),
     }
-    let grid_nodes = crate::geometry::grid::GRID_NODES;
+    let grid_nodes = crate::shape::grid::GRID_NODES;
     to_js(&Defaults {
         options: AnalysisOptions::default(),
         range_margin: RANGE_MARGIN,
@@ -129,7 +129,7 @@ pub fn analysis_options() -> Result<JsValue, JsError> {
 /// the same numbers as the `amplitude` curve.
 #[wasm_bindgen]
 pub fn sweep(params: JsValue) -> Result<JsValue, JsError> {
-    to_js(&crate::geometry::sweep::sweep(&sweep_params(to_json(params)?)?).map_err(js_error)?)
+    to_js(&crate::analysis::sweep::sweep(&sweep_params(to_json(params)?)?).map_err(js_error)?)
 }
 
 /// `curve({..model, kind: amplitude|offset|sidewinding, from, to, points, amplitude,
@@ -177,12 +177,12 @@ impl HeightField {
         let gait = gait_of(gait)?;
         let field = if bracket { &self.total } else { &self.curl };
         let d = field.integrate(gait.as_ref()).map_err(js_error)?;
-        to_js(&crate::geometry::predict::Displacement::from(d))
+        to_js(&crate::analysis::predict::Displacement::from(d))
     }
 }
 
 /// A gait given as `circle:r`, `offset:r,xc`, `ellipse:a,b,phi` or a `{kind, ...}` object.
-pub(crate) fn gait_of(gait: JsValue) -> Result<Box<dyn crate::geometry::gait::Gait>, JsError> {
+pub(crate) fn gait_of(gait: JsValue) -> Result<Box<dyn crate::shape::gait::Gait>, JsError> {
     let spec: GaitSpec = match gait.as_string() {
         Some(text) => GaitSpec::parse(&text).map_err(js_error)?,
         None => serde_json::from_value(to_json(gait)?)

@@ -54,10 +54,10 @@ pub fn example_csv(options: JsValue) -> Result<String, JsError> {
 }
 
 /// `preset_example(name)` → the built-in example of preset `name` (its n and κ_mλ_s, see
-/// [`crate::kinematics::preset_example`]) as a long CSV.
+/// [`crate::physics::preset_example`]) as a long CSV.
 #[wasm_bindgen]
 pub fn preset_example(name: &str) -> Result<String, JsError> {
-    crate::kinematics::preset_example_csv(name).map_err(js_error)
+    crate::physics::preset_example_csv(name).map_err(js_error)
 }
 
 /// `pca([{name, text} or {name, bytes}, ...], {format, points, modes, frame_col, ...})` →

@@ -1,13 +1,13 @@
 //! Exports for observed locomotion: direct RFT exported as world-frame midlines and the
 //! calibration of a substrate parameter (the `observe` report of files read in chunks is
 //! `PcaReader::observe`, in the kinematics bindings) ([`crate::physics::world`], [`crate::kinematics::observe`],
-//! [`crate::geometry::calibrate`]).
+//! [`crate::analysis::calibrate`]).
 
 use super::field_names;
 use super::physics::keys;
 use super::{from_js, js_error, to_js};
-use crate::geometry::calibrate::{calibrate as fit, CalibrateParams};
-use crate::geometry::predict::Displacement;
+use crate::analysis::calibrate::{calibrate as fit, CalibrateParams};
+use crate::analysis::predict::Displacement;
 use crate::physics::world::{world_midlines as run_world, WorldOptions};
 use crate::physics::ModelParams;
 use wasm_bindgen::prelude::*;

@@ -1,10 +1,10 @@
 //! Exports for the physics panel: local connection, height functions, predictions.
 
 use super::{from_json, js_error, to_js, to_json};
-use crate::geometry::maps::{sample_height, HeightMap, HeightParams};
-use crate::geometry::options::AnalysisOptions;
-use crate::geometry::predict::PredictParams;
-use crate::geometry::sampled::SampledModel;
+use crate::analysis::maps::{sample_height, HeightMap, HeightParams};
+use crate::analysis::options::AnalysisOptions;
+use crate::analysis::predict::PredictParams;
+use crate::analysis::sampled::SampledModel;
 use crate::physics::connection::local_connection;
 use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
@@ -109,7 +109,7 @@ fn xyz(fields: &[Vec<f64>; 3]) -> Result<Object, JsError> {
 
 /// `height({..model, range, grid, mpc, force})` → `{m, w1, w2, x, y, theta, total, connection,
 /// beta, residual, frame, mpc, solver, masked_nodes, ambiguous_nodes}`:
-/// [`crate::geometry::maps::HeightMap`] with its fields as
+/// [`crate::analysis::maps::HeightMap`] with its fields as
 /// `Float64Array`s. `w1`, `w2` are the axes (`Float64Array(m)`); `x`, `y`, `theta` are the
 /// curl height functions dA and `total.{x,y,theta}` the DA = dA + [A₁, A₂], all
 /// `Float64Array(m*m)` row-major with i = w1 index; `connection.{x_w1, x_w2, y_w1, ...}` are
@@ -168,7 +168,7 @@ pub(crate) fn height_object(analysis: &SampledModel) -> Result<JsValue, JsError>
 /// masked_nodes, ambiguous_nodes}` (the node lists as in [`height`]).
 #[wasm_bindgen]
 pub fn predict(params: JsValue) -> Result<JsValue, JsError> {
-    to_js(&crate::geometry::predict::predict(&predict_params(to_json(params)?)?).map_err(js_error)?)
+    to_js(&crate::analysis::predict::predict(&predict_params(to_json(params)?)?).map_err(js_error)?)
 }
 
 /// `substrates()` → the catalogue, the one source of every default, unit and range:
@@ -195,7 +195,7 @@ pub fn substrates() -> Result<JsValue, JsError> {
         grid: Nodes,
         tolerance: f64,
     }
-    let (min, max) = crate::geometry::grid::GRID_NODES;
+    let (min, max) = crate::shape::grid::GRID_NODES;
     to_js(&Catalogue {
         substrates: substrate::substrates(),
         body: BODY,

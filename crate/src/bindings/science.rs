@@ -9,16 +9,17 @@ pub(crate) mod svg;
 use super::geometry::CURVE_KEYS;
 use super::physics::{predict_params, with_options, PREDICT_KEYS};
 use super::{from_json, js_error, to_js, to_json};
-use crate::geometry::bands::{runs, Band, Vary};
-use crate::geometry::budget::Work;
-use crate::geometry::curves::{curve as curve_core, CurveParams};
-use crate::geometry::decomposition::{
+use crate::analysis::bands::{runs, Band, Vary};
+use crate::analysis::budget::Work;
+use crate::analysis::curves::{curve as curve_core, CurveParams};
+use crate::analysis::decomposition::{
     decompose as decompose_core, mean_residual, Decomposition, ErrorBudget,
 };
-use crate::geometry::gait::Circle;
-use crate::geometry::predict::{predict as predict_core, Displacement, PredictParams};
-use crate::geometry::track::{mean_contact_fraction, ContactFraction, TrackAngles};
+use crate::analysis::predict::{predict as predict_core, Displacement, PredictParams};
+use crate::analysis::track::TrackAngles;
 use crate::physics::body::Frame;
+use crate::physics::contact_fraction::{mean_contact_fraction, ContactFraction};
+use crate::shape::gait::Circle;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -47,7 +48,7 @@ struct DecomposeOut {
 pub fn decompose(params: JsValue) -> Result<JsValue, JsError> {
     let p = predict_params(to_json(params)?)?;
     let gait = Circle::new(p.amplitude, p.offset).map_err(js_error)?;
-    crate::geometry::decomposition::decompose_work(&p)
+    crate::analysis::decomposition::decompose_work(&p)
         .and_then(|w| w.check(p.options.force))
         .map_err(js_error)?;
     let model = p
@@ -89,7 +90,7 @@ pub(crate) fn parse_vary(vary: Vec<String>) -> Result<Vec<Vary>, JsError> {
 }
 
 /// The runs of a band parsed, refused before any of them when their work together exceeds
-/// the budget ([`crate::geometry::budget`]) without `force`.
+/// the budget ([`crate::analysis::budget`]) without `force`.
 fn band_runs<T: DeserializeOwned>(
     base: serde_json::Value,
     vary: &[Vary],

@@ -1,5 +1,5 @@
 //! `work(command, params, vary)`: the work W = grid² × directions × segments of a command
-//! ([`crate::geometry::budget`]) before anything runs, after every check that command makes
+//! ([`crate::analysis::budget`]) before anything runs, after every check that command makes
 //! before its first solve, so that a refusal reads exactly as the command's would.
 //!
 //! The page asks before a run beyond the budget (`www/budget.js`); the CLI's flag fuzzer
@@ -20,8 +20,8 @@ use super::geometry::{
 use super::physics::{height_params, predict_params, with_options, ConnectionParams, PREDICT_KEYS};
 use super::science::parse_vary;
 use super::{js_error, to_js, to_json};
-use crate::geometry::bands::runs;
-use crate::geometry::budget::{Work, WORK_LIMIT};
+use crate::analysis::bands::runs;
+use crate::analysis::budget::{Work, WORK_LIMIT};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -48,7 +48,7 @@ fn checked(command: &str, json: serde_json::Value) -> Result<Work, JsError> {
             p.grid().and_then(|grid| Work::of_model(&p.model, &grid))
         }
         "predict" => predict_params(json)?.work(),
-        "decompose" => crate::geometry::decomposition::decompose_work(&predict_params(json)?),
+        "decompose" => crate::analysis::decomposition::decompose_work(&predict_params(json)?),
         "sweep" => sweep_params(json)?.curve_params().and_then(|c| c.work()),
         "curve" => curve_params(json)?.work(),
         "gait_integral" => {

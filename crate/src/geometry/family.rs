@@ -1,5 +1,5 @@
 //! A height function for a family of gaits from the directional connection: the circles about
-//! one centre c (the serpenoid circle and its offset versions, [`crate::geometry::gait::Circle`]).
+//! one centre c (the serpenoid circle and its offset versions, [`crate::shape::gait::Circle`]).
 //!
 //! A nonlinear ξ(α, α̇) has no curl: ∮ ξ dt is not an area integral of one field for every
 //! gait. It is for a family of gaits whose direction at every shape is fixed: through every α ≠ c
@@ -18,10 +18,10 @@
 //! here (B is built in the posture frame).
 
 use crate::error::{Error, Result};
-use crate::geometry::grid::ScalarField;
 use crate::geometry::height::HeightFunction;
 use crate::physics::connection::ConnectionField;
 use crate::physics::directional::DirectionalField;
+use crate::shape::grid::ScalarField;
 
 /// B of the family of circles about `centre`, sampled at the directional field's nodes.
 pub fn family_connection(field: &DirectionalField, centre: [f64; 2]) -> Result<ConnectionField> {
@@ -68,11 +68,11 @@ pub fn family_height(field: &DirectionalField, centre: [f64; 2]) -> Result<Heigh
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::gait::Circle;
-    use crate::geometry::grid::Grid;
     use crate::geometry::height::line_integral;
     use crate::physics::directional::Representation;
     use crate::physics::params::ModelParams;
+    use crate::shape::gait::Circle;
+    use crate::shape::grid::Grid;
 
     #[test]
     fn for_a_linear_law_the_family_connection_is_the_connection() {

@@ -8,10 +8,10 @@
 //! boundary values, started from a fill in rings from the sound side. A harmonic interpolant
 //! reproduces linear fields exactly and is bounded by the sound values around the hole, so the
 //! integral's error is at most the share times the field's variation across the hole.
-//! Layout: row-major m × m, as [`crate::geometry::grid::ScalarField`].
+//! Layout: row-major m × m, as [`crate::shape::grid::ScalarField`].
 
 use crate::error::Result;
-use crate::geometry::grid::ScalarField;
+use crate::shape::grid::ScalarField;
 
 /// Largest share of a gait's area on masked nodes that is filled instead of refused. The
 /// interpolated part changes the integral by at most about this share of it where dA varies
@@ -86,7 +86,7 @@ pub fn fill_masked(field: &ScalarField) -> Result<ScalarField> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::grid::Grid;
+    use crate::shape::grid::Grid;
 
     #[test]
     fn a_hole_in_a_linear_field_is_filled_exactly() {

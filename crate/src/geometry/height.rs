@@ -7,7 +7,7 @@
 //!
 //! The geometric prediction is Δ_GM = ∬_γ dA dα with the orientation of the gait γ: by Green's
 //! theorem it equals ∮_γ H dw2 with H the row primitive of the interpolated height function,
-//! so clockwise gaits (the serpenoid circle of [`crate::geometry::gait`]) come out with the sign of the
+//! so clockwise gaits (the serpenoid circle of [`crate::shape::gait`]) come out with the sign of the
 //! line integral ∮_γ A·dα, and no pixel mask is involved. Boundary integrals use the periodic
 //! trapezoid rule over [`BOUNDARY_SAMPLES`] phases. A gait that leaves the grid is refused.
 //! Displacements are in BL (x, y) and rad (θ) per cycle, in the chosen body frame.
@@ -35,10 +35,10 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::fill::{fill_masked, MAX_FILLED_SHARE};
-use crate::geometry::gait::{phases, Gait};
-use crate::geometry::grid::{Grid, ScalarField};
 use crate::physics::connection::ConnectionField;
 use crate::se2::{bracket, exp};
+use crate::shape::gait::{phases, Gait};
+use crate::shape::grid::{Grid, ScalarField};
 
 /// 4-point Gauss–Legendre nodes on [0, 1] and weights (summing to 1).
 const GAUSS4: [(f64, f64); 4] = [
@@ -304,7 +304,7 @@ pub fn line_integral(field: &ConnectionField, gait: &dyn Gait) -> Result<[f64; 3
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::gait::Circle;
+    use crate::shape::gait::Circle;
     use approx::assert_relative_eq;
     use std::f64::consts::PI;
 

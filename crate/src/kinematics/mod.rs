@@ -1,4 +1,4 @@
-//! Stage 1, kinematics: midlines → shape variables (SI "Curvature measurements" and
+//! Layer 2, kinematics: midlines → shape variables (SI "Curvature measurements" and
 //! "Principal components analysis" of Rieser, Chong et al. 2024).
 //!
 //! 1. [`midline`]: read long CSV, WCON, DeepLabCut CSV or the project's JSON into trials of
@@ -17,7 +17,6 @@
 //! Layout: frame-major arrays, N values per frame; lengths in file units, κλ_s dimensionless.
 
 pub(crate) mod curvature;
-pub(crate) mod examples;
 mod loading;
 pub mod midline;
 pub mod observe;
@@ -31,7 +30,6 @@ pub(crate) mod synthetic;
 pub(crate) mod template;
 
 pub use curvature::{curvature, ZeroCrossings};
-pub use examples::{example_names, preset_example, preset_example_csv};
 pub use pca::{wrap, ModeFit, Pca};
 pub use report::{
     analyze, analyze_inputs, analyze_motion, analyze_trials, curvatures, load_files, pool,

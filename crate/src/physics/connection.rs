@@ -10,11 +10,11 @@
 //! [`ConnectionField`] samples A on a [`Grid`]: six [`ScalarField`]s, `entries[row][col]`.
 
 use crate::error::{Error, Result};
-use crate::geometry::grid::{Grid, ScalarField};
 use crate::physics::branches;
 use crate::physics::mirror;
 use crate::physics::model::Swimmer;
 use crate::physics::solve::{solve, SolverStats};
+use crate::shape::grid::{Grid, ScalarField};
 use serde::Serialize;
 use std::f64::consts::TAU;
 

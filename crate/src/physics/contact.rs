@@ -7,7 +7,7 @@
 //!   δ(s) = a sin(2πns/L + atan2(w2, w1) − π/2),   c(s) = 1 / (1 + exp(δ(s) + b)),
 //!
 //! and c ∈ [0, 1] weights every resistive force (c = 1 on the ground, 0 lifted). With the gait of
-//! [`crate::geometry::gait::Circle`], atan2(w2, w1) = π/2 − t, so δ = a sin(2πns − t) while κλ_s ∝
+//! [`crate::shape::gait::Circle`], atan2(w2, w1) = π/2 − t, so δ = a sin(2πns − t) while κλ_s ∝
 //! cos(2πns − t): the contact patches sit at the zero-curvature straights of the wave, as observed.
 //! Defaults a = 15, b = 0.5. The paper says they put ≈ 34 % of the body on the ground; what they
 //! give (tests, [`SidewindingContact::fraction`]) is 49 % on average over a cycle: with a ≫ 1,
@@ -98,6 +98,13 @@ impl SidewindingContact {
             .map(|contact| NodeContext { contact, load })
             .collect())
     }
+}
+
+/// The contact offset b that puts the fraction `fraction` of the body on the ground on average
+/// for amplitude `a` ≫ 1: c ≈ 1 where sin(·) < −b/a, a share ½ − asin(b/a)/π of each wave, so
+/// b = a sin(π(½ − fraction)) (SI "Changing substrate contact": 34 % with a = 15 gives 7.23).
+pub fn offset_for_mean_contact(a: f64, fraction: f64) -> f64 {
+    a * (std::f64::consts::PI * (0.5 - fraction)).sin()
 }
 
 #[cfg(test)]

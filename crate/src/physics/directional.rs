@@ -53,11 +53,11 @@
 //! (i·m + j, i the w₁ index).
 
 use crate::error::{require_range, Error, Result};
-use crate::geometry::grid::{Grid, ScalarField};
 use crate::physics::branches;
 use crate::physics::mirror;
 use crate::physics::model::Swimmer;
 use crate::physics::solve::{solve, SolverStats};
+use crate::shape::grid::{Grid, ScalarField};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 

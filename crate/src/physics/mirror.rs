@@ -14,7 +14,7 @@
 //! atan2(w₂, w₁) of the in-plane wave, so −α lifts the body where α puts it down (sidewinding
 //! has a handedness). Swimmers with such a contact model sample every row.
 //!
-//! On the grid (symmetric by construction, [`crate::geometry::Grid::symmetric`]: axis values ±w
+//! On the grid (symmetric by construction, [`crate::shape::Grid::symmetric`]: axis values ±w
 //! at indices i and m − 1 − i) node (i, j) mirrors to
 //! (m − 1 − i, m − 1 − j). A mirror-symmetric swimmer samples the rows from the centre
 //! upwards ([`sampled_rows`]) and the others are their images ([`mirror_node`],
@@ -72,12 +72,12 @@ pub fn mirror_entries(values: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::grid::Grid;
     use crate::physics::body::Frame;
     use crate::physics::connection::{local_connection, ConnectionField, ConnectionRows};
     use crate::physics::params::ModelParams;
     use crate::physics::solve::SolverStats;
     use crate::physics::substrate::Substrate;
+    use crate::shape::grid::Grid;
 
     /// The identity itself, solved at both shapes from the viscous start (no grid, no
     /// continuation): for a linear and a nonlinear law, in both frames.

@@ -1,4 +1,4 @@
-//! Stage 2, physics: a body in a medium → body velocity ξ(α, α̇) → local connection A(α).
+//! Layer 3, physics: a body in a medium → body velocity ξ(α, α̇) → local connection A(α).
 //!
 //! 1. `body`: the backbone of the serpenoid shape basis κλ_s = w₁ cos 2πns + w₂ sin 2πns at a
 //!    shape α = (w₁, w₂), in the head or mean body frame (SI "Geometric formulation");
@@ -6,17 +6,20 @@
 //!    granular subsurface (Maladen et al. 2009), granular surface (Schiebel et al. 2020) and
 //!    anisotropic Coulomb friction (Hu et al. 2009);
 //! 3. `contact`: the sidewinding contact weights c(s) (SI "Changing substrate contact");
+//!    `contact_fraction`: the share of the body on the ground over a gait, and the contact
+//!    offset that gives a chosen share;
 //! 4. `solve`: the force/torque balance ∫ f ds = 0, ∫ r × f ds = 0 solved for ξ;
 //! 5. `substrate`: the catalogue of substrates and their parameters (defaults, units,
 //!    ranges, sources); `params`: what a user gives ([`ModelParams`], every field optional);
 //!    `presets`: the paper's five systems (Tables S1/S2), filling what is not given;
+//!    `examples`: one synthetic data set per preset (its n and κ_mλ_s);
 //!    `model`: the resolved parameters built into a [`Swimmer`];
 //! 6. `connection`: ξ = −A(α) α̇, regressed over shape-velocity directions for nonlinear
 //!    laws, and sampled on a grid;
 //!    `branches` sweeps the grid by continuation, masks failed nodes and finds ambiguous ones;
 //!    `mirror`: A(−α) = −diag(1, −1, −1) A(α) without handedness, so grids solve half their rows;
 //!    `directional`: ξ(α, φ) over the whole circle of shape-velocity directions, beyond A;
-//! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on stage 3);
+//! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on the geometric prediction);
 //!    `world`: that motion over several cycles placed in the world and written as midlines.
 //!
 //! Units: lengths in body lengths (BL), angles in rad, velocities per unit time of the gait.
@@ -26,7 +29,9 @@ pub(crate) mod branches;
 pub mod coiling;
 pub(crate) mod connection;
 pub(crate) mod contact;
+pub(crate) mod contact_fraction;
 pub(crate) mod directional;
+pub(crate) mod examples;
 pub mod mirror;
 pub(crate) mod model;
 pub(crate) mod params;
@@ -40,8 +45,10 @@ pub(crate) mod world;
 pub use body::{posture, Frame, Posture, ShapeBasis};
 pub use branches::{cold_probes, Flood, Probe};
 pub use connection::{local_connection, ConnectionField, LocalConnection, SampleReport};
-pub use contact::SidewindingContact;
+pub use contact::{offset_for_mean_contact, SidewindingContact};
+pub use contact_fraction::{mean_contact_fraction, ContactFraction};
 pub use directional::{DirectionalField, Representation, DEFAULT_DIRECTIONS};
+pub use examples::{example_names, preset_example, preset_example_csv};
 pub use model::Swimmer;
 pub use params::ModelParams;
 pub use presets::{preset, presets, Preset};

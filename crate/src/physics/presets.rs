@@ -19,7 +19,7 @@
 //! Sidewinding contact: the SI says a = 15, b = 0.5 put "approximately 34 %" of the body on the
 //! ground, but with n = 1.5 that b gives 34 % only as the cycle's minimum (49 % on average,
 //! `crate::physics::contact`). The sidewinder presets take the text's 34 % as the mean and
-//! derive b from it ([`crate::geometry::offset_for_mean_contact`]: b = a sin(π(½ − 0.34)) ≈
+//! derive b from it ([`crate::physics::contact::offset_for_mean_contact`]: b = a sin(π(½ − 0.34)) ≈
 //! 7.23), not from the displacement. (`--contact-b 0.5` gives the printed value back: on sand
 //! the geometric prediction is then 0.48 BL against direct RFT's 0.35, the linearity ansatz at
 //! its worst; with 7.23 they are 0.58 and 0.56.)
@@ -204,7 +204,7 @@ const CM: &str = "cm";
 fn sidewinding_contact() -> (Option<f64>, Option<f64>) {
     (
         Some(15.0),
-        Some(crate::geometry::offset_for_mean_contact(15.0, 0.34)),
+        Some(crate::physics::contact::offset_for_mean_contact(15.0, 0.34)),
     )
 }
 

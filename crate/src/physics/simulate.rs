@@ -11,10 +11,10 @@
 //! Poses are (x, y, θ) in BL and rad, starting from the identity.
 
 use crate::error::{require_range, Error, Result};
-use crate::geometry::gait::Gait;
 use crate::physics::model::Swimmer;
 use crate::physics::solve::SolverStats;
 use crate::se2::{bracket, compose, exp};
+use crate::shape::gait::Gait;
 
 /// Steps per cycle by default.
 pub const DEFAULT_STEPS: usize = 200;
@@ -85,8 +85,8 @@ pub fn simulate(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::gait::Circle;
     use crate::physics::params::ModelParams;
+    use crate::shape::gait::Circle;
     use approx::assert_relative_eq;
 
     #[test]

@@ -13,12 +13,12 @@
 use crate::error::{
     require_finite, require_non_negative, require_positive, require_range, Error, Result,
 };
-use crate::geometry::gait::{Circle, Gait};
 use crate::kinematics::synthetic::SplitMix;
 use crate::physics::model::Swimmer;
 use crate::physics::simulate::{simulate, STEPS};
 use crate::physics::solve::SolverStats;
 use crate::se2::compose;
+use crate::shape::gait::{Circle, Gait};
 
 /// Options of the export.
 #[derive(Debug, Clone, serde::Deserialize)]

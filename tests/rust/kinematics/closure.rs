@@ -256,7 +256,7 @@ fn the_camera_changes_nothing_and_the_frame_rate_only_time() {
 
 #[test]
 fn calibration_recovers_the_drag_ratio_from_noisy_midlines() {
-    use geophase::geometry::{calibrate, CalibrateParams};
+    use geophase::analysis::{calibrate, CalibrateParams};
     // The simulated drag ratio 2 from the measured template and forward displacement of the
     // 0.5 %-noise file; the brief's 5 %.
     let (_, json) = run(0.005);

@@ -1,7 +1,7 @@
 //! Displacement per cycle against κ_mλ_s (Fig. 3 of Rieser, Chong et al. 2024): geometric
 //! prediction (line), direct RFT (markers), for a preset the animal's mean ± sd, and
 //! optionally uncertainty bands behind them: min..max of the curve over varied parameters
-//! (`curve_band`, crate::geometry::bands), one shaded region per estimate, in BL per cycle.
+//! (`curve_band`, crate::analysis::bands), one shaded region per estimate, in BL per cycle.
 
 use super::{
     bad_input, chart, drawn, finite_runs, legend, nullable, read, render_measured, Axes, PixelBox,

@@ -5,12 +5,10 @@
 //! [`crate::physics::body`]); [`SampledModel::connection`] and [`SampledModel::height`] give A,
 //! dA and DA in the requested frame, and [`SampledModel::rft`] the direct-RFT net pose per cycle
 //! in that frame (conjugated by β(α₀) for mpc, [`crate::se2::conjugate`]). Fields are row-major
-//! like every [`crate::geometry::grid::ScalarField`]. [`SampledModel::flagged`] lists the nodes
+//! like every [`crate::shape::grid::ScalarField`]. [`SampledModel::flagged`] lists the nodes
 //! where the force balance failed (masked) or has a second solution (ambiguous), as (w1, w2).
 
 use crate::error::Result;
-use crate::geometry::gait::Gait;
-use crate::geometry::grid::Grid;
 use crate::geometry::height::HeightFunction;
 use crate::geometry::minimum_perturbation::{minimum_perturbation, Mpc, MpcParams};
 use crate::physics::body::Frame;
@@ -20,6 +18,8 @@ use crate::physics::params::ModelParams;
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
 use crate::se2::conjugate;
+use crate::shape::gait::Gait;
+use crate::shape::grid::Grid;
 use serde::Serialize;
 
 /// A swimmer with its connection sampled on a grid, in one frame.
@@ -51,7 +51,7 @@ pub struct FlaggedNodes {
 
 impl SampledModel {
     /// Builds the swimmer, samples A on `grid` and, for `frame = mpc`, solves the gauge (no
-    /// work budget: the commands go through [`crate::geometry::options::AnalysisOptions`]).
+    /// work budget: the commands go through [`crate::analysis::options::AnalysisOptions`]).
     pub fn new(model: &ModelParams, grid: Grid, mpc: &MpcParams) -> Result<Self> {
         Self::from_swimmer(model.build()?, grid, mpc)
     }

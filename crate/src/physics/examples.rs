@@ -1,10 +1,10 @@
 //! Built-in example data sets, one per preset (the paper's systems, Tables S1/S2 of Rieser,
-//! Chong et al. 2024): synthetic serpenoid midlines ([`super::synthetic`]) with the preset's
+//! Chong et al. 2024): synthetic serpenoid midlines ([`crate::kinematics::synthetic`]) with the preset's
 //! number of waves n and gait amplitude κ_mλ_s, and a tracking noise and number of cycles per
 //! trial chosen per animal (below). Positions in body lengths; long CSV `trial,frame,point,x,y`.
 
-use super::synthetic::{example_csv, ExampleOptions};
 use crate::error::Result;
+use crate::kinematics::synthetic::{example_csv, ExampleOptions};
 use crate::physics::presets::preset;
 
 /// Per animal: (preset, trials, cycles per trial, position noise in L, midline points).

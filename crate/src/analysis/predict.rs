@@ -1,6 +1,6 @@
 //! Predicted displacement per cycle: geometric (height-function integral) against direct RFT.
 //!
-//! For a serpenoid gait of amplitude r = κ_mλ_s and offset x_c ([`crate::geometry::gait::Circle`]):
+//! For a serpenoid gait of amplitude r = κ_mλ_s and offset x_c ([`crate::shape::gait::Circle`]):
 //! - `geometric`: Δ_GM = ∬_γ dA (main text Eq. "Δ ≈ ∬ ∇×A dα"), with A sampled on a
 //!   `grid × grid` lattice over [−R, R]², R = `range` or [`RANGE_MARGIN`] · r by default;
 //! - `rft`: the net pose change after one cycle of ġ = g ξ ([`crate::physics::simulate`]).
@@ -16,19 +16,19 @@
 //! from dA to DA = dA + [A₁, A₂] ([`crate::geometry::height`]); `exp_map` is e^{Δ_GM} (SI "e^{ξ̄T}").
 //! The connection is sampled once ([`SampledModel`], with the grid of [`AnalysisOptions`]).
 
+use crate::analysis::budget::Work;
+use crate::analysis::options::AnalysisOptions;
+use crate::analysis::sampled::{FlaggedNodes, SampledModel};
 use crate::error::Result;
-use crate::geometry::budget::Work;
-use crate::geometry::gait::Circle;
-use crate::geometry::grid::Grid;
 use crate::geometry::height::exp_corrected;
 use crate::geometry::minimum_perturbation::MpcStats;
-use crate::geometry::options::AnalysisOptions;
-use crate::geometry::sampled::{FlaggedNodes, SampledModel};
 use crate::physics::body::Frame;
 use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::require_steps;
 use crate::physics::solve::SolverStats;
+use crate::shape::gait::Circle;
+use crate::shape::grid::Grid;
 use serde::{Deserialize, Serialize};
 
 /// Inputs of `predict`.
@@ -42,7 +42,7 @@ pub struct PredictParams {
     pub amplitude: f64,
     /// Offset x_c along w1.
     pub offset: f64,
-    /// Grid, range (default [`crate::geometry::options::RANGE_MARGIN`] × amplitude), RK steps,
+    /// Grid, range (default [`crate::analysis::options::RANGE_MARGIN`] × amplitude), RK steps,
     /// bracket and mpc settings.
     #[serde(flatten)]
     pub options: AnalysisOptions,

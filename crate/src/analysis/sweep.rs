@@ -1,17 +1,17 @@
 //! The `sweep`: predictions for a list of evenly spaced amplitudes of one gait family, on one
-//! connection grid (half-width [`crate::geometry::options::RANGE_MARGIN`] × the largest
+//! connection grid (half-width [`crate::analysis::options::RANGE_MARGIN`] × the largest
 //! amplitude), so that the page's performance curve and the CLI's `sweep` are the same
-//! numbers: both are the `amplitude` [`crate::geometry::curves::curve`] with direct RFT, each
-//! point reported like one [`crate::geometry::predict::predict`] result, except that a gait
+//! numbers: both are the `amplitude` [`crate::analysis::curves::curve`] with direct RFT, each
+//! point reported like one [`crate::analysis::predict::predict`] result, except that a gait
 //! reading masked nodes (failed solves) keeps its direct RFT and gets a NaN geometric value
 //! with its masked share instead of refusing the whole sweep. Units as in predict:
 //! BL and rad per cycle in the model's frame.
 
+use crate::analysis::curves::{curve, CurveKind, CurveParams, Optimum};
+use crate::analysis::options::AnalysisOptions;
+use crate::analysis::predict::Prediction;
 use crate::error::{Error, Result};
-use crate::geometry::curves::{curve, CurveKind, CurveParams, Optimum};
 use crate::geometry::height::exp_corrected;
-use crate::geometry::options::AnalysisOptions;
-use crate::geometry::predict::Prediction;
 use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::physics::params::ModelParams;
 use crate::physics::solve::SolverStats;

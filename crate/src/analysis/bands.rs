@@ -12,8 +12,8 @@
 //! The ranges the paper gives per system (Tables S1/S2: n ± sd, μ ± sd; the worm's drag ratio
 //! 1.5–2.5 of Fig. 6E) are carried by the presets; this module only samples and summarises.
 
+use crate::analysis::predict::Displacement;
 use crate::error::{require_finite, require_range, Error, Result};
-use crate::geometry::predict::Displacement;
 use serde::Serialize;
 
 /// Samples per varied parameter when `k` is omitted (both ends and the middle).

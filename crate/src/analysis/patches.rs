@@ -18,9 +18,9 @@
 //! of gait phase, angles in degrees (world frame, x axis of the initial body frame).
 
 use crate::error::{Error, Result};
-use crate::geometry::gait::Gait;
 use crate::physics::model::Swimmer;
 use crate::se2::compose;
+use crate::shape::gait::Gait;
 use serde::Serialize;
 
 /// Contact weight from which a node is on the ground.

@@ -36,18 +36,18 @@
 //! The integral is the periodic trapezoid rule over `steps` phases (spectrally accurate for
 //! smooth gaits; one body-velocity solve per phase).
 
+use crate::analysis::budget::Work;
+use crate::analysis::patches::{measure as measure_track, world_body, MeasuredTrack, CYCLES};
+use crate::analysis::predict::{Displacement, PredictParams};
+use crate::analysis::sampled::SampledModel;
 use crate::error::Result;
-use crate::geometry::budget::Work;
 use crate::geometry::family::family_height;
-use crate::geometry::gait::{phases, Gait};
 use crate::geometry::height::exp_corrected;
 use crate::geometry::magnus::{magnus, start_average};
-use crate::geometry::patches::{measure as measure_track, world_body, MeasuredTrack, CYCLES};
-use crate::geometry::predict::{Displacement, PredictParams};
-use crate::geometry::sampled::SampledModel;
 use crate::physics::directional::{DirectionalField, Representation, DEFAULT_DIRECTIONS};
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
+use crate::shape::gait::{phases, Gait};
 use serde::Serialize;
 
 /// One estimate of the net displacement per cycle, with its direction and its errors against
@@ -148,7 +148,7 @@ pub struct Decomposition {
     /// directional line integral (`crate::geometry::family`).
     pub family: Option<FamilyCheck>,
     /// With a contact model (sidewinding): the track angle measured from direct RFT's static
-    /// contact patches (`crate::geometry::patches`).
+    /// contact patches (`crate::analysis::patches`).
     pub track: Option<MeasuredTrack>,
 }
 
@@ -360,7 +360,7 @@ fn circle_centre(gait: &dyn Gait, samples: &[f64]) -> Option<[f64; 2]> {
     (hi > 0.0 && hi - lo <= 1e-9 * hi).then_some(c)
 }
 
-/// The work of a decomposition (`crate::geometry::budget`): the prediction's and the
+/// The work of a decomposition (`crate::analysis::budget`): the prediction's and the
 /// directional field's, grid² × K × segments with K = [`DEFAULT_DIRECTIONS`] (2 for a linear
 /// law).
 pub fn decompose_work(p: &PredictParams) -> Result<Work> {

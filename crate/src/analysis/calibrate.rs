@@ -14,13 +14,13 @@
 //! reachable range (f is not assumed monotonic: the first sign change from the low end is
 //! taken). Units: BL per cycle; the parameter in its catalogue unit.
 
+use crate::analysis::predict::{predict, Displacement, PredictParams};
 use crate::error::{Error, Result};
-use crate::geometry::gait::Circle;
-use crate::geometry::predict::{predict, Displacement, PredictParams};
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::{simulate, DEFAULT_STEPS};
 use crate::physics::solve::SolverStats;
 use crate::physics::substrate::param_of;
+use crate::shape::gait::Circle;
 
 /// Samples of f over the range before the root is bracketed.
 pub const SAMPLES: usize = 9;

@@ -29,10 +29,10 @@
 //! --segments 2000`, is W = 1.2 × 10¹¹: about 2½ days at that rate.
 
 use crate::error::{Error, Result};
-use crate::geometry::grid::Grid;
 use crate::physics::connection::directions;
 use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
+use crate::shape::grid::Grid;
 use serde::Serialize;
 
 /// Largest work W (body-velocity solves × body nodes) a run may take without `force`.

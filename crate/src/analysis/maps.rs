@@ -9,19 +9,18 @@
 //! Units: x, y in BL, θ in rad per cycle; w dimensionless (κλ_s). Field arrays are row-major,
 //! index i·m + j with i the w1 index, on `axis` for both w1 and w2.
 
+use crate::analysis::options::AnalysisOptions;
+use crate::analysis::predict::Displacement;
+use crate::analysis::sampled::{FlaggedNodes, SampledModel};
 use crate::error::{Error, Result};
-use crate::geometry::gait::{
-    orientation, phases, signed_area, Circle, Ellipse, Fourier, Gait, Polyline,
-};
-use crate::geometry::grid::{Grid, ScalarField};
 use crate::geometry::height::{exp_corrected, line_integral};
 use crate::geometry::minimum_perturbation::MpcStats;
-use crate::geometry::options::AnalysisOptions;
-use crate::geometry::predict::Displacement;
-use crate::geometry::sampled::{FlaggedNodes, SampledModel};
 use crate::physics::body::Frame;
 use crate::physics::params::ModelParams;
 use crate::physics::solve::SolverStats;
+use crate::shape::extent::extent;
+use crate::shape::gait::{orientation, signed_area, Circle, Ellipse, Fourier, Gait, Polyline};
+use crate::shape::grid::{Grid, ScalarField};
 use serde::{Deserialize, Serialize};
 
 /// A gait description, as JSON (`{"kind": "ellipse", "a": 6, "b": 3, "phi": 0.3}`) or parsed
@@ -150,15 +149,6 @@ impl GaitSpec {
             GaitSpec::Polyline { points } => Box::new(Polyline::new(points.clone())?),
         })
     }
-}
-
-/// Largest |w1|, |w2| reached by a gait (for the default grid range).
-pub fn extent(gait: &dyn Gait) -> f64 {
-    let pts: Vec<[f64; 2]> = match gait.vertices() {
-        Some(v) => v.to_vec(),
-        None => phases(gait, 720).iter().map(|&t| gait.shape(t)).collect(),
-    };
-    pts.iter().flatten().fold(0.0, |m: f64, v| m.max(v.abs()))
 }
 
 /// Inputs of [`gait_integral`].

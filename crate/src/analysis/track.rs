@@ -3,7 +3,7 @@
 //!
 //! The paper measures φ as the angle between the straight tracks left by the static contact
 //! patches and the line of centre-of-mass motion (SI "Sidewinding track angles"); that
-//! measurement, from direct RFT, is [`crate::geometry::patches`]. What this module gives besides
+//! measurement, from direct RFT, is [`crate::analysis::patches`]. What this module gives besides
 //! it is the heading of a net displacement (dx, dy) against the x axis of the model's body frame
 //! (the mean orientation in the `mean` frame), folded to [0°, 90°] because a track is a line,
 //! not a direction: φ = atan(|dy| / |dx|). The two agree only if the tracks run along the mean
@@ -11,14 +11,9 @@
 //!
 //! Without slip each cycle lays one wave of track, so Δ = λ_s cos φ (Fig. 8D); with λ_s = 1/n
 //! BL, [`no_slip_displacement`] gives that reference in BL per cycle.
-//!
-//! [`mean_contact_fraction`] is the other sidewinding descriptor the paper states ("≈ 34 % of the
-//! body on the ground", SI "Changing substrate contact"): ∫ c ds averaged over the gait's phases.
 
-use crate::error::{require_positive, require_range, Result};
-use crate::geometry::gait::{phases, Gait};
-use crate::geometry::predict::Displacement;
-use crate::physics::model::Swimmer;
+use crate::analysis::predict::Displacement;
+use crate::error::{require_positive, Result};
 use serde::Serialize;
 
 /// φ in degrees, in [0, 90], of a net displacement (0 for no motion).
@@ -36,7 +31,7 @@ pub fn no_slip_displacement(waves: f64, phi_deg: f64) -> Result<f64> {
 
 /// Track angles of one gait: the headings of its geometric, directional and direct-RFT
 /// displacements against the body axis, and the angle measured from direct RFT's static
-/// contact patches as the paper measures it (`crate::geometry::patches`).
+/// contact patches as the paper measures it (`crate::analysis::patches`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TrackAngles {
     /// Heading of the height-function prediction (degrees).
@@ -64,43 +59,6 @@ impl TrackAngles {
             measured,
         }
     }
-}
-
-/// The contact offset b that puts the fraction `fraction` of the body on the ground on average
-/// for amplitude `a` ≫ 1: c ≈ 1 where sin(·) < −b/a, a share ½ − asin(b/a)/π of each wave, so
-/// b = a sin(π(½ − fraction)) (SI "Changing substrate contact": 34 % with a = 15 gives 7.23).
-pub fn offset_for_mean_contact(a: f64, fraction: f64) -> f64 {
-    a * (std::f64::consts::PI * (0.5 - fraction)).sin()
-}
-
-/// Mean and range of the contact fraction ∫ c ds over `samples` phases of `gait` (all 1 for a
-/// swimmer in full contact).
-pub fn mean_contact_fraction(
-    swimmer: &Swimmer,
-    gait: &dyn Gait,
-    samples: usize,
-) -> Result<ContactFraction> {
-    require_range("samples", samples, 1, 100_000)?;
-    let f: Vec<f64> = phases(gait, samples)
-        .iter()
-        .map(|&t| swimmer.contact_fraction(gait.shape(t)))
-        .collect::<Result<_>>()?;
-    Ok(ContactFraction {
-        mean: f.iter().sum::<f64>() / samples as f64,
-        min: f.iter().copied().fold(f64::INFINITY, f64::min),
-        max: f.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-    })
-}
-
-/// Contact fraction over a gait.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct ContactFraction {
-    /// Mean over the cycle.
-    pub mean: f64,
-    /// Smallest.
-    pub min: f64,
-    /// Largest.
-    pub max: f64,
 }
 
 #[cfg(test)]

@@ -2,19 +2,19 @@
 //! `optimize`, `height`): how the connection is sampled (grid nodes per axis, half-width,
 //! mpc solver settings), which height function is integrated (dA, or DA with `bracket`) and
 //! how finely direct RFT integrates a cycle (`steps`), and `force`, which lifts the work budget
-//! of [`crate::geometry::budget`]. One struct, flattened into each command's parameters, so
+//! of [`crate::analysis::budget`]. One struct, flattened into each command's parameters, so
 //! that the accepted keys and their defaults are written once.
 //!
 //! The grid is [−R, R]² with R = `range`, or [`RANGE_MARGIN`] × the gait's extent when no
 //! range is given, so that the gait and the finite-difference stencils of dA stay inside.
 
+use crate::analysis::budget::Work;
+use crate::analysis::sampled::SampledModel;
 use crate::error::{require_finite, Error, Result};
-use crate::geometry::budget::Work;
-use crate::geometry::grid::{Grid, MAX_RANGE};
 use crate::geometry::minimum_perturbation::MpcParams;
-use crate::geometry::sampled::SampledModel;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::DEFAULT_STEPS;
+use crate::shape::grid::{Grid, MAX_RANGE};
 use serde::{Deserialize, Serialize};
 
 /// Grid half-width as a multiple of the gait's extent.
@@ -36,7 +36,7 @@ pub struct AnalysisOptions {
     pub bracket: bool,
     /// Solver settings of the mpc frame.
     pub mpc: MpcParams,
-    /// Run even when the work estimate exceeds [`crate::geometry::budget::WORK_LIMIT`].
+    /// Run even when the work estimate exceeds [`crate::analysis::budget::WORK_LIMIT`].
     pub force: bool,
 }
 
@@ -94,7 +94,7 @@ impl AnalysisOptions {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::grid::MAX_RANGE;
+    use crate::shape::grid::MAX_RANGE;
 
     #[test]
     fn a_grid_whose_node_spacing_would_overflow_is_refused_naming_its_source() {

@@ -10,22 +10,22 @@
 //! - `sidewinding`: centred circles, Δ = √(Δx² + Δy²) from the x and y height functions
 //!   (main text Fig. 9); the sidewinding contact model comes from the substrate parameters.
 //!
-//! One connection grid (half-width [`crate::geometry::options::RANGE_MARGIN`] × the largest amplitude) serves a whole
+//! One connection grid (half-width [`crate::analysis::options::RANGE_MARGIN`] × the largest amplitude) serves a whole
 //! series, so the geometric curve costs one sampling plus cheap boundary integrals. Units: BL
 //! and rad per cycle, in the model's frame (`mpc` included).
 
+use crate::analysis::budget::Work;
+use crate::analysis::options::AnalysisOptions;
+use crate::analysis::predict::Displacement;
+use crate::analysis::sampled::SampledModel;
 use crate::error::{require_finite, require_range, Error, Result};
-use crate::geometry::budget::Work;
-use crate::geometry::gait::Circle;
-use crate::geometry::grid::Grid;
 use crate::geometry::height::HeightFunction;
-use crate::geometry::options::AnalysisOptions;
-use crate::geometry::predict::Displacement;
-use crate::geometry::sampled::SampledModel;
 use crate::physics::coiling::{circle_shapes, require_uncoiled};
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::require_steps;
 use crate::physics::solve::SolverStats;
+use crate::shape::gait::Circle;
+use crate::shape::grid::Grid;
 use serde::{Deserialize, Serialize};
 
 /// Which curve.

@@ -29,8 +29,8 @@
 //! --segments 2000`, is W = 1.2 × 10¹¹: about 2½ days at that rate.
 
 use crate::error::{Error, Result};
-use crate::physics::connection::directions;
 use crate::physics::model::Swimmer;
+use crate::physics::node::directions;
 use crate::physics::params::ModelParams;
 use crate::shape::grid::Grid;
 use serde::Serialize;

@@ -11,8 +11,9 @@
 use crate::error::Result;
 use crate::geometry::height::HeightFunction;
 use crate::geometry::minimum_perturbation::{minimum_perturbation, Mpc, MpcParams};
+use crate::physics::ambiguity::SampleReport;
 use crate::physics::body::Frame;
-use crate::physics::connection::{ConnectionField, SampleReport};
+use crate::physics::connection::ConnectionField;
 use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::simulate;

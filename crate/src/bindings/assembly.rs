@@ -17,8 +17,10 @@
 use super::analysis::{grid_params, Analysis, GridParams};
 use super::{js_error, to_js};
 use crate::analysis::budget::Work;
-use crate::physics::branches::{cold_probes as solve_cold, Flood, Probe};
-use crate::physics::connection::{ConnectionField, ConnectionRows, SampleReport};
+use crate::physics::ambiguity::Flood;
+use crate::physics::ambiguity::SampleReport;
+use crate::physics::branches::{cold_probes as solve_cold, Probe};
+use crate::physics::connection::{ConnectionField, ConnectionRows};
 use crate::physics::model::Swimmer;
 use crate::physics::solve::SolverStats;
 use crate::shape::grid::Grid;

@@ -5,7 +5,7 @@
 //! and the SI "Minimum perturbation coordinates" of Rieser, Chong et al. (PNAS 2024).
 //!
 //! **Gauge change.** The new frame sits at the pose β(α) = (β_x, β_y, β_θ) ∈ SE(2) relative to
-//! the base frame of `field` (the mean frame in [`crate::analysis::predict`]); its world pose is g' = g β.
+//! the base frame of `field` (the mean frame in the `predict` command); its world pose is g' = g β.
 //! From ġ = g ξ, ξ' = g'⁻¹ġ' = Ad_{β⁻¹} ξ + β⁻¹β̇, so with b = (β_x, β_y) and J b = (−β_y, β_x)
 //!
 //!   A'_θ = A_θ + ∇β_θ,   A'_{xy} = R(−β_θ) (A_{xy} + J b A_θ + ∇b)   (exact).

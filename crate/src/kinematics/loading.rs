@@ -4,10 +4,10 @@
 //! checked for point counts per file, plus the [`FileFacts`] that the plausibility checks
 //! need (each file's length unit, the DeepLabCut points dropped for low likelihood).
 
-use super::report::PcaOptions;
 use crate::error::{Error, Result};
 use crate::kinematics::midline::stream::Reader;
 use crate::kinematics::midline::{self, Format, ReadOptions, Trial};
+use crate::kinematics::options::PcaOptions;
 
 fn read_options(o: &PcaOptions) -> ReadOptions {
     ReadOptions {

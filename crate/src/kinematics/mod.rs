@@ -10,7 +10,8 @@
 //! 4. `pca`: the pooled covariance of κλ_s over all frames and its eigenmodes; the first two
 //!    give the shape variables (w₁, w₂), and each mode's sine fit;
 //! 5. `template`: gait cycles in (w₁, w₂), the fitted serpenoid circle and the density;
-//! 6. `report`: the whole `pca` command, files → [`PcaReport`];
+//! 6. `options`: the options of the `pca` command ([`PcaOptions`]), read by loading, pooling
+//!    and the report; `report`: the whole `pca` command, files → [`PcaReport`];
 //! 7. [`observe`]: the motion through the world per gait cycle (displacement, rotation, slip).
 //!
 //! `synthetic` makes serpenoid midlines (the built-in example, and ground truth for tests).
@@ -20,6 +21,7 @@ pub(crate) mod curvature;
 mod loading;
 pub mod midline;
 pub mod observe;
+pub(crate) mod options;
 pub(crate) mod pca;
 pub(crate) mod plausibility;
 mod pooling;
@@ -30,11 +32,11 @@ pub(crate) mod synthetic;
 pub(crate) mod template;
 
 pub use curvature::{curvature, ZeroCrossings};
+pub use options::PcaOptions;
 pub use pca::{wrap, ModeFit, Pca};
 pub use report::{
     analyze, analyze_inputs, analyze_motion, analyze_trials, curvatures, load_files, pool,
-    read_files, Counts, FileFacts, Inputs, PcaOptions, PcaReport, Pooled, TrialCurvature,
-    TrialMotion,
+    read_files, Counts, FileFacts, Inputs, PcaReport, Pooled, TrialCurvature, TrialMotion,
 };
 pub use resample::{resample, Spline};
 pub use smoothing::{Smoother, SmoothingReport};

@@ -1,7 +1,7 @@
 //! Observed locomotion: what the animal did, measured from midlines in the world frame, per
 //! gait cycle (the quantity the paper's prediction is compared with, Tables S1/S2).
 //!
-//! - Pose of a frame: the mean frame of `crate::physics::body` (centroid of the resampled
+//! - Pose of a frame: the mean body frame, as in the physics layer (centroid of the resampled
 //!   midline with trapezoid weights, mean tangent angle pointing to the head), so that the
 //!   observed net pose of a cycle is the quantity direct RFT and the height functions predict.
 //! - Cycles: the phase ψ = atan2(w₂, w₁) of each run of consecutive frames is cut every 2π,

@@ -1,10 +1,10 @@
 //! Pipeline internals of [`super`]: resampling and curvature per frame, λ_s per trial,
 //! and the pooled PCA. Layout: frame-major, N values per frame; κ in 1/(file unit).
 
-use super::report::PcaOptions;
 use crate::error::{Error, Result};
 use crate::kinematics::curvature::{Curvature, ZeroCrossings};
 use crate::kinematics::midline::{RawFrame, Trial};
+use crate::kinematics::options::PcaOptions;
 use crate::kinematics::pca::Pca;
 use crate::kinematics::resample::{smooth, Degenerate, Resampler};
 use crate::kinematics::smoothing::{Smoother, Whittaker};

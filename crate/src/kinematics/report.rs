@@ -14,97 +14,13 @@ pub use super::loading::{load_files, read_files, FileFacts, Inputs, Source};
 pub use super::pooling::{curvatures, pool, pool_denoised, Counts, Pooled, TrialCurvature};
 use crate::error::{require_non_negative, require_positive, require_range, Error, Result};
 use crate::kinematics::midline::prep::{self, Head};
-use crate::kinematics::midline::{dlc, Trial};
+use crate::kinematics::midline::Trial;
+use crate::kinematics::options::PcaOptions;
 pub use crate::kinematics::pca::ModeFit;
 use crate::kinematics::pca::{wrap, Pca};
 use crate::kinematics::plausibility::{self, Facts};
 use crate::kinematics::smoothing::{noise_covariance, Smoother, SmoothingReport};
 use crate::kinematics::template::{self, Cycle, Density, Template};
-
-/// Options of the `pca` command (the CLI contract; fields are only ever added).
-#[derive(Debug, Clone, serde::Deserialize)]
-#[serde(default)]
-pub struct PcaOptions {
-    /// `auto`, `csv`, `wcon`, `dlc` or `json`.
-    pub format: String,
-    /// N, points per resampled midline.
-    pub points: usize,
-    /// K, modes to report.
-    pub modes: usize,
-    /// Long CSV column overrides.
-    pub frame_col: Option<String>,
-    /// Long CSV point column override.
-    pub point_col: Option<String>,
-    /// Long CSV x column override.
-    pub x_col: Option<String>,
-    /// Long CSV y column override.
-    pub y_col: Option<String>,
-    /// Smoothing: `None` (default) chooses a penalised smoother from the data
-    /// (`crate::kinematics::smoothing`); `Some(σ)` is a Gaussian kernel along the body, σ as a
-    /// fraction of the body length; `Some(0)` interpolates exactly.
-    pub smooth: Option<f64>,
-    /// How λ_s is found: `auto` (the user value if given, else zero crossings), `zero_crossings`
-    /// (2 × mean arc length between adjacent zero crossings of κ, per trial, falling back to L/n
-    /// for trials without crossings), `waves` (L/n, n from the sine fit of mode 1) or `user`.
-    pub lambda_s_mode: String,
-    /// λ_s in file units, for `user`.
-    pub lambda_s: Option<f64>,
-    /// DeepLabCut points below this likelihood are missing (0 keeps all; default
-    /// [`crate::kinematics::midline::dlc::DEFAULT_MIN_LIKELIHOOD`]).
-    pub min_likelihood: f64,
-    /// Frame rate, for files without times (t = frame / fps).
-    pub fps: Option<f64>,
-    /// Node (body part) names to use as the midline, in order, for files that name their
-    /// points (DeepLabCut, SLEAP, NWB); `None` keeps each file's own order.
-    pub nodes: Option<Vec<String>>,
-    /// Fill runs of at most this many missing frames per point by interpolation in time (0 = off).
-    pub fill_gaps: usize,
-    /// Head end of the point lists: `first`, `last` or `auto` (the end leading the motion).
-    pub head: String,
-    /// Add per-trial projections on the K modes.
-    pub include_projections: bool,
-    /// Add per-trial projections on 3 modes (3-D trajectory views).
-    pub include_projections3: bool,
-    /// Add the list of cycles.
-    pub include_cycles: bool,
-    /// Add the template summary (mean ± sd over cycles).
-    pub include_template: bool,
-    /// Add the (w₁, w₂) density.
-    pub include_density: bool,
-    /// Grid size of the density.
-    pub density_grid: usize,
-    /// Add the N × N covariance matrix of κλ_s.
-    pub include_covariance: bool,
-}
-
-impl Default for PcaOptions {
-    fn default() -> Self {
-        PcaOptions {
-            format: "auto".into(),
-            points: 100,
-            modes: 2,
-            frame_col: None,
-            point_col: None,
-            x_col: None,
-            y_col: None,
-            smooth: None,
-            lambda_s_mode: "auto".into(),
-            lambda_s: None,
-            min_likelihood: dlc::DEFAULT_MIN_LIKELIHOOD,
-            fps: None,
-            nodes: None,
-            fill_gaps: 0,
-            head: "first".into(),
-            include_projections: false,
-            include_projections3: false,
-            include_cycles: false,
-            include_template: false,
-            include_density: false,
-            density_grid: 40,
-            include_covariance: false,
-        }
-    }
-}
 
 /// Projections of one trial, frame by frame.
 #[derive(Debug, Clone, serde::Serialize)]

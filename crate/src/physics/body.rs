@@ -107,7 +107,8 @@ pub enum Frame {
     #[default]
     Mean,
     /// Minimum perturbation coordinates (Hatton & Choset 2015). Postures are the `Mean` ones;
-    /// `crate::geometry::minimum_perturbation` applies the gauge change to the connection and to RFT net poses.
+    /// the geometry layer's minimum-perturbation frame applies the gauge change to the
+    /// connection and to RFT net poses.
     Mpc,
 }
 

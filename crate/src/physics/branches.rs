@@ -1,4 +1,5 @@
-//! Sampling the connection on a grid by continuation: warm starts, failed and ambiguous nodes.
+//! Sampling the connection on a grid by continuation: warm starts, the probes of the
+//! ambiguity search, failed nodes.
 //!
 //! Issue 11 (failed solves) and issue 10 (warm starts). Every grid row (fixed w1, i.e. a band
 //! of the worker pool) is solved on its own, so bands stay bit-identical to the serial field:
@@ -17,36 +18,19 @@
 //! up; the others are their mirror images, and so are their cold solves
 //! ([`crate::physics::mirror`]).
 //!
-//! **Ambiguous nodes.** Every [`PROBE`]-th node along both axes is also solved from the viscous
-//! start; where that converges to a different ξ (relative difference above
-//! [`BRANCH_TOLERANCE`]), the node is ambiguous, and its neighbours within two nodes are checked
-//! the same way, flooding the whole ambiguous region. Isolated ambiguous nodes between probes
-//! are not found (a documented limit: the probes cost 1/[`PROBE`]² of a cold sweep). Which of
-//! the solutions an ambiguous node continues depends on the starts: the secant predictor moved
-//! 14 of the 441 nodes of sidewinding at n = 1.5 (21 × 21 over ±8) to another solution, every
-//! one of them flagged ambiguous before or after (54 → 56 flagged, the same 2 failed). The
-//! flood runs in rounds ([`Flood`]) so that a worker pool can do its cold solves (bare
-//! sidewinding at n = 1.5, 21 × 21 over ±12: 148 cold nodes in 4 rounds besides the 36 probes).
-//!
 //! **Failed nodes** (no convergence from the warm start, the viscous start or the
 //! ε-continuation of [`crate::physics::solve`]) are masked: NaN in every entry of the field,
 //! listed in [`SampleReport::failed`]. A grid where more than half of the nodes fail is refused
 //! with an error naming the parameter most likely at fault.
 
 use crate::error::{Error, Result};
-use crate::physics::connection::{local_connection, solve_node, ConnectionField, NodeSolve};
-use crate::physics::mirror;
 use crate::physics::model::Swimmer;
+use crate::physics::node::{local_connection, solve_node, NodeSolve};
 use crate::physics::rft::NodeContext;
 use crate::physics::solve::SolverStats;
 
 /// Spacing (nodes) of the ambiguity probes.
 pub const PROBE: usize = 4;
-/// Relative difference of ξ above which two converged solutions are different branches (the
-/// solves converge to a force residual of 10⁻¹⁰, so converged copies of one solution agree
-/// to ~10⁻⁸).
-pub const BRANCH_TOLERANCE: f64 = 1e-5;
-
 /// The nodes of one grid row at w1, solved by continuation from the row's centre.
 pub(crate) fn sweep_row(
     swimmer: &Swimmer,
@@ -194,159 +178,6 @@ pub fn cold_probes(
             )),
         })
         .collect()
-}
-
-/// The ambiguity search over an assembled field, in rounds so that its cold solves can run
-/// anywhere (a worker pool): every round checks the queued nodes whose cold solve is known,
-/// queues the neighbours (within two nodes) of those found ambiguous, and names the nodes it
-/// still needs ([`Flood::pending`]); their cold solves come back through [`Flood::feed`].
-/// The probe nodes (every 4th along both axes of the sampled rows, and their mirror images)
-/// seed the queue, with the cold solves computed with the rows (`ConnectionRows::probes`). The
-/// result does not depend on the rounds or the order: a node is checked once, by its own cold
-/// solve (or its image node's, [`crate::physics::mirror`]), and it is checked if and only if it
-/// is a probe node or a neighbour of an ambiguous one.
-pub struct Flood {
-    m: usize,
-    /// The sampled rows ([`mirror::sampled_rows`]): a node outside them takes the mirror image
-    /// of its image node's cold solve.
-    sampled: std::ops::Range<usize>,
-    known: std::collections::HashMap<usize, Probe>,
-    checked: Vec<bool>,
-    queue: Vec<usize>,
-    ambiguous: Vec<usize>,
-}
-
-impl Flood {
-    /// The search over `field` seeded with the rows' `probes` (none for linear laws, which have
-    /// one solution).
-    pub fn new(swimmer: &Swimmer, field: &ConnectionField, probes: &[Probe]) -> Flood {
-        let m = field.grid().m();
-        let sampled = mirror::sampled_rows(swimmer, m);
-        let on_lattice = |n: usize| (n / m).is_multiple_of(PROBE) && (n % m).is_multiple_of(PROBE);
-        let queue = if swimmer.law().is_linear() {
-            Vec::new()
-        } else {
-            (0..m * m)
-                .filter(|&n| on_lattice(mirror::source_node(&sampled, m, n)))
-                .collect()
-        };
-        let known = probes.iter().map(|p| (p.node, *p)).collect();
-        Flood {
-            m,
-            sampled,
-            known,
-            checked: vec![false; m * m],
-            queue,
-            ambiguous: Vec::new(),
-        }
-    }
-
-    /// A at node `n` from the viscous start, and whether that failed, if known: its own cold
-    /// solve, or the mirror image of its image node's.
-    fn cold(&self, n: usize) -> Option<([f64; 6], bool)> {
-        let source = mirror::source_node(&self.sampled, self.m, n);
-        let probe = self.known.get(&source)?;
-        let mut a = probe.a;
-        if source != n {
-            mirror::mirror_entries(&mut a);
-        }
-        Some((a, probe.failed))
-    }
-
-    /// Checks every queued node whose cold solve is known; returns the queued nodes still
-    /// without one (increasing, no repeats), empty once the search is complete.
-    pub fn pending(&mut self, field: &ConnectionField) -> Vec<usize> {
-        let m = self.m;
-        let at = |n: usize| [0, 1, 2, 3, 4, 5].map(|e| field.entries[e / 2][e % 2].values()[n]);
-        let mut need = std::collections::BTreeSet::new();
-        let mut waiting = Vec::new();
-        while let Some(n) = self.queue.pop() {
-            let here = at(n);
-            if self.checked[n] || here.iter().any(|v| v.is_nan()) {
-                continue;
-            }
-            let Some((cold, failed)) = self.cold(n) else {
-                need.insert(mirror::source_node(&self.sampled, m, n));
-                waiting.push(n);
-                continue;
-            };
-            self.checked[n] = true;
-            if failed || !differ(&cold, &here) {
-                continue;
-            }
-            self.ambiguous.push(n);
-            let (i, j) = ((n / m) as isize, (n % m) as isize);
-            for (a, b) in (-2..=2).flat_map(|di| (-2..=2).map(move |dj| (i + di, j + dj))) {
-                if (0..m as isize).contains(&a) && (0..m as isize).contains(&b) {
-                    self.queue.push(a as usize * m + b as usize);
-                }
-            }
-        }
-        self.queue.extend(waiting.iter().rev());
-        need.into_iter().collect()
-    }
-
-    /// Hands back cold solves ([`cold_probes`]) of pending nodes.
-    pub fn feed(&mut self, probes: &[Probe]) -> Result<()> {
-        for p in probes {
-            if p.node >= self.m * self.m {
-                return Err(Error::param(
-                    "probes",
-                    format!("node {} is not on a {m} × {m} grid", p.node, m = self.m),
-                ));
-            }
-            self.known.insert(p.node, *p);
-        }
-        Ok(())
-    }
-
-    /// The ambiguous nodes (row-major, increasing); refused while nodes are pending.
-    pub fn finish(mut self, field: &ConnectionField) -> Result<Vec<usize>> {
-        let left = self.pending(field);
-        if !left.is_empty() {
-            return Err(Error::param(
-                "probes",
-                format!(
-                    "{} nodes of the ambiguity search have no cold solve",
-                    left.len()
-                ),
-            ));
-        }
-        self.ambiguous.sort_unstable();
-        Ok(self.ambiguous)
-    }
-}
-
-/// The whole ambiguity search in this thread: [`Flood`] with its cold solves done here.
-pub(crate) fn find_ambiguous(
-    swimmer: &Swimmer,
-    field: &ConnectionField,
-    probes: &[Probe],
-    stats: &mut SolverStats,
-) -> Result<Vec<usize>> {
-    let axis = field.grid().axis();
-    let mut flood = Flood::new(swimmer, field, probes);
-    loop {
-        let need = flood.pending(field);
-        if need.is_empty() {
-            return flood.finish(field);
-        }
-        flood.feed(&cold_probes(swimmer, &axis, &need, stats)?)?;
-    }
-}
-
-/// True when two connections at one node belong to different branches.
-fn differ(a: &[f64; 6], b: &[f64; 6]) -> bool {
-    let scale = a
-        .iter()
-        .chain(b)
-        .fold(0.0f64, |s, v| s.max(v.abs()))
-        .max(f64::MIN_POSITIVE);
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| (p - q).abs())
-        .fold(0.0, f64::max)
-        > BRANCH_TOLERANCE * scale
 }
 
 /// The error for a grid where most solves failed, naming the likely culprit: the parameter

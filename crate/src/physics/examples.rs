@@ -61,7 +61,8 @@ pub fn example_names() -> Vec<&'static str> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::report::{analyze, PcaOptions};
+    use crate::kinematics::options::PcaOptions;
+    use crate::kinematics::report::analyze;
 
     #[test]
     fn every_preset_has_an_example_whose_pca_finds_its_waves() {

@@ -14,9 +14,11 @@
 //!    `presets`: the paper's five systems (Tables S1/S2), filling what is not given;
 //!    `examples`: one synthetic data set per preset (its n and κ_mλ_s);
 //!    `model`: the resolved parameters built into a [`Swimmer`];
-//! 6. `connection`: ξ = −A(α) α̇, regressed over shape-velocity directions for nonlinear
-//!    laws, and sampled on a grid;
-//!    `branches` sweeps the grid by continuation, masks failed nodes and finds ambiguous ones;
+//! 6. the connection ξ = −A(α) α̇, in four steps each using only the ones before it: `node`
+//!    solves one shape (regressed over shape-velocity directions for nonlinear laws);
+//!    `branches` sweeps a grid row by continuation and masks failed nodes; `connection`
+//!    samples the grid ([`ConnectionField`], in bands of rows); `ambiguity` checks it (the
+//!    refusal of a mostly failed grid, the nodes with a second solution);
 //!    `mirror`: A(−α) = −diag(1, −1, −1) A(α) without handedness, so grids solve half their rows;
 //!    `directional`: ξ(α, φ) over the whole circle of shape-velocity directions, beyond A;
 //! 7. `simulate`: direct RFT, ġ = g ξ integrated over one gait cycle (the check on the geometric prediction);
@@ -24,6 +26,7 @@
 //!
 //! Units: lengths in body lengths (BL), angles in rad, velocities per unit time of the gait.
 
+pub(crate) mod ambiguity;
 pub(crate) mod body;
 pub(crate) mod branches;
 pub mod coiling;
@@ -34,6 +37,7 @@ pub(crate) mod directional;
 pub(crate) mod examples;
 pub mod mirror;
 pub(crate) mod model;
+pub(crate) mod node;
 pub(crate) mod params;
 pub(crate) mod presets;
 pub mod rft;
@@ -42,14 +46,16 @@ pub(crate) mod solve;
 pub(crate) mod substrate;
 pub(crate) mod world;
 
+pub use ambiguity::{Flood, SampleReport};
 pub use body::{posture, Frame, Posture, ShapeBasis};
-pub use branches::{cold_probes, Flood, Probe};
-pub use connection::{local_connection, ConnectionField, LocalConnection, SampleReport};
+pub use branches::{cold_probes, Probe};
+pub use connection::ConnectionField;
 pub use contact::{offset_for_mean_contact, SidewindingContact};
 pub use contact_fraction::{mean_contact_fraction, ContactFraction};
 pub use directional::{DirectionalField, Representation, DEFAULT_DIRECTIONS};
 pub use examples::{example_names, preset_example, preset_example_csv};
 pub use model::Swimmer;
+pub use node::{local_connection, LocalConnection};
 pub use params::ModelParams;
 pub use presets::{preset, presets, Preset};
 pub use rft::{Coulomb, ForceLaw, GranularSubsurface, GranularSurface, NodeContext, Viscous};

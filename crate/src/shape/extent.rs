@@ -1,6 +1,6 @@
 //! The extent of a gait in shape space: the largest |w₁|, |w₂| it reaches, in units of w
 //! (κλ_s). The default grid of every command is [−R, R]² with R a margin times this extent
-//! (`crate::analysis::options`); a polyline's extent is that of its vertices, any other gait's
+//! (the analysis layer's options); a polyline's extent is that of its vertices, any other gait's
 //! that of 720 phases evenly spaced over the cycle.
 
 use crate::shape::gait::{phases, Gait};

@@ -136,7 +136,7 @@ fn weight_integrals(t: f64) -> [f64; 4] {
 /// A masked (NaN) node read as 0 by the row primitive: in ∮ H dw2 the cells outside the
 /// region cancel between the two crossings of every w2 line, whatever their value, so a masked
 /// node outside a gait must not poison the sum; gaits over masked nodes are refused by
-/// [`crate::geometry::height::HeightFunction::integrate`].
+/// the height function's integral (geometry layer).
 fn unmasked(v: f64) -> f64 {
     if v.is_nan() {
         0.0

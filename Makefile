@@ -2,11 +2,11 @@
 #   make setup   install what building and serving needs (rust wasm target, wasm-bindgen-cli,
 #                binaryen); skips what is there. The test tools (wasm-pack, chromium +
 #                chromedriver, playwright-core) come with `make test` (scripts/setup.sh test)
-#   make build   wasm for the web (www/pkg) and for node (www/pkg-node)
+#   make build   wasm for the web (www/pkg) and for node (pkg-node)
 #   make serve   setup + build + serve www/ on http://127.0.0.1:$(PORT)/
 #   make test    setup + build + every test (native, wasm in node and Chromium,
 #                wasm-pack, node CLI, playwright e2e), with a timing per step
-#   make dist    build + the hostable site in dist/ (www/ without the CLI's files), with .gz
+#   make dist    build + a copy of the hostable site (www/, which holds nothing of the CLI) in dist/, with .gz
 #                and .br precompressed copies (scripts/dist.mjs)
 #   make bench   time the CLI on the built-in example
 #   make reproduce  build + recompute the paper's figures into docs/reproduction and
@@ -39,4 +39,4 @@ reproduce: build
 	bash scripts/reproduce.sh
 
 clean:
-	rm -rf www/pkg www/pkg-node tests/e2e/artifacts dist
+	rm -rf www/pkg pkg-node tests/e2e/artifacts dist

@@ -33,6 +33,6 @@ df.to_hdf(f"{out}/bench.h5", key="df_with_missing", format="table", mode="w")
 PY
 for f in bench.csv bench.h5; do
   size=$(stat -c %s "$OUT/$f")
-  /usr/bin/time -f "$f: $size bytes, %e s, peak RSS %M KiB" node "$ROOT/www/geophase.mjs" pca "$OUT/$f" --points 8 > "$OUT/$f.json"
+  /usr/bin/time -f "$f: $size bytes, %e s, peak RSS %M KiB" node "$ROOT/cli/geophase.mjs" pca "$OUT/$f" --points 8 > "$OUT/$f.json"
   node -e 'const r = JSON.parse(require("fs").readFileSync(process.argv[1])); console.log(`  frames_used ${r.frames_used}, variance ${r.variance_fraction.slice(0, 2).map((v) => v.toFixed(6)).join(" ")}`)' "$OUT/$f.json"
 done

@@ -1,10 +1,10 @@
 // PCA of 10⁵ frames × 100 points from a CSV file on disk, through the CLI as a user runs it
-// (`node www/geophase.mjs pca FILE`: the file read in chunks into the wasm), in a fresh
+// (`node cli/geophase.mjs pca FILE`: the file read in chunks into the wasm), in a fresh
 // process measured by /usr/bin/time: CPU time (user + system; the machine is shared, so wall
 // time measures the other tenants) and peak resident memory. Run `make build` first.
 //
 //   node scripts/bench-pca.mjs                       # this checkout's CLI
-//   GEOPHASE_CLI=/old/www/geophase.mjs node scripts/bench-pca.mjs   # another build, same file
+//   GEOPHASE_CLI=/old/cli/geophase.mjs node scripts/bench-pca.mjs   # another build, same file
 //   GEOPHASE_PCA_FRAMES=20000 node scripts/bench-pca.mjs            # a smaller file
 //
 // The file is the synthetic example (4 trials, 100 raw points per frame, the example's
@@ -18,11 +18,11 @@ import path from 'node:path';
 const require = createRequire(import.meta.url);
 const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..');
 const frames = Number(process.env.GEOPHASE_PCA_FRAMES ?? 100000);
-const cli = process.env.GEOPHASE_CLI ?? path.join(root, 'www/geophase.mjs');
+const cli = process.env.GEOPHASE_CLI ?? path.join(root, 'cli/geophase.mjs');
 const file = path.join(os.tmpdir(), `geophase-bench-pca-${frames}x100.csv`);
 
 if (!fs.existsSync(file)) {
-  const g = require(path.join(root, 'www/pkg-node/geophase.js'));
+  const g = require(path.join(root, 'pkg-node/geophase.js'));
   // One trial at a time (seeds 1-4), so that the generator never holds the whole text.
   const out = fs.openSync(`${file}.tmp`, 'w');
   fs.writeSync(out, 'trial,frame,point,x,y\n');

@@ -5,14 +5,14 @@
 // and alone on a core: CPU time). Run `make build` first.
 //
 //   node scripts/bench-ratio.mjs                    # granular-subsurface and coulomb, grids 41 and 101
-//   GEOPHASE_PKG=/old/www/pkg-node node scripts/bench-ratio.mjs    # another wasm build
+//   GEOPHASE_PKG=/old/pkg-node node scripts/bench-ratio.mjs    # another wasm build
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 
 const require = createRequire(import.meta.url);
 const root = path.resolve(path.dirname(new URL(import.meta.url).pathname), '..');
-const pkg = process.env.GEOPHASE_PKG ?? path.join(root, 'www/pkg-node');
+const pkg = process.env.GEOPHASE_PKG ?? path.join(root, 'pkg-node');
 const cases = [['granular-subsurface', 41], ['coulomb', 41], ['granular-surface', 41], ['granular-subsurface', 101], ['coulomb', 101]];
 const range = 8;
 

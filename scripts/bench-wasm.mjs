@@ -4,7 +4,7 @@ import { createRequire } from 'node:module';
 
 const require = createRequire(import.meta.url);
 // GEOPHASE_PKG=/path/to/pkg-node times another build (e.g. a saved baseline) with the same script.
-const g = require(process.env.GEOPHASE_PKG ? `${process.env.GEOPHASE_PKG}/geophase.js` : '../www/pkg-node/geophase.js');
+const g = require(process.env.GEOPHASE_PKG ? `${process.env.GEOPHASE_PKG}/geophase.js` : '../pkg-node/geophase.js');
 const only = process.env.GEOPHASE_BENCH_ONLY; // e.g. "height" skips the PCA figures
 
 // Returns CPU milliseconds per run (user + system of this single-threaded process): on a

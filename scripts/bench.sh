@@ -11,7 +11,7 @@ t() { # t LABEL CMD...
   t1=$(date +%s.%N)
   printf '[bench] %-44s %6.2f s\n' "$1" "$(awk -v a="$t0" -v b="$t1" 'BEGIN{print b-a}')"
 }
-G=(node www/geophase.mjs)
+G=(node cli/geophase.mjs)
 V=(--substrate viscous --drag-ratio 2 --waves 1)
 t "version (startup + wasm load)"           "${G[@]}" version
 t "connection"                              "${G[@]}" connection "${V[@]}" --w1 3 --w2 -2

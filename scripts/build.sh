@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Build the geophase wasm once and generate both JS bindings from it:
-#   www/pkg/       --target web     (ES module, used by the page and its worker)
-#   www/pkg-node/  --target nodejs  (CommonJS, used by the CLI www/geophase.mjs)
+#   www/pkg/   --target web     (ES module, used by the page and its workers; no TypeScript
+#              declarations, so that www/ is exactly the hostable site)
+#   pkg-node/  --target nodejs  (CommonJS, used by the CLI cli/geophase.mjs)
 # then shrink both with wasm-opt from the npm `binaryen` package (Debian's binaryen 108
 # corrupts wasm-bindgen output, so it is never used). Set GEOPHASE_NO_WASM_OPT=1 to skip.
 set -euo pipefail
@@ -20,19 +21,19 @@ cargo build --release --target wasm32-unknown-unknown -p geophase
 
 command -v wasm-bindgen >/dev/null || die "wasm-bindgen not on PATH (run scripts/setup.sh)"
 
-gen() { # gen TARGET OUTDIR
+gen() { # gen TARGET OUTDIR [FLAGS...]
   local tmp="$2.tmp"
   rm -rf "$tmp"
-  wasm-bindgen --target "$1" --out-dir "$tmp" --out-name geophase "$WASM"
+  wasm-bindgen --target "$1" --out-dir "$tmp" --out-name geophase "${@:3}" "$WASM"
   rm -rf "$2"
   mv "$tmp" "$2"
 }
 say "wasm-bindgen --target web    -> www/pkg"
-gen web www/pkg
-say "wasm-bindgen --target nodejs -> www/pkg-node"
-gen nodejs www/pkg-node
+gen web www/pkg --no-typescript
+say "wasm-bindgen --target nodejs -> pkg-node"
+gen nodejs pkg-node
 # The nodejs target is CommonJS; say so, so that an enclosing "type": "module" cannot break it.
-printf '{\n  "type": "commonjs"\n}\n' > www/pkg-node/package.json
+printf '{\n  "type": "commonjs"\n}\n' > pkg-node/package.json
 
 WASM_OPT="$ROOT/node_modules/.bin/wasm-opt"
 # Features that stable Rust emits for wasm32-unknown-unknown by default (LLVM 19+), and
@@ -62,13 +63,13 @@ if [ "${GEOPHASE_NO_WASM_OPT:-0}" = 1 ]; then
   say "GEOPHASE_NO_WASM_OPT=1: skipping wasm-opt"
 elif [ -x "$WASM_OPT" ]; then
   opt www/pkg/geophase_bg.wasm
-  opt www/pkg-node/geophase_bg.wasm
+  opt pkg-node/geophase_bg.wasm
 else
   say "warning: $WASM_OPT not found (run scripts/setup.sh); wasm left unoptimised"
 fi
 
 # Smoke check: the node build loads and answers version().
-node -e 'const g = require("./www/pkg-node/geophase.js");
+node -e 'const g = require("./pkg-node/geophase.js");
   if (typeof g.version === "function") console.log("[build] node build loads, version " + g.version());
   else console.log("[build] node build loads (no version() export yet)");'
-say "done: www/ is ready to serve or copy"
+say "done: www/ is the site, ready to serve or copy; pkg-node/ serves the CLI"

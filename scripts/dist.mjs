@@ -1,10 +1,10 @@
 #!/usr/bin/env node
-// `make dist`: writes exactly the hostable site into DIST (default dist/): www/ without what
-// only the node CLI uses (cli/, pkg-node/, geophase.mjs, package.json) and without the
-// bindings' TypeScript and package files, and beside every text or wasm file of 512 bytes or
-// more its gzip (level 9) and brotli (quality 11) copies, FILE.gz and FILE.br, for a server
-// that sends precompressed files (scripts/serve.mjs does: ROOT=dist node scripts/serve.mjs).
-// Prints each file with its sizes and the totals.
+// `make dist`: writes the hostable site into DIST (default dist/). www/ is the site, exactly
+// (the CLI and its node build live outside it, in cli/ and pkg-node/): dist/ is a copy of
+// www/ with, beside every text or wasm file of 512 bytes or more, its gzip (level 9) and
+// brotli (quality 11) copies, FILE.gz and FILE.br, for a server that sends precompressed files
+// (scripts/serve.mjs does: ROOT=dist node scripts/serve.mjs). Prints each file with its sizes
+// and the totals; refuses a www/ that holds what only node uses.
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
@@ -14,8 +14,8 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const www = path.join(root, 'www');
 const dist = path.resolve(root, process.env.DIST || 'dist');
 
-/** Paths under www/ (with '/') that are not part of the page. */
-const CLI_ONLY = [/^cli\//, /^pkg-node\//, /^geophase\.mjs$/, /^package\.json$/, /^pkg\/(package\.json|\.gitignore|.*\.d\.ts)$/];
+/** Paths under www/ (with '/') that would mean the site ships something of node's. */
+const NOT_SITE = [/^cli\//, /^pkg-node\//, /\.mjs$/, /(^|\/)package\.json$/, /\.d\.ts$/];
 const COMPRESS = /\.(html|js|mjs|css|json|wasm|svg|txt|csv)$/;
 
 if (!fs.existsSync(path.join(www, 'pkg', 'geophase_bg.wasm'))) {
@@ -29,7 +29,10 @@ function walk(dir) {
   for (const entry of fs.readdirSync(dir, { withFileTypes: true })) {
     const abs = path.join(dir, entry.name);
     const rel = path.relative(www, abs).split(path.sep).join('/');
-    if (CLI_ONLY.some((re) => re.test(rel + (entry.isDirectory() ? '/' : '')))) continue;
+    if (NOT_SITE.some((re) => re.test(rel + (entry.isDirectory() ? '/' : '')))) {
+      console.error(`dist: www/${rel} is not part of the site (the CLI and its wasm build belong outside www/)`);
+      process.exit(1);
+    }
     if (entry.isDirectory()) walk(abs);
     else if (entry.isFile()) copy(abs, rel);
   }

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Fuzzer of the CLI's flags (issue 11, "no panic on any input"): generated command lines for
-// every command, run in-process through the CLI's own parser (www/cli/main.mjs `prepare`) and
+// every command, run in-process through the CLI's own parser (cli/main.mjs `prepare`) and
 // each command's `check` (the bindings' `work`: every check the command makes before its
 // first solve, without solving), so an execution costs well under a millisecond.
 //
@@ -26,10 +26,10 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { COMMANDS, prepare, run, failure } from '../www/cli/main.mjs';
-import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS } from '../www/cli/flags.mjs';
-import { load } from '../www/cli/bindings.mjs';
-import { UsageError, InputError, shown } from '../www/cli/types.mjs';
+import { COMMANDS, prepare, run, failure } from '../cli/main.mjs';
+import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS } from '../cli/flags.mjs';
+import { load } from '../cli/bindings.mjs';
+import { UsageError, InputError, shown } from '../cli/types.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const g = load();
@@ -106,7 +106,7 @@ const CATALOGUE_RANGES = new Map(g.substrates().substrates.flatMap((s) => s.para
   .concat(g.substrates().body, [g.substrates().mu]).map((p) => [p.key.replace(/_/g, '-'), p]));
 
 // ---------- command lines ----------
-/** Valid command lines of README.md ("$ node www/geophase.mjs ...") and of the CLI tests
+/** Valid command lines of README.md ("$ node cli/geophase.mjs ...") and of the CLI tests
  *  (string-literal calls of json/fails/cli), plus one per command they miss. */
 export function seeds() {
   const out = [];

@@ -14,7 +14,7 @@ mkdir -p "$OUT"
 cd "$DATA"
 run() { # run NAME ARGS...
   local name="$1"; shift
-  node "$ROOT/www/geophase.mjs" "$@" > "$OUT/$name.json" 2> "$OUT/$name.err" || echo "exit $?" >> "$OUT/$name.err"
+  node "$ROOT/cli/geophase.mjs" "$@" > "$OUT/$name.json" 2> "$OUT/$name.err" || echo "exit $?" >> "$OUT/$name.err"
 }
 for p in c-elegans sandfish shovelnose-subsurface shovelnose-surface sidewinder; do
   run "predict-$p" predict --preset "$p"

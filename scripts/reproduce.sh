@@ -5,8 +5,8 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 OUT="${1:-docs/reproduction}"
-[ -f www/pkg-node/geophase.js ] || { echo "[reproduce] missing www/pkg-node: run make build" >&2; exit 1; }
+[ -f pkg-node/geophase.js ] || { echo "[reproduce] missing pkg-node: run make build" >&2; exit 1; }
 [ -d ../shared/data ] || echo "[reproduce] note: ../shared/data not found; the PCA figure is skipped" >&2
 t0=$(date +%s)
-node www/geophase.mjs reproduce --out "$OUT" > /dev/null
+node cli/geophase.mjs reproduce --out "$OUT" > /dev/null
 echo "[reproduce] wrote $OUT and $(dirname "$OUT")/REPRODUCTION.md in $(( $(date +%s) - t0 ))s"

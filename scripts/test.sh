@@ -5,7 +5,7 @@
 #   wasm-node    cargo test --target wasm32-unknown-unknown -p geophase  (wasm-bindgen tests in node), then its cargo doc with -D warnings
 #   wasm-browser the same in headless Chromium (WASM_BINDGEN_USE_BROWSER=1)
 #   wasm-pack    wasm-pack test --headless --chrome crate
-#   cli      node --test tests/node/      (the node CLI, against www/pkg-node)
+#   cli      node --test tests/node/      (the node CLI, against pkg-node)
 #   e2e      node --test tests/e2e/       (playwright-core + Chromium, against www/)
 #   setup and build come first (scripts/setup.sh test, scripts/build.sh); if either fails, stop.
 set -uo pipefail

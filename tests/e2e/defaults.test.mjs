@@ -1,6 +1,6 @@
 // The page and the CLI take every substrate default from the bindings' catalogue
 // (crate/src/physics/substrate.rs, through `substrates()`), and Rust builds its laws from the
-// same catalogue. This checks the wiring end to end in node against www/pkg-node (the same
+// same catalogue. This checks the wiring end to end in node against pkg-node (the same
 // wasm): a prediction with every catalogue parameter given explicitly at its default equals one
 // with none given, for every law alone and under sidewinding contact; a preset's resolved
 // `values` (what the page's inputs show) reproduce the preset's own prediction.
@@ -12,7 +12,7 @@ import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const gp = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
+const gp = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js'));
 const { makeCatalogue } = await import(path.join(ROOT, 'www', 'catalogue.js'));
 const cat = makeCatalogue(gp.substrates());
 

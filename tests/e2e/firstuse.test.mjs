@@ -19,7 +19,7 @@ const WORMPOSE = path.join(ROOT, '..', 'shared', 'data', 'wormpose_sample_skelet
 const TMP = fs.mkdtempSync(path.join(os.tmpdir(), 'geophase-firstuse-'));
 const SETTLE_MS = 180_000;
 // The engine's catalogue and presets (the node build of the same wasm): the expected limits.
-const GP = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
+const GP = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js'));
 const CATALOGUE = GP.substrates();
 const PRESETS = GP.presets();
 
@@ -164,7 +164,7 @@ test('use this template sets waves n, amplitude and offset, and says so', async 
     t.skip(`no ${WORMPOSE}`);
     return;
   }
-  const r = spawnSync(process.execPath, [path.join(ROOT, 'www', 'geophase.mjs'), 'pca', WORMPOSE, '--modes', '2'], { encoding: 'utf8' });
+  const r = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), 'pca', WORMPOSE, '--modes', '2'], { encoding: 'utf8' });
   assert.equal(r.status, 0, r.stderr);
   const waves = Number(JSON.parse(r.stdout).fit[0].waves.toFixed(2));
   let n = await started();

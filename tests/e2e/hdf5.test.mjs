@@ -41,7 +41,7 @@ after(async () => {
 });
 
 test('a WormPose .h5 dropped on the page gives the eigenmodes the CLI gives', { skip }, async () => {
-  const cli = spawnSync(process.execPath, [path.join(ROOT, 'www', 'geophase.mjs'), 'pca', FILE], { encoding: 'utf8' });
+  const cli = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), 'pca', FILE], { encoding: 'utf8' });
   assert.equal(cli.status, 0, cli.stderr);
   const want = JSON.parse(cli.stdout);
   const bytes = [...fs.readFileSync(FILE)];

@@ -61,7 +61,7 @@ function cliCurl(gait) {
   const params = JSON.parse(page.analysis);
   const args = ['gait-integral', '--gait', gait];
   for (const [k, v] of Object.entries(params)) args.push(`--${k.replace(/_/g, '-')}`, String(v));
-  const r = spawnSync(process.execPath, [path.join(ROOT, 'www', 'geophase.mjs'), ...args], { encoding: 'utf8' });
+  const r = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), ...args], { encoding: 'utf8' });
   assert.equal(r.status, 0, r.stderr);
   return JSON.parse(r.stdout).curl;
 }
@@ -217,7 +217,7 @@ test('bare sidewinding: the ambiguity search runs in the pool and finds the CLI\
   assert.equal(params.substrate, 'sidewinding');
   const args = ['height'];
   for (const [k, v] of Object.entries(params)) args.push(`--${k.replace(/_/g, '-')}`, String(v));
-  const r = spawnSync(process.execPath, [path.join(ROOT, 'www', 'geophase.mjs'), ...args], { encoding: 'utf8' });
+  const r = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), ...args], { encoding: 'utf8' });
   assert.equal(r.status, 0, r.stderr);
   const want = JSON.parse(r.stdout).ambiguous_nodes.length;
   assert.ok(want > 0, 'this model has ambiguous nodes');

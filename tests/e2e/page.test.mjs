@@ -18,7 +18,7 @@ const ARTIFACTS = path.join(ROOT, 'tests', 'e2e', 'artifacts');
 const DPR = 2; // exercise the device-pixel-ratio canvas sizing
 const SETTLE_MS = 180_000;
 // The presets as the bindings give them (the node build of the same wasm), for expected values.
-const PRESETS = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js')).presets();
+const PRESETS = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js')).presets();
 const SUBSTRATES = ['viscous', 'granular-subsurface', 'granular-surface', 'coulomb', 'sidewinding'];
 
 let server;
@@ -394,7 +394,7 @@ test('the page sweep and the CLI sweep give the same numbers', async () => {
   const shown = JSON.parse(await page.$eval('#sweep-solver', (el) => el.dataset.points));
   const step = shown[1][0] - shown[0][0];
   const { spawnSync } = await import('node:child_process');
-  const run = spawnSync(process.execPath, [path.join(ROOT, 'www', 'geophase.mjs'), 'sweep', ...model.flags,
+  const run = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), 'sweep', ...model.flags,
     '--offset', model.offset, '--amplitudes', `${shown[0][0]}:${shown.at(-1)[0]}:${step}`], { encoding: 'utf8' });
   assert.equal(run.status, 0, run.stderr);
   const cli = JSON.parse(run.stdout).map((q) => [q.amplitude, q.geometric.dx, q.geometric.dy, q.rft.dx, q.rft.dy]);

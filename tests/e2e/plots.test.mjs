@@ -121,7 +121,7 @@ test('a drag-ratio band is shaded behind the performance curve with the CLI curv
   // The same numbers as the CLI: the page's curve is `curve --kind amplitude --from 1 --to T
   // --samples T` on the model (analysis.js), here with --rft and the same --vary.
   const xs = rows.map((r) => r[0]);
-  const run = spawnSync(process.execPath, [path.join(ROOT, 'www', 'geophase.mjs'), 'curve', ...await modelFlags(),
+  const run = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), 'curve', ...await modelFlags(),
     '--kind', 'amplitude', '--from', String(xs[0]), '--to', String(xs.at(-1)), '--samples', String(xs.length),
     '--rft', '--vary', status.vary], { encoding: 'utf8' });
   assert.equal(run.status, 0, run.stderr);

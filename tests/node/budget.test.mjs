@@ -11,7 +11,7 @@ import { createRequire } from 'node:module';
 import path from 'node:path';
 import { ROOT, cli, json, fails } from './helpers.mjs';
 
-const g = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
+const g = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js'));
 
 // The run at the largest accepted body (segments <= 2000) on a nonlinear law:
 // W = 401² × 360 × 2000 = 1.16e11, 2300 times the limit of 5e7.

@@ -1,5 +1,5 @@
-// Tests of the node CLI www/geophase.mjs, run as a subprocess exactly as a user would.
-// Needs `make build` (www/pkg-node). Run: node --test tests/node/
+// Tests of the node CLI cli/geophase.mjs, run as a subprocess exactly as a user would.
+// Needs `make build` (pkg-node). Run: node --test tests/node/
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';

@@ -1,11 +1,11 @@
-// Shared helpers of the CLI tests: run www/geophase.mjs as a subprocess, exactly as a user would.
+// Shared helpers of the CLI tests: run cli/geophase.mjs as a subprocess, exactly as a user would.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const CLI = path.join(ROOT, 'www', 'geophase.mjs');
+const CLI = path.join(ROOT, 'cli', 'geophase.mjs');
 
 export function cli(...args) {
   const r = spawnSync(process.execPath, [CLI, ...args], { cwd: ROOT, encoding: 'utf8', timeout: 300_000 });

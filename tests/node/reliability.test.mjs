@@ -4,8 +4,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { fails, json } from './helpers.mjs';
-import { run } from '../../www/cli/main.mjs';
-import { load, OPTIONS } from '../../www/cli/bindings.mjs';
+import { run } from '../../cli/main.mjs';
+import { load, OPTIONS } from '../../cli/bindings.mjs';
 
 test('Coulomb friction: the connection does not depend on the weight down to 1e-300', () => {
   // The balance is homogeneous in W (coulomb.rs), so A is the same at every weight; before the

@@ -1,4 +1,4 @@
-// CLI tests of the science options (www/cli/science.mjs, bindings/science.rs): --vary bands,
+// CLI tests of the science options (cli/science.mjs, bindings/science.rs): --vary bands,
 // --decompose, and the reproduce command's registration. Needs `make build`.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,4 +1,4 @@
-// `--threads N` (www/cli/pool.mjs): the grid sampled in bands over worker_threads and
+// `--threads N` (cli/pool.mjs): the grid sampled in bands over worker_threads and
 // assembled by bindings `Analysis` is the serial grid bit for bit (ConnectionField::from_rows
 // places every value where the serial loop put it), so every pooled command must print the
 // same bytes as --threads 1; and the pooled field itself equals the serial one (node build).
@@ -38,7 +38,7 @@ test('--threads is checked: a whole number, once, and only for the pooled comman
 });
 
 test('bands assembled by Analysis equal the serial height() grid bit for bit (node wasm)', () => {
-  const g = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
+  const g = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js'));
   const params = { substrate: 'granular-subsurface', range: 6, grid: 7 };
   // No handedness: rows 3..7 are sampled, rows 0..3 are their mirror images.
   assert.deepEqual(Array.from(g.sampled_rows(params)), [3, 7]);
@@ -65,7 +65,7 @@ test('height with ambiguous nodes: --threads 2 prints the bytes of --threads 1 (
 });
 
 test('Assembly with its cold solves fed in any split equals new Analysis (node wasm)', () => {
-  const g = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
+  const g = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js'));
   const params = { substrate: 'sidewinding', waves: 1.5, range: 12, grid: 21 };
   const bands = [[11, 21], [0, 11]].map(([s, e]) => g.connection_rows(params, s, e));
   const serial = new g.Analysis(params, bands).maps();

@@ -2,7 +2,7 @@
 //! pool of workers (each with its own wasm instance), assembled once into an [`Analysis`]
 //! from which every geometric result follows.
 //!
-//! Protocol (page `www/pool.js`, CLI `www/cli/pool.mjs`):
+//! Protocol (page `www/pool.js`, CLI `cli/pool.mjs`):
 //! 1. `plan(command, params)` → `{..model, mpc, force, range, grid}`: the grid the command
 //!    would sample, refused when its work exceeds the budget without `force`
 //!    ([`crate::geometry::budget`]; `work(command, params)` gives the estimate beforehand);

@@ -3,7 +3,7 @@
 // row; existing rows never change meaning.
 import { T, UsageError, shown } from './types.mjs';
 import { CATALOGUE, OPTIONS } from './bindings.mjs';
-import { idOf, makeCatalogue } from '../catalogue.js';
+import { idOf, makeCatalogue } from '../www/catalogue.js';
 
 const f = (key, type, arg, help) => ({ key, type, arg, help });
 const flagOf = idOf;

@@ -1,4 +1,4 @@
-// The node build of the wasm (www/pkg-node), loaded once. The CLI's substrate flags and help
+// The node build of the wasm (pkg-node), loaded once. The CLI's substrate flags and help
 // are built from its catalogue, so a missing build is reported when the CLI starts.
 import { createRequire } from 'node:module';
 
@@ -15,7 +15,7 @@ try {
 /** The bindings, or an internal error saying how to build them. */
 export function load() {
   if (bindings) return bindings;
-  throw new Error(`internal error: cannot load the wasm build www/pkg-node (run \`make build\`): ${loadError?.message}`);
+  throw new Error(`internal error: cannot load the wasm build pkg-node (run \`make build\`): ${loadError?.message}`);
 }
 
 /** The catalogue of substrates (crate/src/physics/substrate.rs), or null without a build. */

@@ -1,5 +1,5 @@
 // The geophase CLI as a module: the command table, the flag parser and the exit-code
-// contract of www/geophase.mjs (which only calls `run`), so that the flag fuzzer
+// contract of cli/geophase.mjs (which only calls `run`), so that the flag fuzzer
 // (scripts/fuzz-cli.mjs) drives the very same path in-process.
 //
 // The parser is table driven: FLAGS describes every flag once, SUBSTRATES lists each
@@ -7,7 +7,7 @@
 // Adding a substrate or a flag is adding a row; existing rows never change.
 import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS, catalogueHelp, inUserWords } from './flags.mjs';
 import { load } from './bindings.mjs';
-import { idOf } from '../catalogue.js';
+import { idOf } from '../www/catalogue.js';
 import { GEOMETRY } from './geometry.mjs';
 import { plain } from './io.mjs';
 import { KINEMATICS } from './kinematics.mjs';
@@ -39,7 +39,7 @@ export const COMMANDS = withScience({
 });
 
 function usage() {
-  const lines = ['usage: node www/geophase.mjs COMMAND [FLAGS]   (prints one JSON document on stdout)', '', 'commands:'];
+  const lines = ['usage: node cli/geophase.mjs COMMAND [FLAGS]   (prints one JSON document on stdout)', '', 'commands:'];
   for (const c of Object.values(COMMANDS)) lines.push(`  ${c.synopsis}`, `      ${c.about}`);
   lines.push('', 'substrates and their params:');
   for (const [name, s] of Object.entries(SUBSTRATES)) {
@@ -125,7 +125,7 @@ function oneLine(s) {
   return String(s).replace(/\s*\n\s*/g, ' ').trim().replace(/[\u0000-\u001f\u007f]/g, escape);
 }
 
-/** A command line (argv after `node www/geophase.mjs`) parsed: `{help}` (the text to print) or
+/** A command line (argv after `node cli/geophase.mjs`) parsed: `{help}` (the text to print) or
  *  `{cmd, name, opts, positional, threads}`; a UsageError for bad usage. */
 export function prepare(all) {
   const { threads, argv } = takeThreads(all);
@@ -134,7 +134,7 @@ export function prepare(all) {
   const name = argv[0] === '--list-presets' ? 'presets' : argv[0];
   const cmd = Object.hasOwn(COMMANDS, name) ? COMMANDS[name] : null;
   if (!cmd) throw new UsageError(`unknown command ${JSON.stringify(name)} (commands: ${Object.keys(COMMANDS).join(', ')})`);
-  if (argv.includes('--help') || argv.includes('-h')) return { help: `usage: node www/geophase.mjs ${cmd.synopsis}\n  ${cmd.about}\n` };
+  if (argv.includes('--help') || argv.includes('-h')) return { help: `usage: node cli/geophase.mjs ${cmd.synopsis}\n  ${cmd.about}\n` };
   return { cmd, name, threads, ...parse(cmd, name, argv.slice(1)) };
 }
 

@@ -1,5 +1,5 @@
 // `--threads N` for height, predict, sweep and curve: the connection grid of each call is
-// sampled in bands of rows over N worker_threads (each loads its own www/pkg-node wasm) and
+// sampled in bands of rows over N worker_threads (each loads its own pkg-node wasm) and
 // assembled by the bindings' `Assembly` (crate/src/bindings/assembly.rs), bit for bit the
 // serial grid, so the output is byte-identical to --threads 1.
 //
@@ -13,7 +13,7 @@
 import { Worker, isMainThread, parentPort } from 'node:worker_threads';
 import { createRequire } from 'node:module';
 import { UsageError, shown } from './types.mjs';
-import { assemble, chunks, rowBands } from '../assemble.js';
+import { assemble, chunks, rowBands } from '../www/assemble.js';
 
 export const POOLED = ['height', 'predict', 'sweep', 'curve'];
 const CALLS = ['height', 'predict', 'curve'];

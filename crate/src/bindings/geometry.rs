@@ -181,6 +181,36 @@ impl HeightField {
     }
 }
 
+/// `gait_extent(gait)` → the largest |w1|, |w2| the gait reaches (κλ_s), the extent the CLI
+/// takes for its default grid range ([`crate::geometry::maps::extent`]); the page sizes its
+/// grid and tells a gait that left the grid by it.
+#[wasm_bindgen]
+pub fn gait_extent(gait: JsValue) -> Result<f64, JsError> {
+    Ok(crate::geometry::maps::extent(gait_of(gait)?.as_ref()))
+}
+
+/// `gait_path(gait, samples)` → `Float64Array(2 · n)`, the gait's points (w1, w2) interleaved
+/// (row-major, one row per point): α(t) at `samples` evenly spaced phases of one cycle
+/// ([`crate::geometry::gait::phases`]), or a polyline's own vertices. The page draws the gait
+/// with it, so that the drawn path is the integrated one.
+#[wasm_bindgen]
+pub fn gait_path(gait: JsValue, samples: usize) -> Result<js_sys::Float64Array, JsError> {
+    let gait = gait_of(gait)?;
+    if samples < 3 {
+        return Err(JsError::new(&format!(
+            "invalid samples: {samples} (a closed path needs at least 3)"
+        )));
+    }
+    let points: Vec<f64> = match gait.vertices() {
+        Some(v) => v.iter().flatten().copied().collect(),
+        None => crate::geometry::gait::phases(gait.as_ref(), samples)
+            .into_iter()
+            .flat_map(|t| gait.shape(t))
+            .collect(),
+    };
+    Ok(js_sys::Float64Array::from(points.as_slice()))
+}
+
 /// A gait given as `circle:r`, `offset:r,xc`, `ellipse:a,b,phi` or a `{kind, ...}` object.
 pub(crate) fn gait_of(gait: JsValue) -> Result<Box<dyn crate::geometry::gait::Gait>, JsError> {
     let spec: GaitSpec = match gait.as_string() {

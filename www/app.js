@@ -1,32 +1,28 @@
-// The page's shared state and services, read by main.js (data, start-up), gait.js (the
-// gait and its prediction) and update.js (one analysis per model and what it shows). `app`
-// is filled once by main.js at start-up: the wasm module, the compute worker (PCA and the
-// science panels), the worker pool, the analyses cache and the gait handles.
+// The page's shared state, created once by main.js and passed to the controllers that read
+// it (update.js: one analysis per model and what it shows; gait.js: the gait; main.js: the
+// data), and the drawing of a Rust plot with its failure in the status area.
 import { clearError, reportError, warn } from './status.js';
 
-export const state = {
-  files: null, // null = built-in example, else [{name, text}]
-  exampleText: null,
-  pca: null,
-  entry: null, // the analysis on screen
-  presets: [],
-  preset: null,
-  work: null, // AbortController of the newest analysis update
-  rftWork: null, // AbortController of the newest gait RFT
-  performanceFrame: 0, // requestAnimationFrame id of a pending performance redraw
-  pcaGen: 0,
-  shownSweep: null, // the sweep on screen, as the performance panel reads it
-  gaitMark: null, // the current gait on the performance plot: {amplitude (circles) | null, geometric}
-};
-export const app = { gp: null, compute: null, pool: null, analyses: null, handles: null };
+export function createState() {
+  return {
+    files: null, // null = built-in example, else [{name, text}]
+    exampleText: null,
+    pca: null,
+    entry: null, // the analysis on screen
+    presets: [],
+    preset: null,
+    performanceFrame: 0, // requestAnimationFrame id of a pending performance redraw
+    shownSweep: null, // the sweep on screen, as the performance panel reads it
+    gaitMark: null, // the current gait on the performance plot: {amplitude (circles) | null, geometric}
+  };
+}
 
-export const $ = (id) => document.getElementById(id);
-export const cancelled = (e) => e?.cancelled;
-
-/** Draw with a Rust plot function; a failure is reported under `kind`. */
-export function draw(kind, fn) {
+/** Draw with a Rust plot function; a failure is reported under `kind`. With `canvas`, its
+ *  `data-drawn` counts the draws (the tests wait on it). */
+export function draw(kind, fn, canvas) {
   try {
     const out = fn();
+    if (canvas) canvas.dataset.drawn = String(Number(canvas.dataset.drawn ?? 0) + 1);
     clearError(kind);
     return out;
   } catch (e) {

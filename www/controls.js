@@ -5,8 +5,8 @@
 import { idOf, tooltip } from './catalogue.js';
 import { setZeroBelow } from './format.js';
 import { helpButton } from './help.js';
+import { $ } from './dom.js';
 
-const $ = (id) => document.getElementById(id);
 const BASE_ID = 'base-substrate';
 const SIDEWINDING = 'sidewinding';
 /** The catalogue (makeCatalogue of the bindings' substrates()), set by initControls. */

@@ -1,4 +1,4 @@
-// Exports of every plot and result (issue 13): PNG at device resolution (the canvas's own
+// Exports of every plot and result: PNG at device resolution (the canvas's own
 // pixels), SVG (the same Rust plot drawn by plotters' SVG backend at the canvas's CSS size),
 // CSV (one table per result, `# key: value` header lines for scalars) and JSON (the result's
 // keys as the bindings and the CLI return them, plus `params`, the model and call parameters

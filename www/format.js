@@ -1,14 +1,16 @@
-// Number formatting for the text read-outs. Each read-out also keeps the full-precision
-// value in data-value, for tests and copy/paste (and the exports keep the raw numbers).
+// Number formatting for the text read-outs (dom.js puts them on the page; the exports keep
+// the raw numbers).
 
 /** Below this magnitude a number reads "≈ 0": the force balance's relative tolerance (the
  *  bindings' catalogue `tolerance`), under which round-off (|dy|, |dθ| ~ 1e-17 for symmetric
  *  gaits) is not told apart from zero. Set once by the controls from the catalogue. */
-let zeroBelow = 0;
+let tiny = 0;
 export function setZeroBelow(tolerance) {
-  zeroBelow = tolerance;
+  tiny = tolerance;
 }
-export const isTiny = (v) => typeof v === 'number' && v !== 0 && Math.abs(v) < zeroBelow;
+/** The magnitude below which a number reads "≈ 0". */
+export const zeroBelow = () => tiny;
+export const isTiny = (v) => typeof v === 'number' && v !== 0 && Math.abs(v) < tiny;
 
 export function fmt(v, digits = 4) {
   if (typeof v !== 'number') return String(v ?? '–');
@@ -17,18 +19,6 @@ export function fmt(v, digits = 4) {
   if (isTiny(v)) return '≈ 0';
   const a = Math.abs(v);
   return a < 1e-3 || a >= 1e5 ? v.toExponential(digits - 1) : String(Number(v.toPrecision(digits)));
-}
-
-export function setNumber(id, v, digits) {
-  const el = document.getElementById(id);
-  el.textContent = fmt(v, digits);
-  el.dataset.value = String(v);
-  if (isTiny(v)) el.title = `${v} (below the solver tolerance ${zeroBelow})`;
-  else if (el.title.includes('below the solver tolerance')) el.title = '';
-}
-
-export function setText(id, text) {
-  document.getElementById(id).textContent = text;
 }
 
 export const solverText = (s) => (s ? `${s.solves} solves, ${s.failures} failures` : '–');

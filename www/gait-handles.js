@@ -5,7 +5,7 @@
 //              offset circle when y_c = 0: `offset` spec with amplitude ρ + |x_c|);
 //   ellipse  : centre, semi-axes a, b and rotation φ, w = c + R(φ)(a sin t, b cos t);
 //   draw     : a free closed polyline drawn with the pointer;
-//   observed : the loaded data's cycle-averaged (w1, w2) path (set by main.js), a polyline.
+//   observed : the loaded data's cycle-averaged (w1, w2) path (gait.js), a polyline.
 // Handles: centre, rim (circle), axis a, axis b and rotation (ellipse); the selected one moves
 // with the arrow keys (a tenth of a grid unit, Shift: one unit). Drags move a handle by the
 // pointer's displacement, so a purely horizontal drag keeps y_c exactly.
@@ -21,14 +21,25 @@ const SAMPLES = 160;
 const rot = (phi, [x, y]) => [Math.cos(phi) * x - Math.sin(phi) * y, Math.sin(phi) * x + Math.cos(phi) * y];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 
-/** Points of a gait state for drawing, w(t) at SAMPLES phases (polylines: their vertices). */
-function pathOf(g) {
+/** Points of a gait state for drawing: the core's path of its gait spec (bindings
+ *  `gait_path`, SAMPLES phases, or a polyline's vertices), so that the drawn gait is the
+ *  integrated one; a path being drawn is its points so far. */
+function pathOf(gp, g) {
   if (g.mode === 'draw' || g.mode === 'observed') return g.points;
-  const [a, b, phi] = g.mode === 'ellipse' ? [g.a, g.b, g.phi] : [g.radius, g.radius, 0];
-  return Array.from({ length: SAMPLES }, (_, k) => {
-    const t = (2 * Math.PI * k) / SAMPLES;
-    return add(g.center, rot(phi, [a * Math.sin(t), b * Math.cos(t)]));
-  });
+  const flat = gp.gait_path(gaitSpec(g), SAMPLES);
+  return Array.from({ length: flat.length / 2 }, (_, k) => [flat[2 * k], flat[2 * k + 1]]);
+}
+
+/** The circle of the amplitude/offset controls as a handles state: the offset circle of
+ *  outer extent `amplitude` about (offset, 0), radius ρ = amplitude − |offset| (the inverse
+ *  of `gaitSpec`, crate/src/geometry/gait.rs `Circle`). */
+export function circleState({ amplitude, offset }) {
+  return { mode: 'circle', center: [offset, 0], radius: amplitude - Math.abs(offset) };
+}
+
+/** amplitude/offset of a gait spec for the read-outs ({} when it is not an offset circle). */
+export function circleOf(spec) {
+  return spec.kind === 'offset' ? { amplitude: spec.amplitude, offset: spec.offset } : {};
 }
 
 /** The GaitSpec object of a gait state (for Analysis.integrate, rft_net and the CLI). */
@@ -55,9 +66,11 @@ function handlesOf(g) {
 }
 
 export class GaitHandles {
-  /** `onChange(gait)` after every move (within the same frame as the redraw). */
-  constructor(canvas, { onChange, onCommit }) {
+  /** Handles on `canvas`, the path drawn by the bindings `gp`; `onChange(gait)` after every
+   *  move (within the same frame as the redraw). */
+  constructor(canvas, gp, { onChange, onCommit }) {
     this.canvas = canvas;
+    this.gp = gp;
     this.onChange = onChange;
     this.onCommit = onCommit; // a drag or drawing ended (schedule the slow work)
     this.gait = { mode: 'circle', center: [0, 0], radius: 6 };
@@ -123,7 +136,12 @@ export class GaitHandles {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.drawImage(this.base, 0, 0);
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
-    const path = pathOf(this.gait).map((w) => this.toPx(w));
+    let path = [];
+    try {
+      path = pathOf(this.gp, this.gait).map((w) => this.toPx(w));
+    } catch (e) {
+      console.error('geophase gait path:', e); // the handles still show; the numbers say why
+    }
     if (path.length > 1) {
       ctx.beginPath();
       path.forEach(([x, y], k) => (k ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));

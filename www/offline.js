@@ -4,7 +4,7 @@
 // old browsers); a failure only costs the offline copy, so it is reported as a warning.
 import { warn } from './status.js';
 
-const WORKER_SIDE = ['./worker.js', './view-worker.js', './midlines.js', './pkg/geophase.js', './pkg/geophase_bg.wasm', './'];
+const WORKER_SIDE = ['./worker.js', './protocol.js', './midlines.js', './pkg/geophase.js', './pkg/geophase_bg.wasm', './'];
 
 export async function registerOffline() {
   if (!('serviceWorker' in navigator) || !window.isSecureContext) return;

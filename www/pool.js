@@ -10,6 +10,7 @@
 // (assemble.js) joins them bit for bit as the serial field (ConnectionField::from_rows).
 import { Compute } from './rpc.js';
 import { chunks, rowBands } from './assemble.js';
+import { throwIfAborted, untilAborted } from './protocol.js';
 
 /** Workers to start: one per core, at most `cap` (four already saturate a laptop). */
 export function poolSize(cap = 4) {
@@ -20,11 +21,10 @@ export function poolSize(cap = 4) {
 
 const BANDS_PER_WORKER = 8;
 
-const cancelled = () => Object.assign(new Error('cancelled'), { cancelled: true });
-
 export class Pool {
-  constructor(size = poolSize()) {
-    this.workers = Array.from({ length: size }, () => ({ compute: new Compute(), load: 0 }));
+  /** `size` workers, each started from the page's compiled `wasmModule`. */
+  constructor(wasmModule, size = poolSize()) {
+    this.workers = Array.from({ length: size }, () => ({ compute: new Compute(wasmModule, 'pool'), load: 0 }));
   }
 
   get size() {
@@ -32,16 +32,16 @@ export class Pool {
   }
 
   /** Run one call on the least loaded worker; rejects with `.cancelled` once `signal` aborts. */
-  run(type, payload, signal) {
-    if (signal?.aborted) return Promise.reject(cancelled());
+  async run(method, payload, signal) {
+    throwIfAborted(signal);
     const w = this.workers.reduce((a, b) => (b.load < a.load ? b : a));
     w.load++;
-    // A started call runs to its end in the worker (calls are short: one band, one cycle);
-    // an abort only stops waiting for it.
-    const call = w.compute.call(type, payload).finally(() => w.load--);
-    if (!signal) return call;
-    const stopped = new Promise((_, reject) => signal.addEventListener('abort', () => reject(cancelled()), { once: true }));
-    return Promise.race([call, stopped]);
+    // The worker stays loaded until the call has ended there, even once `signal` has
+    // stopped the waiting for it.
+    const call = w.compute.call(method, payload);
+    const release = () => w.load--;
+    call.then(release, release);
+    return untilAborted(call, signal);
   }
 
   /** The cold solves at `nodes` (a Uint32Array) for the ambiguity search, spread over the
@@ -60,7 +60,7 @@ export class Pool {
     let done = 0;
     const drain = async () => {
       while (queue.length) {
-        if (signal?.aborted) throw cancelled();
+        throwIfAborted(signal);
         const [start, end] = queue.shift();
         results.push(await this.run('connection_rows', { params, start, end }, signal));
         done += end - start;

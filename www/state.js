@@ -1,4 +1,4 @@
-// The whole view as a small JSON object (issue 13): model, gait, grid, options, preset,
+// The whole view as a small JSON object: model, gait, grid, options, preset,
 // height component, data source and the panel choices. It lives in the URL hash
 // (`#view=<JSON>`), so that a reload keeps it and a copied link reproduces it; the page
 // without a hash starts from the defaults. The loaded files' text goes to localStorage where

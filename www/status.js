@@ -3,11 +3,12 @@
 // warnings (e.g. solver failures) and every error (never silent).
 // It also keeps <body data-state="busy|idle|error" data-started=N data-done=N>, which the
 // e2e test uses to wait for the page to settle.
-const statusEl = document.getElementById('status');
-const progressEl = document.getElementById('progress');
-const errorsEl = document.getElementById('errors');
-const warningsEl = document.getElementById('warnings');
-const cancelEl = document.getElementById('cancel');
+import { $ } from './dom.js';
+const statusEl = $('status');
+const progressEl = $('progress');
+const errorsEl = $('errors');
+const warningsEl = $('warnings');
+const cancelEl = $('cancel');
 
 const running = new Map(); // token -> {kind, t0} (several runs of one kind may overlap)
 const errors = new Map();  // kind -> message

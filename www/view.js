@@ -1,14 +1,17 @@
-// The view layer of issue 13, hooked into main.js by a few calls: the shape-space, curves,
-// optimiser and animation panels (computed in view-worker.js, drawn by Rust), the exports of
-// every plot and result, the per-preset examples, collapsible panels and the view state in
-// the URL hash and localStorage (state.js).
+// The view panels: the shape-space, curves, optimiser and animation panels (computed in a
+// worker, drawn by Rust), the exports of every plot and result, the per-preset examples,
+// collapsible panels and the view state in the URL hash and localStorage (state.js). Panels
+// below the fold compute and draw when they come into view (visibility.js).
 //
-// Panels below the fold compute and draw when they come into view (see "visibility").
-//
-// Hooks (main.js): init(ctx) once after the controls exist -> {files, source, preset} to
-// start from; onPca(files) after each PCA; onHeight(height) after each height function;
-// onModel() after each model or gait change; onSource(files, name) when the data changes.
-import { Compute } from './rpc.js';
+// createViews(ctx) is called once by main.js after the controls exist; ctx: gp, worker (a
+// rpc.js Compute), visibility (visibility.js), band (panels/band.js), readModel, readGait,
+// readGrid, readOptions, readComponent, results() (update.js shownResults), loadFiles(files,
+// name), usePreset(name), inFrame(animation, gait). It returns `start` ({files, source,
+// preset} to start from) and the hooks: onPca(files) after each PCA; onHeight(height) after
+// each height function; onModel() after each model or gait change; onSource(files, name)
+// when the data changes; redraw() after a resize.
+import { newest } from './protocol.js';
+import { draw as drawWith } from './app.js';
 import { budgeted } from './budget.js';
 import { begin, reportError, clearError } from './status.js';
 import { setGait, applyPreset } from './controls.js';
@@ -20,285 +23,278 @@ import * as optimum from './panels/optimum.js';
 import * as animation from './panels/animation.js';
 import { svgHeight } from './panels/height.js';
 import { svgPerformance } from './panels/performance.js';
-import * as band from './panels/band.js';
+import { $, $$ } from './dom.js';
 
-const $ = (id) => document.getElementById(id);
-let ctx; // {gp, readModel, readGait, readGrid, readOptions, readComponent, results, loadFiles, usePreset}
-let worker;
-const data = { pca: null, height: null, curves: {}, optimum: null, animation: null, params: {} };
-const gen = {};
-let source = 'built-in example';
+/** The panels that compute only when in view (visibility.js). */
+export const PANELS = ['shape', 'curves', 'optimum', 'animation'];
 
-/** Newest-wins job in the view worker; `kind` shows in the status area (and in the question
- *  before a run beyond the work budget, budget.js). */
-async function job(kind, type, payload, done) {
-  const g = (gen[kind] = (gen[kind] ?? 0) + 1);
-  const end = begin(kind);
-  try {
-    const value = await worker.call(type, budgeted(ctx.gp, type, payload, kind));
-    if (g !== gen[kind]) return end();
-    data.params[kind] = payload;
-    done(value);
-    end();
-  } catch (e) {
-    if (g !== gen[kind]) return end();
-    end(e);
-  }
-}
-
-function draw(kind, fn) {
-  try {
-    const t0 = performance.now();
-    fn();
-    performance.measure(`draw ${kind}`, { start: t0 });
-    const c = $(`${kind}-canvas`) ?? $('body-canvas');
-    c.dataset.drawn = String(Number(c.dataset.drawn ?? 0) + 1);
-    clearError(`${kind} plot`);
-  } catch (e) {
-    console.error(`geophase ${kind}:`, e);
-    reportError(`${kind} plot`, e);
-  }
-}
-
-const model = () => ctx.readModel();
-function gaitOrNull() {
-  try {
-    return ctx.readGait();
-  } catch {
-    return null;
-  }
-}
-
-// ---------- visibility ----------
-// A panel computes and draws only while it is open and near the viewport: work for hidden
-// panels waits (newest per key) and runs when the panel comes into view, so that the
-// panels below the fold cost nothing while the model changes.
-const PANELS = ['shape', 'curves', 'optimum', 'animation'];
-const visible = new Set();
-const pending = new Map(PANELS.map((p) => [p, new Map()]));
-const live = (panel) => visible.has(panel) && $(`${panel}-details`).open;
-
-function flush(panel) {
-  if (!live(panel)) return;
-  const work = [...pending.get(panel).values()];
-  pending.get(panel).clear();
-  for (const fn of work) fn();
-}
-
-/** Runs `fn` now if `panel` is live, else when it becomes live (replacing older `key` work). */
-function whenVisible(panel, key, fn) {
-  pending.get(panel).set(key, fn);
-  flush(panel);
-}
-
-function watchPanels() {
-  const io = new IntersectionObserver((entries) => {
-    for (const e of entries) {
-      const panel = e.target.id.replace(/-panel$/, '');
-      if (e.isIntersecting) visible.add(panel);
-      else visible.delete(panel);
-      flush(panel);
-    }
-  }, { rootMargin: '200px' });
-  for (const p of PANELS) {
-    io.observe($(`${p}-panel`));
-    $(`${p}-details`).addEventListener('toggle', () => flush(p));
-  }
-}
-
-// ---------- runs ----------
-function runShape(files) {
-  job('shape space', 'pca', { files, opts: { format: $('format').value, ...shape.PCA_EXTRAS } }, (pca) => {
-    data.pca = pca;
-    shape.showShapeNumbers(pca);
-    redrawShape();
-  });
-}
-
-function redrawShape() {
-  if (!data.pca) return;
-  for (const name of shape.PLOTS) draw(name, () => shape.drawShape(ctx.gp, data.pca, name));
-}
-
-function runCurves() {
-  const gait = gaitOrNull();
-  if (!gait) return;
-  for (const name of curves.PLOTS) {
-    job(`${name} curve`, 'curve', curves.curveParams(name, model(), gait, ctx.readGrid()), (c) => {
-      data.curves[name] = c;
-      curves.showCurveNumbers(c, name);
-      draw(name, () => curves.drawCurve(ctx.gp, c, name));
-    });
-  }
-}
-
-function runOptimum() {
-  const gait = gaitOrNull();
-  if (!gait) return;
-  const params = { ...model(), ...gait, ...ctx.readOptions(), objective: $('objective').value, grid: ctx.readGrid() };
-  job('optimiser', 'optimize', params, (opt) => {
-    data.optimum = opt;
-    optimum.showOptimumNumbers(opt);
-    redrawOptimum();
-  });
-}
-
-function redrawOptimum() {
-  const gait = gaitOrNull();
-  if (!data.optimum || !data.height || !gait) return;
-  draw('optimum', () => optimum.drawOptimum(ctx.gp, data.height, data.optimum, gait, { quiver: $('quiver').checked }));
-}
-
-function runAnimation(at = 0) {
-  const gait = gaitOrNull();
-  if (!gait) return;
-  job('animation', 'animation', { ...model(), ...gait }, (a) => {
-    data.animationRaw = { a, gait };
-    data.animation = ctx.inFrame(a, gait);
-    animation.setAnimation(data.animation, at);
-  });
-}
-
-// ---------- exports ----------
-function exportsFor(panelEl, name, plot, result) {
-  const bar = document.createElement('p');
-  bar.className = 'export-bar';
-  panelEl.append(bar);
-  addExports(bar, name, { plot, result, version: () => ctx.gp.version(), onError: (e) => reportError(`${name} export`, e) });
-}
-
-const jsonOf = (result, params) => ({ result, params });
 /** A CSV cell: the number, or empty where it is withheld (masked) or not computed yet. */
 const finiteOr = (v) => (Number.isFinite(v) ? v : '');
+const jsonOf = (result, params) => ({ result, params });
 
-function wireExports() {
-  const gp = ctx.gp;
-  const r = () => ctx.results();
-  // Existing panels: modes, height, performance.
-  exportsFor($('data-panel'), 'modes', {
-    canvas: $('modes-canvas'), svg: (w, h) => gp.plot_modes({ width: w, height: h }, r().pca),
-  }, () => r().pca && {
-    csv: { header: ['s', ...r().pca.modes.map((_, k) => `v${k + 1}`)], rows: r().pca.modes[0].map((_, j) => [j / (r().pca.modes[0].length - 1), ...r().pca.modes.map((m) => m[j])]), meta: { variance_fraction: r().pca.variance_fraction, source } },
-    json: jsonOf(r().pca, { source, format: $('format').value }),
-  });
-  exportsFor($('height-panel'), 'height', {
-    canvas: $('height-canvas'),
-    svg: (w, h) => svgHeight(gp, r().height, ctx.readComponent(), ctx.readGait(), w, h),
-  }, () => r().height && {
-    csv: heightCsv(r().height),
-    json: jsonOf(r().height, { ...model(), grid: ctx.readGrid(), range: r().heightRange }),
-  });
-  exportsFor($('performance-panel'), 'performance', {
-    canvas: $('performance-canvas'),
-    svg: (w, h) => svgPerformance(gp, r().sweep, w, h),
-  }, () => r().prediction && {
-    csv: {
-      header: ['amplitude', 'offset', 'geometric_dx', 'geometric_dy', 'geometric_dtheta', 'geometric_bl', 'rft_dx', 'rft_dy', 'rft_dtheta', 'rft_bl', 'masked'],
-      rows: [r().prediction, ...(r().sweep?.points ?? [])].map((p) => [p.amplitude ?? '', p.offset ?? '',
-        ...['dx', 'dy', 'dtheta', 'bl'].map((k) => finiteOr(p.geometric?.[k])), ...['dx', 'dy', 'dtheta', 'bl'].map((k) => finiteOr(p.rft?.[k])), p.masked ?? 0]),
-      meta: { first_row: 'the prediction at the chosen gait; then the sweep', solver: r().prediction.solver, sweep_solver: r().sweep?.solver },
-    },
-    json: jsonOf({ prediction: r().prediction, sweep: r().sweep }, { ...model(), ...ctx.readGait(), ...ctx.readOptions(), grid: ctx.readGrid() }),
-  });
-  for (const name of shape.PLOTS) {
-    exportsFor($(`${name}-box`), name, {
-      canvas: shape.canvas(name), svg: (w, h) => shape.svgShape(gp, data.pca, name, w, h),
-    }, () => data.pca && { csv: shape.shapeCsv(data.pca, name), json: jsonOf(data.pca, data.params['shape space']) });
-  }
-  for (const name of curves.PLOTS) {
-    exportsFor($(`${name}-box`), name, {
-      canvas: curves.canvas(name), svg: (w, h) => gp.plot_curve({ width: w, height: h }, data.curves[name]),
-    }, () => data.curves[name] && { csv: curves.curveCsv(data.curves[name]), json: jsonOf(data.curves[name], data.params[`${name} curve`]) });
-  }
-  exportsFor($('optimum-panel'), 'optimum', {
-    canvas: optimum.canvas(), svg: (w, h) => gp.plot_optimum({ width: w, height: h }, data.height, data.optimum, ctx.readGait(), { quiver: $('quiver').checked }),
-  }, () => data.optimum && { csv: optimum.optimumCsv(data.optimum), json: jsonOf(data.optimum, data.params.optimiser) });
-  exportsFor($('animation-panel'), 'animation', {
-    canvas: animation.canvas(), svg: (w, h) => gp.plot_body({ width: w, height: h }, data.animation, animation.step()),
-  }, () => data.animation && { csv: animation.animationCsv(data.animation), json: jsonOf(data.animation, data.params.animation) });
-}
+export function createViews(ctx) {
+  const { gp, worker, band } = ctx;
+  const whenVisible = ctx.visibility.whenVisible;
+  const data = { pca: null, height: null, curves: {}, optimum: null, animation: null, params: {} };
+  const runs = newest();
+  let source = 'built-in example';
 
-function heightCsv(h) {
-  const rows = [];
-  const m = h.m;
-  for (let i = 0; i < m; i++) for (let j = 0; j < m; j++) {
-    const k = i * m + j;
-    rows.push([h.w1[i], h.w2[j], h.x[k], h.y[k], h.theta[k], h.total.x[k], h.total.y[k], h.total.theta[k]]);
-  }
-  return { header: ['w1', 'w2', 'x', 'y', 'theta', 'total_x', 'total_y', 'total_theta'], rows, meta: { frame: JSON.stringify(h.frame), solver: h.solver } };
-}
-
-// ---------- state ----------
-function currentView() {
-  const open = {};
-  for (const d of document.querySelectorAll('details.collapse')) open[d.id] = d.open;
-  return {
-    model: model(), gait: gaitOrNull(), grid: $('grid').value, bracket: $('bracket').checked,
-    preset: $('preset').value, component: $('component').value, format: $('format').value, source,
-    panels: {
-      open, objective: $('objective').value, quiver: $('quiver').checked, step: animation.step(),
-      heightQuiver: $('height-quiver').checked, band: band.choice(),
-    },
-  };
-}
-
-let saveTimer = 0;
-export function save() {
-  clearTimeout(saveTimer);
-  saveTimer = setTimeout(() => {
+  /** Newest-wins job in the view worker; `kind` shows in the status area (and in the question
+   *  before a run beyond the work budget, budget.js). */
+  async function job(kind, type, payload, done) {
+    const run = runs.start(kind);
+    const end = begin(kind);
     try {
-      saveView(currentView());
-    } catch {
-      // a control holds an invalid value: keep the last saved view
+      const value = await worker.call(type, budgeted(gp, type, payload, kind), run.signal);
+      data.params[kind] = payload;
+      done(value);
+      end();
+    } catch (e) {
+      end(runs.current(kind, run) ? e : undefined);
     }
-  }, 200);
-}
-
-/** Puts the saved view into the controls; returns what main.js needs to start from it. */
-function restore(v) {
-  if (!v) return {};
-  if (v.model?.substrate) {
-    applyPreset({ params: v.model, values: v.model, waves: v.model.waves, amplitude: v.gait?.amplitude ?? Number($('amplitude').value) });
-    if (v.model.frame) $('frame').value = v.model.frame;
   }
-  if (v.gait) setGait(v.gait);
-  if (v.grid) $('grid').value = v.grid;
-  $('bracket').checked = Boolean(v.bracket);
-  if (v.preset !== undefined) $('preset').value = v.preset;
-  if (v.component) $('component').value = v.component;
-  if (v.format) $('format').value = v.format;
-  const p = v.panels ?? {};
-  for (const [id, open] of Object.entries(p.open ?? {})) if ($(id)) $(id).open = open;
-  if (p.objective) $('objective').value = p.objective;
-  $('quiver').checked = Boolean(p.quiver);
-  $('height-quiver').checked = Boolean(p.heightQuiver);
-  band.restore(p.band);
-  restoredStep = p.step ?? 0;
-  return { preset: v.preset || null, ...sourceFiles(v.source) };
-}
-let restoredStep = 0;
 
-/** Files of a saved source: a preset example, kept file text, or (not available) the example. */
-function sourceFiles(name) {
-  if (!name || name === 'built-in example') return { files: null, source: 'built-in example' };
-  const m = name.match(/^example: (.+)$/);
-  if (m) return { files: exampleFiles(m[1]), source: name };
-  const kept = loadFiles(name);
-  if (kept) return { files: kept, source: name };
-  $('state-note').textContent = `${name} is not stored in this browser: showing the built-in example; load the file again`;
-  return { files: null, source: 'built-in example' };
-}
+  /** Draws plot `kind` on its canvas (#KIND-canvas, the animation's #body-canvas). */
+  const draw = (kind, fn) => drawWith(`${kind} plot`, fn, $(`${kind}-canvas`) ?? $('body-canvas'));
+  const player = animation.createAnimation({ draw: (n) => data.animation && draw('animation', () => animation.drawBody(gp, data.animation, n)), onStep: () => save() });
 
-function exampleFiles(preset) {
-  return [{ name: `${preset}-example.csv`, text: ctx.gp.preset_example(preset) }];
-}
+  const model = () => ctx.readModel();
+  function gaitOrNull() {
+    try {
+      return ctx.readGait();
+    } catch {
+      return null;
+    }
+  }
 
-// ---------- hooks ----------
-export function init(c) {
-  ctx = c;
-  worker = new Compute(new URL('./view-worker.js', import.meta.url));
+  // ---------- runs ----------
+  function runShape(files) {
+    job('shape space', 'pca', { files, opts: { format: $('format').value, ...shape.PCA_EXTRAS } }, (pca) => {
+      data.pca = pca;
+      shape.showShapeNumbers(pca);
+      redrawShape();
+    });
+  }
+
+  function redrawShape() {
+    if (!data.pca) return;
+    for (const name of shape.PLOTS) draw(name, () => shape.drawShape(gp, data.pca, name));
+  }
+
+  function runCurves() {
+    const gait = gaitOrNull();
+    if (!gait) return;
+    for (const name of curves.PLOTS) {
+      job(`${name} curve`, 'curve', curves.curveParams(name, model(), gait, ctx.readGrid()), (c) => {
+        data.curves[name] = c;
+        curves.showCurveNumbers(c, name);
+        draw(name, () => curves.drawCurve(gp, c, name));
+      });
+    }
+  }
+
+  function runOptimum() {
+    const gait = gaitOrNull();
+    if (!gait) return;
+    const params = { ...model(), ...gait, ...ctx.readOptions(), objective: $('objective').value, grid: ctx.readGrid() };
+    job('optimiser', 'optimize', params, (opt) => {
+      data.optimum = opt;
+      optimum.showOptimumNumbers(opt);
+      redrawOptimum();
+    });
+  }
+
+  function redrawOptimum() {
+    const gait = gaitOrNull();
+    if (!data.optimum || !data.height || !gait) return;
+    draw('optimum', () => optimum.drawOptimum(gp, data.height, data.optimum, gait, { quiver: $('quiver').checked }));
+  }
+
+  function runAnimation(at = 0) {
+    const gait = gaitOrNull();
+    if (!gait) return;
+    job('animation', 'animation', { ...model(), ...gait }, (a) => {
+      data.animationRaw = { a, gait };
+      data.animation = ctx.inFrame(a, gait);
+      player.setAnimation(data.animation, at);
+    });
+  }
+
+  // ---------- exports ----------
+  function exportsFor(panelEl, name, plot, result) {
+    const bar = document.createElement('p');
+    bar.className = 'export-bar';
+    panelEl.append(bar);
+    addExports(bar, name, { plot, result, version: () => gp.version(), onError: (e) => reportError(`${name} export`, e) });
+  }
+
+  function wireExports() {
+    const r = () => ctx.results();
+    // Existing panels: modes, height, performance.
+    exportsFor($('data-panel'), 'modes', {
+      canvas: $('modes-canvas'), svg: (w, h) => gp.plot_modes({ width: w, height: h }, r().pca),
+    }, () => r().pca && {
+      csv: { header: ['s', ...r().pca.modes.map((_, k) => `v${k + 1}`)], rows: r().pca.modes[0].map((_, j) => [j / (r().pca.modes[0].length - 1), ...r().pca.modes.map((m) => m[j])]), meta: { variance_fraction: r().pca.variance_fraction, source } },
+      json: jsonOf(r().pca, { source, format: $('format').value }),
+    });
+    exportsFor($('height-panel'), 'height', {
+      canvas: $('height-canvas'),
+      svg: (w, h) => svgHeight(gp, r().height, ctx.readComponent(), ctx.readGait(), w, h),
+    }, () => r().height && {
+      csv: heightCsv(r().height),
+      json: jsonOf(r().height, { ...model(), grid: ctx.readGrid(), range: r().heightRange }),
+    });
+    exportsFor($('performance-panel'), 'performance', {
+      canvas: $('performance-canvas'),
+      svg: (w, h) => svgPerformance(gp, r().sweep, w, h, band.shades()),
+    }, () => r().prediction && {
+      csv: {
+        header: ['amplitude', 'offset', 'geometric_dx', 'geometric_dy', 'geometric_dtheta', 'geometric_bl', 'rft_dx', 'rft_dy', 'rft_dtheta', 'rft_bl', 'masked'],
+        rows: [r().prediction, ...(r().sweep?.points ?? [])].map((p) => [p.amplitude ?? '', p.offset ?? '',
+          ...['dx', 'dy', 'dtheta', 'bl'].map((k) => finiteOr(p.geometric?.[k])), ...['dx', 'dy', 'dtheta', 'bl'].map((k) => finiteOr(p.rft?.[k])), p.masked ?? 0]),
+        meta: { first_row: 'the prediction at the chosen gait; then the sweep', solver: r().prediction.solver, sweep_solver: r().sweep?.solver },
+      },
+      json: jsonOf({ prediction: r().prediction, sweep: r().sweep }, { ...model(), ...ctx.readGait(), ...ctx.readOptions(), grid: ctx.readGrid() }),
+    });
+    for (const name of shape.PLOTS) {
+      exportsFor($(`${name}-box`), name, {
+        canvas: shape.canvas(name), svg: (w, h) => shape.svgShape(gp, data.pca, name, w, h),
+      }, () => data.pca && { csv: shape.shapeCsv(data.pca, name), json: jsonOf(data.pca, data.params['shape space']) });
+    }
+    for (const name of curves.PLOTS) {
+      exportsFor($(`${name}-box`), name, {
+        canvas: curves.canvas(name), svg: (w, h) => gp.plot_curve({ width: w, height: h }, data.curves[name]),
+      }, () => data.curves[name] && { csv: curves.curveCsv(data.curves[name]), json: jsonOf(data.curves[name], data.params[`${name} curve`]) });
+    }
+    exportsFor($('optimum-panel'), 'optimum', {
+      canvas: optimum.canvas(), svg: (w, h) => gp.plot_optimum({ width: w, height: h }, data.height, data.optimum, ctx.readGait(), { quiver: $('quiver').checked }),
+    }, () => data.optimum && { csv: optimum.optimumCsv(data.optimum), json: jsonOf(data.optimum, data.params.optimiser) });
+    exportsFor($('animation-panel'), 'animation', {
+      canvas: animation.canvas(), svg: (w, h) => gp.plot_body({ width: w, height: h }, data.animation, animation.step()),
+    }, () => data.animation && { csv: animation.animationCsv(data.animation), json: jsonOf(data.animation, data.params.animation) });
+  }
+
+  function heightCsv(h) {
+    const rows = [];
+    const m = h.m;
+    for (let i = 0; i < m; i++) for (let j = 0; j < m; j++) {
+      const k = i * m + j;
+      rows.push([h.w1[i], h.w2[j], h.x[k], h.y[k], h.theta[k], h.total.x[k], h.total.y[k], h.total.theta[k]]);
+    }
+    return { header: ['w1', 'w2', 'x', 'y', 'theta', 'total_x', 'total_y', 'total_theta'], rows, meta: { frame: JSON.stringify(h.frame), solver: h.solver } };
+  }
+
+  // ---------- state ----------
+  function currentView() {
+    const open = {};
+    for (const d of $$('details.collapse')) open[d.id] = d.open;
+    return {
+      model: model(), gait: gaitOrNull(), grid: $('grid').value, bracket: $('bracket').checked,
+      preset: $('preset').value, component: $('component').value, format: $('format').value, source,
+      panels: {
+        open, objective: $('objective').value, quiver: $('quiver').checked, step: animation.step(),
+        heightQuiver: $('height-quiver').checked, band: band.choice(),
+      },
+    };
+  }
+
+  let saveTimer = 0;
+  function save() {
+    clearTimeout(saveTimer);
+    saveTimer = setTimeout(() => {
+      try {
+        saveView(currentView());
+      } catch {
+        // a control holds an invalid value: keep the last saved view
+      }
+    }, 200);
+  }
+
+  /** Puts the saved view into the controls; returns what main.js needs to start from it. */
+  function restore(v) {
+    if (!v) return {};
+    if (v.model?.substrate) {
+      applyPreset({ params: v.model, values: v.model, waves: v.model.waves, amplitude: v.gait?.amplitude ?? Number($('amplitude').value) });
+      if (v.model.frame) $('frame').value = v.model.frame;
+    }
+    if (v.gait) setGait(v.gait);
+    if (v.grid) $('grid').value = v.grid;
+    $('bracket').checked = Boolean(v.bracket);
+    if (v.preset !== undefined) $('preset').value = v.preset;
+    if (v.component) $('component').value = v.component;
+    if (v.format) $('format').value = v.format;
+    const p = v.panels ?? {};
+    for (const [id, open] of Object.entries(p.open ?? {})) if ($(id)) $(id).open = open;
+    if (p.objective) $('objective').value = p.objective;
+    $('quiver').checked = Boolean(p.quiver);
+    $('height-quiver').checked = Boolean(p.heightQuiver);
+    band.restore(p.band);
+    restoredStep = p.step ?? 0;
+    return { preset: v.preset || null, ...sourceFiles(v.source) };
+  }
+  let restoredStep = 0;
+
+  /** Files of a saved source: a preset example, kept file text, or (not available) the example. */
+  function sourceFiles(name) {
+    if (!name || name === 'built-in example') return { files: null, source: 'built-in example' };
+    const m = name.match(/^example: (.+)$/);
+    if (m) return { files: exampleFiles(m[1]), source: name };
+    const kept = loadFiles(name);
+    if (kept) return { files: kept, source: name };
+    $('state-note').textContent = `${name} is not stored in this browser: showing the built-in example; load the file again`;
+    return { files: null, source: 'built-in example' };
+  }
+
+  function exampleFiles(preset) {
+    return [{ name: `${preset}-example.csv`, text: gp.preset_example(preset) }];
+  }
+
+  function onSource(files, name) {
+    source = name;
+    if (files) $('state-note').textContent = `${name}: ${saveFiles(files)}`;
+    else {
+      forgetFiles();
+      $('state-note').textContent = '';
+    }
+    if (!name.startsWith('example: ')) $('example-preset').value = '';
+    save();
+  }
+
+  function onPca(files) {
+    whenVisible('shape', 'run', () => runShape(files));
+  }
+
+  function onHeight(height) {
+    data.height = height;
+    whenVisible('optimum', 'draw', redrawOptimum);
+    // The animation may have arrived before this analysis: put it in the analysis' frame now.
+    if (data.animationRaw) {
+      data.animation = ctx.inFrame(data.animationRaw.a, data.animationRaw.gait);
+      player.setAnimation(data.animation, animation.step());
+    }
+  }
+
+  function onModel() {
+    whenVisible('curves', 'run', runCurves);
+    whenVisible('optimum', 'run', runOptimum);
+    const at = restoredStep;
+    whenVisible('animation', 'run', () => runAnimation(at));
+    restoredStep = 0;
+    save();
+  }
+
+  function redraw() {
+    whenVisible('shape', 'draw', redrawShape);
+    whenVisible('curves', 'draw', () => {
+      for (const name of curves.PLOTS) if (data.curves[name]) draw(name, () => curves.drawCurve(gp, data.curves[name], name));
+    });
+    whenVisible('optimum', 'draw', redrawOptimum);
+    whenVisible('animation', 'draw', () => data.animation && draw('animation', () => animation.drawBody(gp, data.animation, animation.step())));
+  }
+
+  // ---------- wiring ----------
   const select = $('example-preset');
-  for (const p of ctx.gp.presets()) select.append(new Option(`${p.name} example`, p.name));
+  for (const p of gp.presets()) select.append(new Option(`${p.name} example`, p.name));
   select.addEventListener('change', () => {
     if (!select.value) return;
     try {
@@ -309,59 +305,15 @@ export function init(c) {
       reportError('example', e);
     }
   });
-  animation.initAnimation({ draw: (n) => data.animation && draw('animation', () => animation.drawBody(ctx.gp, data.animation, n)), onStep: save });
-  watchPanels();
   $('objective').addEventListener('change', () => { whenVisible('optimum', 'run', runOptimum); save(); });
   $('quiver').addEventListener('change', () => { whenVisible('optimum', 'draw', redrawOptimum); save(); });
-  for (const d of document.querySelectorAll('details.collapse')) d.addEventListener('toggle', save);
+  for (const d of $$('details.collapse')) d.addEventListener('toggle', save);
   for (const ev of ['input', 'change']) $('controls').addEventListener(ev, save);
   for (const id of ['component', 'height-quiver', 'band-controls']) $(id).addEventListener('change', save);
   wireExports();
-  const start = restore(loadView());
-  source = start.source ?? source;
-  return { files: start.files ?? null, source, preset: start.preset ?? null };
-}
+  const restored = restore(loadView());
+  source = restored.source ?? source;
+  const start = { files: restored.files ?? null, source, preset: restored.preset ?? null };
 
-export function onSource(files, name) {
-  source = name;
-  if (files) $('state-note').textContent = `${name}: ${saveFiles(files)}`;
-  else {
-    forgetFiles();
-    $('state-note').textContent = '';
-  }
-  if (!name.startsWith('example: ')) $('example-preset').value = '';
-  save();
+  return { start, onSource, onPca, onHeight, onModel, redraw };
 }
-
-export function onPca(files) {
-  whenVisible('shape', 'run', () => runShape(files));
-}
-
-export function onHeight(height) {
-  data.height = height;
-  whenVisible('optimum', 'draw', redrawOptimum);
-  // The animation may have arrived before this analysis: put it in the analysis' frame now.
-  if (data.animationRaw) {
-    data.animation = ctx.inFrame(data.animationRaw.a, data.animationRaw.gait);
-    animation.setAnimation(data.animation, animation.step());
-  }
-}
-
-export function onModel() {
-  whenVisible('curves', 'run', runCurves);
-  whenVisible('optimum', 'run', runOptimum);
-  const at = restoredStep;
-  whenVisible('animation', 'run', () => runAnimation(at));
-  restoredStep = 0;
-  save();
-}
-
-export function redraw() {
-  whenVisible('shape', 'draw', redrawShape);
-  whenVisible('curves', 'draw', () => {
-    for (const name of curves.PLOTS) if (data.curves[name]) draw(name, () => curves.drawCurve(ctx.gp, data.curves[name], name));
-  });
-  whenVisible('optimum', 'draw', redrawOptimum);
-  whenVisible('animation', 'draw', () => data.animation && draw('animation', () => animation.drawBody(ctx.gp, data.animation, animation.step())));
-}
-

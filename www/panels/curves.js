@@ -1,11 +1,11 @@
-// Curves panel (issue 13): rotation per cycle against the gait offset (turning, Fig. 6E)
+// Curves panel: rotation per cycle against the gait offset (turning, Fig. 6E)
 // and √(Δx² + Δy²) against κmλs (sidewinding, Figs. 9–10), each geometric (line) and direct
 // RFT (markers), from the `curve` export; drawn by Rust.
 import { fitCanvas } from '../canvas.js';
-import { setNumber } from '../format.js';
+import { $, setNumber } from '../dom.js';
 
 export const PLOTS = ['turning', 'sidewinding'];
-export const canvas = (name) => document.getElementById(`${name}-canvas`);
+export const canvas = (name) => $(`${name}-canvas`);
 
 /** `curve` parameters of `name` for the model and gait (offsets inside the circle). */
 export function curveParams(name, model, gait, grid) {
@@ -24,7 +24,7 @@ export function drawCurve(gp, curve, name) {
 export function showCurveNumbers(curve, name) {
   const s = curve.series[0];
   setNumber(`${name}-solver`, s.solver?.failures ?? 0);
-  document.getElementById(`${name}-solver`).textContent = s.solver ? `${s.solver.solves} solves, ${s.solver.failures} failures` : '–';
+  $(`${name}-solver`).textContent = s.solver ? `${s.solver.solves} solves, ${s.solver.failures} failures` : '–';
 }
 
 export function curveCsv(curve) {

@@ -3,9 +3,7 @@
 // Files travel as raw bytes (Uint8Array) or, when large, as the File to be read in chunks, so
 // the core tells zip archives, images and binary files apart by their content; a file that is not midline data is refused here, before it
 // replaces the current data or its source label.
-import * as gp from '../pkg/geophase.js';
-
-const $ = (id) => document.getElementById(id);
+import { $ } from '../dom.js';
 
 /** Files up to this size travel as bytes (and are kept in the browser for reloads); larger
  *  ones travel as the File itself and the worker reads them in chunks (www/midlines.js), so
@@ -27,7 +25,7 @@ const blank = (bytes) => bytes.every((b) => b === 32 || (b >= 9 && b <= 13));
 
 /** FileList -> [{name, bytes} or {name, file}] (read in parallel); throws for a file that is
  *  not midline data, told from its head (the whole file when the head is only white space). */
-async function readFiles(list) {
+async function readFiles(gp, list) {
   return Promise.all([...list].map(async (f) => {
     if (f.size <= WHOLE_BYTES) {
       const bytes = await bytesOf(f);
@@ -67,8 +65,9 @@ export function setSource(text) {
   $('data-source').textContent = text;
 }
 
-/** onFiles(files) with files = [{name, bytes} or {name, file}]; onExample(); onFormat(); onError(err). */
-export function initDataPanel({ onFiles, onExample, onFormat, onError }) {
+/** `gp` the bindings (their `midline_kind` refuses what is not midline data); onFiles(files)
+ *  with files = [{name, bytes} or {name, file}]; onExample(); onFormat(); onError(err). */
+export function initDataPanel({ gp, onFiles, onExample, onFormat, onError }) {
   const input = $('file-input');
   const zone = $('drop-zone');
   // Zipped WCON (`.wcon.zip`, as the WCON specification recommends) is read too.
@@ -76,7 +75,7 @@ export function initDataPanel({ onFiles, onExample, onFormat, onError }) {
   const take = async (list) => {
     if (!list || list.length === 0) return;
     try {
-      onFiles(await readFiles(list));
+      onFiles(await readFiles(gp, list));
     } catch (e) {
       onError(e);
     }

@@ -3,7 +3,9 @@
 // sentence of the error budget saying which error dominates. On demand (one click), because it
 // samples the connection again and runs direct RFT twice.
 //
-// `run(type, payload)` is the one place that talks to the workers (rpc.js's Compute.call today).
+// `run(method, payload)` (main.js: the compute worker's call, budgeted) is the one place that
+// talks to the workers.
+import { $ } from '../dom.js';
 
 const ENTRIES = [
   ['linear_curl', '∬ dA'],
@@ -13,7 +15,6 @@ const ENTRIES = [
   ['rft', 'direct RFT'],
 ];
 
-const $ = (id) => document.getElementById(id);
 
 function draw(result) {
   const box = $('decomposition-bars');

@@ -6,10 +6,11 @@
 // frame `mpc` only). plot_height reads `obj.w1` and `obj[c]` for c in x|y|theta (and crosses
 // `obj.ambiguous_nodes`), so grouped components are drawn from a small {w1, x, y, theta} view object.
 import { fitCanvas } from '../canvas.js';
-import { fmt, setText, solverText } from '../format.js';
+import { fmt, solverText } from '../format.js';
+import { $, setText } from '../dom.js';
 
-const canvas = () => document.getElementById('height-canvas');
-const options = () => ({ quiver: document.getElementById('height-quiver').checked });
+const canvas = () => $('height-canvas');
+const options = () => ({ quiver: $('height-quiver').checked });
 const SYMBOL = { x: 'x', y: 'y', theta: 'θ' };
 
 /** [group, c]: group '' (dA), 'total' (DA) or 'beta'. */
@@ -52,7 +53,7 @@ export function heightView(height, component) {
 /** Enable the β options only when the height result has them; returns whether the current
  *  choice had to fall back to x. */
 export function updateComponentChoices(height) {
-  const select = document.getElementById('component');
+  const select = $('component');
   const hasBeta = Boolean(height?.beta);
   for (const o of select.options) if (o.value.startsWith('beta.')) o.disabled = !hasBeta;
   if (!hasBeta && select.value.startsWith('beta.')) {
@@ -66,7 +67,7 @@ export function showHeightNumbers(height, range) {
   setText('height-grid', `${height.m}×${height.m}`);
   setText('height-range', fmt(range, 3));
   setText('height-solver', solverText(height.solver));
-  document.getElementById('height-solver').classList.toggle('warn', (height.solver?.failures ?? 0) > 0);
+  $('height-solver').classList.toggle('warn', (height.solver?.failures ?? 0) > 0);
   const mpc = height.mpc;
   setText('height-mpc', mpc
     ? `; mpc: ${mpc.iterations_theta} + ${mpc.iterations_xy} CG iterations, ∫|A_θ|² ${fmt(mpc.norm_before[1], 3)} → ${fmt(mpc.norm_after[1], 3)}`

@@ -1,8 +1,9 @@
 // Eigenmodes panel: PCA numbers as text and the plot of the curvature modes (drawn by Rust).
 import { fitCanvas } from '../canvas.js';
-import { fmt, setNumber, setText } from '../format.js';
+import { fmt } from '../format.js';
+import { $, setNumber, setText } from '../dom.js';
 
-const canvas = () => document.getElementById('modes-canvas');
+const canvas = () => $('modes-canvas');
 
 export function showPcaNumbers(pca) {
   setNumber('frames-total', pca.frames_total);
@@ -11,7 +12,7 @@ export function showPcaNumbers(pca) {
   setNumber('points', pca.points);
   setNumber('body-length', pca.body_length);
   setNumber('lambda-s', pca.lambda_s);
-  const body = document.getElementById('variance-body');
+  const body = $('variance-body');
   body.replaceChildren();
   let cumulative = 0;
   const shown = Math.max(pca.modes?.length ?? 0, Math.min(4, pca.variance_fraction.length));

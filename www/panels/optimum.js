@@ -1,10 +1,10 @@
-// Optimiser panel (issue 13): the optimal Fourier gait over the height function of the
+// Optimiser panel: the optimal Fourier gait over the height function of the
 // chosen component, its value against the best centred circle and the animal's gait
 // (`optimize` export), optionally with the connection as a quiver (drawn by Rust).
 import { fitCanvas } from '../canvas.js';
-import { setNumber } from '../format.js';
+import { $, setNumber } from '../dom.js';
 
-export const canvas = () => document.getElementById('optimum-canvas');
+export const canvas = () => $('optimum-canvas');
 
 export function drawOptimum(gp, height, opt, gait, options) {
   fitCanvas(canvas());

@@ -4,11 +4,10 @@
 // markers appear as they arrive), the uncertainty band behind it when one is chosen
 // (band.js), and the turning sweep as text.
 import { fitCanvas } from '../canvas.js';
-import { fmt, percent, setNumber, setText, solverText } from '../format.js';
-import { shades } from './band.js';
+import { fmt, percent, solverText } from '../format.js';
+import { $, setNumber, setText } from '../dom.js';
 
-const canvas = () => document.getElementById('performance-canvas');
-const $ = (id) => document.getElementById(id);
+const canvas = () => $('performance-canvas');
 
 const failures = (s) => s?.failures ?? 0;
 
@@ -125,14 +124,14 @@ function plotted(sweep) {
   }));
 }
 
-/** The sweep's curve, the animal (a preset) and `gait` = {amplitude | null, value}, the
- *  gait being edited (a triangle at its amplitude, a line for other gaits). */
-export function drawPerformance(gp, sweep, animal, gait) {
+/** The sweep's curve, the animal (a preset), `gait` = {amplitude | null, value}, the gait
+ *  being edited (a triangle at its amplitude, a line for other gaits), and the uncertainty
+ *  `bands` (panels/band.js `shades`, or undefined). */
+export function drawPerformance(gp, sweep, animal, gait, bands) {
   setText('performance-label', sweep.measure === 'bl'
     ? 'Sidewinding: the curve shows Δ = √(Δx² + Δy²) per cycle.'
     : 'Δx per cycle against the gait amplitude, for centred circles (offset 0); the triangle marks the current gait, off the curve when its offset is not 0.');
   fitCanvas(canvas());
-  const bands = shades();
   const area = gp.plot_performance(canvas(), plotted(sweep), animal, yLabel(sweep), bands, gait);
   canvas().dataset.gait = JSON.stringify(gait ?? null);
   // Where the values landed, and how many bands are drawn (tests read both).
@@ -143,6 +142,6 @@ export function drawPerformance(gp, sweep, animal, gait) {
 const yLabel = (sweep) => (sweep.measure === 'bl' ? 'Δ = √(Δx²+Δy²) (BL / cycle)' : undefined);
 
 /** The SVG text of the performance plot as drawn (with the band), for the export. */
-export function svgPerformance(gp, sweep, width, height) {
-  return gp.plot_performance({ width, height }, plotted(sweep), null, yLabel(sweep), shades(), undefined);
+export function svgPerformance(gp, sweep, width, height, bands) {
+  return gp.plot_performance({ width, height }, plotted(sweep), null, yLabel(sweep), bands, undefined);
 }

@@ -1,15 +1,16 @@
-// Shape-space panel (issue 13): variance explained as bars, the covariance matrix of κλ_s,
+// Shape-space panel: variance explained as bars, the covariance matrix of κλ_s,
 // and the (w1, w2) density of the loaded data with each trial's trajectory and the template
 // circle, from one `pca` run with include_density, include_projections and
 // include_covariance (drawn by Rust).
 import { fitCanvas } from '../canvas.js';
-import { fmt, setNumber } from '../format.js';
+import { fmt } from '../format.js';
+import { $, setNumber } from '../dom.js';
 
 export const PCA_EXTRAS = { include_template: true, include_density: true, include_projections: true, include_covariance: true };
 export const PLOTS = ['variance', 'covariance', 'density'];
 const FN = { variance: 'plot_variance', covariance: 'plot_covariance', density: 'plot_density' };
 
-export const canvas = (name) => document.getElementById(`${name}-canvas`);
+export const canvas = (name) => $(`${name}-canvas`);
 
 export function drawShape(gp, pca, name) {
   fitCanvas(canvas(name));
@@ -25,7 +26,7 @@ export function showShapeNumbers(pca) {
   setNumber('shape-mode2', pca.variance_fraction[1] ?? NaN);
   const t = pca.template;
   setNumber('shape-radius', t ? t.radius.mean : NaN);
-  document.getElementById('shape-radius').textContent = t ? `${fmt(t.radius.mean, 3)} ± ${fmt(t.radius.sd, 2)}` : 'no full cycle';
+  $('shape-radius').textContent = t ? `${fmt(t.radius.mean, 3)} ± ${fmt(t.radius.sd, 2)}` : 'no full cycle';
 }
 
 /** CSV tables of the shape-space results. */

@@ -3,14 +3,14 @@
 // and the performance curve (geometric, direct RFT, the animal's mean ± sd), drawn as SVG by the Rust figure functions (svg_map,
 // svg_line) from `height` and `curve` results of the compute workers.
 //
-// `run(type, payload)` is the one place that talks to the workers (today rpc.js's Compute.call;
-// the worker pool of the live lab can replace it without touching the rest).
+// `run(method, payload)` (main.js: the compute worker's call, budgeted) is the one place that
+// talks to the workers.
+import { $ } from '../dom.js';
 
 /** Grid nodes per axis for the species view: coarse, so that the five systems take seconds. */
 const GRID = 21;
 const POINTS = 9;
 
-const $ = (id) => document.getElementById(id);
 
 /** One system per figure panel of the paper (Fig. 5A–D, 9C): the first preset of each. */
 const onePerPanel = (list) => list.filter((p, i) => list.findIndex((q) => q.figure === p.figure) === i);

@@ -7,8 +7,8 @@
 // (y_c has no counterpart in the model's gait and is only shown). The waves n of the model
 // are the sine fit's of mode 1 (the pca report's fit[0].waves), as the paper's v1 = sin(2πns/L).
 import { fmt } from '../format.js';
+import { $ } from '../dom.js';
 
-const $ = (id) => document.getElementById(id);
 const round = (v, step = 0.01) => Math.round(v / step) * step;
 
 /** The gait {amplitude, offset} of a template, rounded to 0.01. */

@@ -73,12 +73,35 @@ export function changedFrom(page, id, hash, timeout) {
   }, { canvasId: id, old: hash }, { timeout, polling: 50 });
 }
 
-/** Wait until every job that www/status.js counts on <body> has ended; resolves to
- *  {state, errors} (state `idle` or `error`). */
-export async function settled(page, timeout) {
-  await page.waitForFunction(() => {
+/** Wait until at least `minStarted` jobs have started and every job that www/status.js
+ *  counts on <body> has ended; resolves to {state, errors} (state `idle` or `error`). */
+export async function settled(page, timeout, minStarted = 1) {
+  await page.waitForFunction((min) => {
     const b = document.body.dataset;
-    return Number(b.started) > 0 && b.done === b.started && (b.state === 'idle' || b.state === 'error');
-  }, null, { timeout, polling: 100 });
+    return Number(b.started) >= min && b.done === b.started && (b.state === 'idle' || b.state === 'error');
+  }, minStarted, { timeout, polling: 100 });
   return page.evaluate(() => ({ state: document.body.dataset.state, errors: document.getElementById('errors').textContent }));
+}
+
+/** The server and Chromium for one test file: resolves to {browser, server, url, close()}. */
+export async function startBrowser(root) {
+  const { child: server, url } = await startServer(root);
+  const browser = await launchChromium();
+  return { browser, server, url, close: async () => { await browser.close(); server.kill(); } };
+}
+
+/**
+ * Opens the page in `session` (startBrowser) and loads it: resolves to {page, context,
+ * errors}. `context` is a BrowserContext to open it in, or the options of a new one;
+ * `errors` the array that collects the page's uncaught errors; `beforeGoto(page)` attaches
+ * listeners before the page loads. It does not wait for the page to settle: each test says
+ * what it waits for (`settled`).
+ */
+export async function openPage(session, { context = {}, errors = [], beforeGoto } = {}) {
+  const ctx = typeof context.newPage === 'function' ? context : await session.browser.newContext(context);
+  const page = await ctx.newPage();
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await beforeGoto?.(page);
+  await page.goto(session.url);
+  return { page, context: ctx, errors };
 }

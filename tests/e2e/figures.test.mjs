@@ -9,30 +9,23 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, settled, startServer } from './browser.mjs';
+import { openPage, settled, startBrowser } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const SETTLE_MS = 180_000;
 const NUMBER = /^[−-]?\d+(\.\d+)?(e[−-]?\d+)?$/;
 
-let server;
-let browser;
+let session;
 let page;
 
 before(async () => {
-  let url;
-  ({ child: server, url } = await startServer(ROOT));
-  browser = await launchChromium();
-  page = await (await browser.newContext({ viewport: { width: 1440, height: 1000 }, acceptDownloads: true })).newPage();
-  await page.goto(url);
+  session = await startBrowser(ROOT);
+  ({ page } = await openPage(session, { context: { viewport: { width: 1440, height: 1000 }, acceptDownloads: true } }));
   const s = await settled(page, SETTLE_MS);
   assert.equal(s.state, 'idle', s.errors);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.kill();
-});
+after(() => session?.close());
 
 async function download(testid) {
   const [d] = await Promise.all([page.waitForEvent('download'), page.click(`[data-testid="${testid}"]`)]);

@@ -8,37 +8,26 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, startServer } from './browser.mjs';
+import { openPage, settled, startBrowser } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const FILE = path.join(ROOT, '..', 'shared', 'data', 'hdf5_examples', 'wormpose_features.h5');
 const skip = fs.existsSync(FILE) ? false : `shared data not found at ${FILE}`;
-let server;
-let browser;
+let session;
 let page;
 const pageErrors = [];
 
-const settle = (min) => page.waitForFunction((m) => {
-  const b = document.body.dataset;
-  return Number(b.started) >= m && b.done === b.started && (b.state === 'idle' || b.state === 'error');
-}, min, { timeout: 180_000, polling: 100 });
+const settle = (min) => settled(page, 180_000, min);
 const text = (id) => page.$eval(`#${id}`, (el) => el.textContent);
 
 before(async () => {
   if (skip) return;
-  let url;
-  ({ child: server, url } = await startServer(ROOT));
-  browser = await launchChromium();
-  page = await browser.newPage();
-  page.on('pageerror', (e) => pageErrors.push(String(e)));
-  await page.goto(url);
+  session = await startBrowser(ROOT);
+  ({ page } = await openPage(session, { errors: pageErrors }));
   await settle(1);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.kill();
-});
+after(() => session?.close());
 
 test('a WormPose .h5 dropped on the page gives the eigenmodes the CLI gives', { skip }, async () => {
   const cli = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), 'pca', FILE], { encoding: 'utf8' });

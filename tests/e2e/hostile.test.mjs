@@ -7,36 +7,27 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, startServer } from './browser.mjs';
+import { openPage, settled, startBrowser } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const TMP = fs.mkdtempSync(path.join(os.tmpdir(), 'geophase-hostile-'));
-let server;
-let browser;
+let session;
 let page;
 const pageErrors = [];
 
 /** Wait until the page is idle with at least `min` jobs started and ended. */
-const settle = (min) => page.waitForFunction((m) => {
-  const b = document.body.dataset;
-  return Number(b.started) >= m && b.done === b.started && (b.state === 'idle' || b.state === 'error');
-}, min, { timeout: 180_000, polling: 100 });
+const settle = (min) => settled(page, 180_000, min);
 const text = (id) => page.$eval(`#${id}`, (el) => el.textContent);
 const started = () => page.evaluate(() => Number(document.body.dataset.started));
 
 before(async () => {
-  let url;
-  ({ child: server, url } = await startServer(ROOT));
-  browser = await launchChromium();
-  page = await browser.newPage();
-  page.on('pageerror', (e) => pageErrors.push(String(e)));
-  await page.goto(url);
+  session = await startBrowser(ROOT);
+  ({ page } = await openPage(session, { errors: pageErrors }));
   await settle(1);
 });
 
 after(async () => {
-  await browser?.close();
-  server?.kill();
+  await session?.close();
   fs.rmSync(TMP, { recursive: true, force: true });
 });
 
@@ -102,7 +93,7 @@ test('a file over 4 MiB is read in chunks by the worker: it loads, and a bad cel
 test('a browser without WebAssembly SIMD is told so instead of a compile error', async () => {
   // The build uses simd128; here the page sees an engine that refuses it (validate false,
   // compilation failing as an old engine's would).
-  const old = await browser.newPage();
+  const old = await session.browser.newPage();
   await old.addInitScript(() => {
     const refuse = () => Promise.reject(new WebAssembly.CompileError('invalid opcode 0xfd'));
     WebAssembly.validate = () => false;

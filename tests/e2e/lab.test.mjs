@@ -56,9 +56,10 @@ const markPixels = () => page.$eval('#performance-canvas', (c) => {
   return n;
 });
 
-/** gait-integral's curl for the page's analysis and a --gait argument. */
-function cliCurl(gait) {
-  const params = JSON.parse(page.analysis);
+/** gait-integral's curl for a --gait argument on the page's analysis (by default the one
+ *  set up before the tests). */
+function cliCurl(gait, analysis = page.analysis) {
+  const params = JSON.parse(analysis);
   const args = ['gait-integral', '--gait', gait];
   for (const [k, v] of Object.entries(params)) args.push(`--${k.replace(/_/g, '-')}`, String(v));
   const r = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), ...args], { encoding: 'utf8' });
@@ -199,12 +200,18 @@ test('granular update: the progress bar advances by rows, and cancel leaves the 
 });
 
 // The longest main-thread task of this update is measured by scripts/bench-page.mjs
-// (bench/PAGE.md), not asserted here: a loaded machine would fail any fixed bound.
-test('a whole granular update lands on the 21 × 21 grid', async () => {
+// (bench/PAGE.md), not asserted here: a loaded machine would fail any fixed bound. What the
+// update computed is: the gait's Δ on the new 21 × 21 granular field is gait-integral's.
+test('a whole granular update lands on the 21 × 21 grid, with the CLI\'s numbers', async () => {
   await change('grid', 21);
   await settle();
-  assert.match(await page.evaluate(() => document.body.dataset.analysis), /granular-subsurface/);
+  const analysis = await page.evaluate(() => document.body.dataset.analysis);
+  assert.equal(JSON.parse(analysis).substrate, 'granular-subsurface');
+  assert.equal(JSON.parse(analysis).grid, 21);
   assert.equal(await page.$eval('#height-grid', (el) => el.textContent.includes('21')), true);
+  const spec = JSON.parse(await page.$eval('#height-canvas', (el) => el.dataset.gait));
+  assert.equal(spec.kind, 'offset');
+  assertClose(await shown(), cliCurl(`offset:${spec.amplitude},${spec.offset}`, analysis), 'granular update');
 });
 
 test('bare sidewinding: the ambiguity search runs in the pool and finds the CLI\'s nodes', async () => {

@@ -5,11 +5,12 @@
 // Needs `make build`. Run: node --test tests/e2e/
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
-import { changedFrom, docImage, launchChromium, pixels, startServer } from './browser.mjs';
+import { changedFrom, docImage, openPage, pixels, settled, startBrowser } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const WORMPOSE = path.join(ROOT, '..', 'shared', 'data', 'wormpose_sample_skeletons', 'skeletons_long.csv');
@@ -21,9 +22,7 @@ const SETTLE_MS = 180_000;
 const PRESETS = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js')).presets();
 const SUBSTRATES = ['viscous', 'granular-subsurface', 'granular-surface', 'coulomb', 'sidewinding'];
 
-let server;
-let url;
-let browser;
+let session;
 let page;
 const consoleErrors = [];
 const pageErrors = [];
@@ -40,10 +39,7 @@ const counters = () => page.evaluate(() => ({
 
 /** Wait until at least `minStarted` jobs have started and all of them have ended. */
 async function settle(minStarted, { allowError = false } = {}) {
-  await page.waitForFunction((min) => {
-    const b = document.body.dataset;
-    return Number(b.started) >= min && b.done === b.started && (b.state === 'idle' || b.state === 'error');
-  }, minStarted, { timeout: SETTLE_MS, polling: 100 });
+  await settled(page, SETTLE_MS, minStarted);
   const c = await counters();
   if (!allowError) assert.equal(c.state, 'idle', `page shows errors: ${c.errors}`);
   return c;
@@ -54,12 +50,10 @@ const inputValue = (id) => page.$eval(`#${id}`, (el) => el.value);
 const updateMs = () => page.evaluate(() => Number(document.body.dataset.msUpdate));
 const text = (id) => page.$eval(`#${id}`, (el) => el.textContent);
 
-const inkedPixels = (id) => pixels(page, id);
-
 const redrawn = async (id, hash) => { await changedFrom(page, id, hash, SETTLE_MS); return assertDrawn(id); };
 
 async function assertDrawn(id) {
-  const p = await inkedPixels(id);
+  const p = await pixels(page, id);
   assert.ok(p.width > 100 && p.height > 100, `${id} has a real size: ${p.width}x${p.height}`);
   assert.ok(Math.abs(p.width - Math.round(p.cssWidth * DPR)) <= 1, `${id} backing store is CSS width x DPR (${p.width} vs ${p.cssWidth}x${DPR})`);
   assert.ok(p.inked > 0.01 * p.total, `${id} has drawn pixels: ${p.inked} of ${p.total}`);
@@ -68,25 +62,26 @@ async function assertDrawn(id) {
 
 before(async () => {
   fs.mkdirSync(ARTIFACTS, { recursive: true });
-  ({ child: server, url } = await startServer(ROOT));
-  browser = await launchChromium();
-  const context = await browser.newContext({ viewport: { width: 1440, height: 1000 }, deviceScaleFactor: DPR });
-  page = await context.newPage();
-  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
-  page.on('pageerror', (e) => pageErrors.push(String(e)));
-  page.on('response', (r) => { if (r.status() >= 400) badResponses.push(`${r.status()} ${r.url()}`); });
-  page.on('requestfailed', (r) => badResponses.push(`failed ${r.url()}: ${r.failure()?.errorText}`));
+  session = await startBrowser(ROOT);
+  // The page loads in the first test, which checks the first view.
+  ({ page } = await openPage(session, {
+    context: { viewport: { width: 1440, height: 1000 }, deviceScaleFactor: DPR },
+    errors: pageErrors,
+    beforeGoto: (p) => {
+      p.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+      p.on('response', (r) => { if (r.status() >= 400) badResponses.push(`${r.status()} ${r.url()}`); });
+      p.on('requestfailed', (r) => badResponses.push(`failed ${r.url()}: ${r.failure()?.errorText}`));
+    },
+  }));
 });
 
 after(async () => {
   // The final state, for looking at failures (tests/e2e/artifacts is git-ignored).
   if (page) await page.screenshot({ path: path.join(ARTIFACTS, 'final.png'), fullPage: true }).catch(() => {});
-  await browser?.close();
-  server?.kill();
+  await session?.close();
 });
 
 test('first load shows the built-in example: three plots and their numbers', async () => {
-  await page.goto(url);
   // wasm, pca, analysis, rft
   await settle(4);
   for (const id of ['modes-canvas', 'height-canvas', 'performance-canvas']) await assertDrawn(id);
@@ -123,7 +118,7 @@ test('first load shows the built-in example: three plots and their numbers', asy
 });
 
 test('the height component control redraws the heatmap', async () => {
-  const before = await inkedPixels('height-canvas');
+  const before = await pixels(page, 'height-canvas');
   await page.selectOption('#component', 'theta');
   const afterTheta = await redrawn('height-canvas', before.hash);
   assert.notEqual(afterTheta.hash, before.hash, 'theta heatmap differs from x');
@@ -280,9 +275,9 @@ test('frame mpc shows beta components, DA draws, and bracket reaches predict', a
   assert.match(await text('height-mpc'), /mpc: \d+ \+ \d+ CG iterations/);
   assert.equal(await text('predict-frame'), 'mpc');
   assert.ok(await page.$eval('option[value="beta.theta"]', (o) => !o.disabled), 'beta enabled in mpc');
-  const x = await inkedPixels('height-canvas');
+  const x = await pixels(page, 'height-canvas');
   for (const component of ['beta.x', 'beta.theta', 'total.theta']) {
-    const shown = (await inkedPixels('height-canvas')).hash;
+    const shown = (await pixels(page, 'height-canvas')).hash;
     await page.selectOption('#component', component);
     const p = await redrawn('height-canvas', shown);
     assert.notEqual(p.hash, x.hash, `${component} differs from x`);
@@ -393,7 +388,6 @@ test('the page sweep and the CLI sweep give the same numbers', async () => {
   });
   const shown = JSON.parse(await page.$eval('#sweep-solver', (el) => el.dataset.points));
   const step = shown[1][0] - shown[0][0];
-  const { spawnSync } = await import('node:child_process');
   const run = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), 'sweep', ...model.flags,
     '--offset', model.offset, '--amplitudes', `${shown[0][0]}:${shown.at(-1)[0]}:${step}`], { encoding: 'utf8' });
   assert.equal(run.status, 0, run.stderr);

@@ -6,33 +6,25 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, settled, startServer } from './browser.mjs';
+import { openPage, settled, startBrowser } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const SETTLE_MS = 180_000;
 const TARGET_PX = 40;
 
-let server;
-let browser;
+let session;
 let page;
 const pageErrors = [];
 
 before(async () => {
-  let url;
-  ({ child: server, url } = await startServer(ROOT));
-  browser = await launchChromium();
-  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
-  page = await context.newPage();
-  page.on('pageerror', (e) => pageErrors.push(String(e)));
-  await page.goto(url);
+  session = await startBrowser(ROOT);
+  const context = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true };
+  ({ page } = await openPage(session, { context, errors: pageErrors }));
   const s = await settled(page, SETTLE_MS);
   assert.equal(s.state, 'idle', s.errors);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.kill();
-});
+after(() => session?.close());
 
 test('at 390 px the page is one column with no horizontal overflow', async () => {
   const m = await page.evaluate(() => {

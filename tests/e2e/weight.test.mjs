@@ -9,40 +9,36 @@ import http from 'node:http';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, settled, startServer } from './browser.mjs';
+import { openPage, settled, startBrowser } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const SETTLE_MS = 180_000;
-// The target of the page issue: a first visit within 1.5 MB (the wasm alone is 1.3 MB raw).
+// The page's weight target: a first visit within 1.5 MB (the wasm alone is 1.3 MB raw).
 const BUDGET = 1.5e6;
 
-let server;
-let url;
-let browser;
+let session;
 
 before(async () => {
-  ({ child: server, url } = await startServer(ROOT));
-  browser = await launchChromium();
+  session = await startBrowser(ROOT);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.kill();
-});
+after(() => session?.close());
 
 /** Opens the page in a fresh context; resolves to {page, context, responses} once settled. */
 async function visit(context) {
-  const page = await context.newPage();
   const responses = [];
-  page.on('requestfinished', async (req) => {
-    const sizes = await req.sizes().catch(() => null);
-    const res = await req.response().catch(() => null);
-    if (sizes && res) responses.push({ url: req.url(), status: res.status(), bytes: sizes.responseBodySize + sizes.responseHeadersSize, encoding: (await res.allHeaders())['content-encoding'] ?? '' });
+  let t0;
+  const { page, errors } = await openPage(session, {
+    context,
+    beforeGoto: (p) => {
+      p.on('requestfinished', async (req) => {
+        const sizes = await req.sizes().catch(() => null);
+        const res = await req.response().catch(() => null);
+        if (sizes && res) responses.push({ url: req.url(), status: res.status(), bytes: sizes.responseBodySize + sizes.responseHeadersSize, encoding: (await res.allHeaders())['content-encoding'] ?? '' });
+      });
+      t0 = Date.now();
+    },
   });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  const t0 = Date.now();
-  await page.goto(url);
   await page.waitForFunction(() => document.getElementById('height-canvas').dataset.plot, null, { timeout: SETTLE_MS });
   const firstPlotMs = Date.now() - t0;
   const s = await settled(page, SETTLE_MS);
@@ -50,7 +46,7 @@ async function visit(context) {
 }
 
 test('a first visit transfers the wasm once, compressed, within the budget', async () => {
-  const context = await browser.newContext({ serviceWorkers: 'block' });
+  const context = await session.browser.newContext({ serviceWorkers: 'block' });
   const v = await visit(context);
   assert.equal(v.state.state, 'idle', v.state.errors);
   const wasm = v.responses.filter((r) => r.url.endsWith('.wasm'));
@@ -66,7 +62,7 @@ test('a first visit transfers the wasm once, compressed, within the budget', asy
 /** A raw GET of `rel` with `headers`: {status, headers, bytes} (node's http: no decoding). */
 function get(rel, headers = {}) {
   return new Promise((resolve, reject) => {
-    http.get(new URL(rel, url), { headers }, (res) => {
+    http.get(new URL(rel, session.url), { headers }, (res) => {
       const parts = [];
       res.on('data', (d) => parts.push(d));
       res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, bytes: Buffer.concat(parts) }));
@@ -93,37 +89,36 @@ test('the server sends validators and answers them with 304, and compresses as a
 });
 
 test('the first plot at 10 Mbit/s (throttled) is printed for bench/PAGE.md', async () => {
-  const context = await browser.newContext({ serviceWorkers: 'block' });
-  const page = await context.newPage();
-  const cdp = await context.newCDPSession(page);
-  await cdp.send('Network.enable');
-  // 10 Mbit/s down, 5 up, 40 ms round trip; the cache off, as for a first visit.
-  await cdp.send('Network.emulateNetworkConditions', { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 });
-  await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
-  const t0 = Date.now();
-  await page.goto(url);
+  let t0;
+  const { page, context } = await openPage(session, {
+    context: { serviceWorkers: 'block' },
+    beforeGoto: async (p) => {
+      const cdp = await p.context().newCDPSession(p);
+      await cdp.send('Network.enable');
+      // 10 Mbit/s down, 5 up, 40 ms round trip; the cache off, as for a first visit.
+      await cdp.send('Network.emulateNetworkConditions', { offline: false, latency: 40, downloadThroughput: 10e6 / 8, uploadThroughput: 5e6 / 8 });
+      await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
+      t0 = Date.now();
+    },
+  });
   await page.waitForFunction(() => document.getElementById('height-canvas').dataset.plot, null, { timeout: SETTLE_MS });
   console.log(`first plot at 10 Mbit/s: ${Date.now() - t0} ms`);
   await context.close();
 });
 
 test('a second visit works offline (service worker)', async () => {
-  const context = await browser.newContext();
+  const context = await session.browser.newContext();
   const first = await visit(context);
   assert.equal(first.state.state, 'idle', first.state.errors);
   await first.page.waitForFunction(() => Number(document.body.dataset.offline) > 0, null, { timeout: SETTLE_MS });
   // The server goes away: every request of the second visit must be answered by the cache.
-  server.kill();
-  await new Promise((r) => server.once('exit', r));
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(url);
+  session.server.kill();
+  await new Promise((r) => session.server.once('exit', r));
+  const { page, errors } = await openPage(session, { context });
   const s = await settled(page, SETTLE_MS);
   assert.equal(s.state, 'idle', s.errors);
   assert.ok(await page.$eval('#height-canvas', (el) => Boolean(el.dataset.plot)), 'the height map is drawn');
   assert.match(await page.$eval('#gm-dx', (el) => el.dataset.value), /^\d/);
   assert.deepEqual(errors, []);
-  server = null;
   await context.close();
 });

@@ -186,7 +186,7 @@ impl HeightField {
 /// grid and tells a gait that left the grid by it.
 #[wasm_bindgen]
 pub fn gait_extent(gait: JsValue) -> Result<f64, JsError> {
-    Ok(crate::geometry::maps::extent(gait_of(gait)?.as_ref()))
+    Ok(crate::shape::extent::extent(gait_of(gait)?.as_ref()))
 }
 
 /// `gait_path(gait, samples)` → `Float64Array(2 · n)`, the gait's points (w1, w2) interleaved
@@ -203,7 +203,7 @@ pub fn gait_path(gait: JsValue, samples: usize) -> Result<js_sys::Float64Array, 
     }
     let points: Vec<f64> = match gait.vertices() {
         Some(v) => v.iter().flatten().copied().collect(),
-        None => crate::geometry::gait::phases(gait.as_ref(), samples)
+        None => crate::shape::gait::phases(gait.as_ref(), samples)
             .into_iter()
             .flat_map(|t| gait.shape(t))
             .collect(),

@@ -1,5 +1,5 @@
 // The work budget on the page (issue 11): before a connection grid is sampled, the bindings'
-// `work(command, params, vary)` (crate/src/bindings/work.rs, crate/src/geometry/budget.rs)
+// `work(command, params, vary)` (crate/src/bindings/work.rs, crate/src/analysis/budget.rs)
 // estimates grid² × directions × segments; beyond the limit the page asks first, for the main
 // analysis and for every worker-run panel (optimiser, curves, decomposition, band) alike. An
 // answer holds for that panel and that amount of work (grids, grid, directions, segments)

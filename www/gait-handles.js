@@ -1,6 +1,6 @@
 // Gait handles on the height-function panel: the gait as something you drag or draw.
 //
-// Modes (the gait as the bindings' GaitSpec, crate/src/geometry/maps.rs):
+// Modes (the gait as the bindings' GaitSpec, crate/src/analysis/maps.rs):
 //   circle   : centre (x_c, y_c) and radius ρ, w = (ρ sin t + x_c, ρ cos t + y_c) (the paper's
 //              offset circle when y_c = 0: `offset` spec with amplitude ρ + |x_c|);
 //   ellipse  : centre, semi-axes a, b and rotation φ, w = c + R(φ)(a sin t, b cos t);

@@ -1,5 +1,5 @@
 // Issue 11 through the CLI and the node bindings: the work budget (W = grid² × directions ×
-// segments, crate/src/geometry/budget.rs) refuses a run beyond the limit before any solve,
+// segments, crate/src/analysis/budget.rs) refuses a run beyond the limit before any solve,
 // with exit 2 and a message naming the estimate, the limit and `--force`; and `height` and
 // `predict` list the failed (masked) and ambiguous grid nodes as [w1, w2].
 //
@@ -92,7 +92,7 @@ test('the sidewinder preset with the printed b = 0.5 lists its ambiguous nodes, 
 });
 
 test('work knows every command that samples a grid, and refuses as the command would before any solve', () => {
-  // W = m² × D × N (crate/src/geometry/budget.rs): a nonlinear law fits D = 8 directions by
+  // W = m² × D × N (crate/src/analysis/budget.rs): a nonlinear law fits D = 8 directions by
   // default, N = 100 segments; connection is one node.
   const law = { substrate: 'granular-surface', grid: 21 };
   const grid = 21 * 21 * 8 * 100;

@@ -55,7 +55,7 @@ test('bands assembled by Analysis equal the serial height() grid bit for bit (no
 });
 
 // Bare sidewinding at 1.5 waves has 38 ambiguous nodes on 21 × 21 over ±12 (the count the
-// serial search finds; see crate/src/physics/branches.rs): their flood's cold solves run in the
+// serial search finds; see crate/src/physics/ambiguity.rs): their flood's cold solves run in the
 // pool (Assembly, www/assemble.js), in rounds split over the threads, and must give the same
 // nodes, field and solver tally as the search done in one thread.
 test('height with ambiguous nodes: --threads 2 prints the bytes of --threads 1 (flood in the pool)', () => {

@@ -21,6 +21,6 @@ export function load() {
 /** The catalogue of substrates (crate/src/physics/substrate.rs), or null without a build. */
 export const CATALOGUE = bindings ? bindings.substrates() : null;
 
-/** The shared analysis options' defaults and the work limit (crate/src/geometry/options.rs,
+/** The shared analysis options' defaults and the work limit (crate/src/analysis/options.rs,
  *  budget.rs), or null without a build. */
 export const OPTIONS = bindings ? bindings.analysis_options() : null;

@@ -1,5 +1,5 @@
 // Uncertainty band of the performance curve (issue 12): the curve's min–max over one varied
-// input (bindings `curve_band`, crate/src/geometry/bands.rs; the numbers of the CLI's
+// input (bindings `curve_band`, crate/src/analysis/bands.rs; the numbers of the CLI's
 // `curve --vary NAME=lo:hi[:k]`), shaded behind the geometric curve (grey) and the direct-RFT
 // markers (red). The choices are the paper's ranges that the presets carry (Tables S1/S2:
 // n ± sd, μ ± sd; Fig. 6E: the worm's drag ratio 1.5–2.5): the chosen preset's, or without a

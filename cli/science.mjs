@@ -47,7 +47,7 @@ function predictWith(g, run, p) {
  *  bindings would once they start; returns `w`. */
 export function refuseBeyond(w, force) {
   if (w && w.within === false && !force) {
-    // The bindings' own wording (geometry/budget.rs), which they give once a run starts.
+    // The bindings' own wording (analysis/budget.rs), which they give once a run starts.
     const limit = w.limit.toExponential(1).replace('+', '');
     const seconds = Math.round((w.seconds * w.limit) / w.estimate);
     throw new Error(`invalid parameter \`grid\`: ${w.summary}: beyond the limit of ${limit} units (up to ${seconds} s); reduce \`grid\` (or \`directions\`, \`segments\`), or set \`force: true\` (\`--force\` in the CLI) to run it anyway`);

@@ -32,7 +32,7 @@ function pathOf(gp, g) {
 
 /** The circle of the amplitude/offset controls as a handles state: the offset circle of
  *  outer extent `amplitude` about (offset, 0), radius ρ = amplitude − |offset| (the inverse
- *  of `gaitSpec`, crate/src/geometry/gait.rs `Circle`). */
+ *  of `gaitSpec`, crate/src/shape/gait.rs `Circle`). */
 export function circleState({ amplitude, offset }) {
   return { mode: 'circle', center: [offset, 0], radius: amplitude - Math.abs(offset) };
 }

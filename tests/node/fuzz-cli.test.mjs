@@ -26,7 +26,7 @@ test('every command line of the regression corpus keeps the contract (check and 
 test('the regression corpus is refused naming what is wrong', () => {
   const message = (i) => execute(argvOf(CORPUS[i])).message;
   // Counts beyond 2^53 are refused by the parser, which names the flag.
-  // The grid's real range, 5..401 (geometry/grid.rs GRID_NODES via the bindings' analysis_options).
+  // The grid's real range, 5..401 (shape/grid.rs GRID_NODES via the bindings' analysis_options).
   assert.match(message(0), /^invalid value for --grid: 18446744073709551616 \(must be an integer in 5\.\.401\)$/);
   // A value with a newline is quoted, so the message stays one line.
   assert.match(message(1), /^invalid value for --segments: "5\\n" \(must be in \[8, 2000\]/);

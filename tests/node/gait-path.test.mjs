@@ -1,5 +1,5 @@
 // The gait bindings the page draws and sizes its grid with (bindings/geometry.rs
-// `gait_path`, `gait_extent`, calling crate/src/geometry/gait.rs and maps.rs `extent`),
+// `gait_path`, `gait_extent`, calling crate/src/shape/gait.rs and shape/extent.rs),
 // through the node build of the wasm. Expected values from the gaits' own definitions:
 //   offset circle  w = (ρ sin t + x_c, ρ cos t), ρ = r − |x_c|   (extent r, at t = π/2)
 //   ellipse        w = c + R(φ)(a sin t, b cos t)

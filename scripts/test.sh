@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Run every test of geophase, one timed step after another, and print a summary.
 # Exits non-zero if any step fails. Steps (names for GEOPHASE_TEST_STEPS, space separated):
-#   native   cargo test --workspace, then cargo doc with -D warnings     (native Rust)
-#   wasm-node    cargo test --target wasm32-unknown-unknown -p geophase  (wasm-bindgen tests in node), then its cargo doc with -D warnings
+#   native   cargo fmt --check (workspace and fuzz/), cargo clippy --all-targets -D warnings,
+#            cargo test --workspace, then cargo doc with -D warnings     (native Rust)
+#   wasm-node    cargo clippy for wasm32 (the bindings) with -D warnings, then
+#                cargo test --target wasm32-unknown-unknown -p geophase  (wasm-bindgen tests in node), then its cargo doc with -D warnings
 #   wasm-browser the same in headless Chromium (WASM_BINDGEN_USE_BROWSER=1)
 #   wasm-pack    wasm-pack test --headless --chrome crate
 #   cli      node --test tests/node/      (the node CLI, against www/pkg-node)
@@ -23,9 +25,14 @@ export RUNNER=CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER
 run_setup()        { bash scripts/setup.sh test; }
 run_build()        { bash scripts/build.sh; }
 
-run_native()       { cargo test --workspace --no-fail-fast \
+# fmt and clippy run first, so that a formatting or lint failure stops the step before the
+# much longer tests.
+run_native()       { cargo fmt --all --check && (cd fuzz && cargo fmt --check) \
+                       && cargo clippy --workspace --all-targets -- -D warnings \
+                       && cargo test --workspace --no-fail-fast \
                        && RUSTDOCFLAGS="-D warnings" cargo doc -p geophase --no-deps; }
-run_wasm-node()    { env "$RUNNER=wasm-bindgen-test-runner" \
+run_wasm-node()    { cargo clippy --target wasm32-unknown-unknown -p geophase --lib --tests -- -D warnings \
+                       && env "$RUNNER=wasm-bindgen-test-runner" \
                        cargo test --target wasm32-unknown-unknown -p geophase --no-fail-fast \
                        && RUSTDOCFLAGS="-D warnings" cargo doc -p geophase --no-deps --target wasm32-unknown-unknown; }
 run_wasm-browser() { env "$RUNNER=wasm-bindgen-test-runner" WASM_BINDGEN_USE_BROWSER=1 \

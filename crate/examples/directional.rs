@@ -33,10 +33,7 @@ fn main() {
         head.iter().map(|_| "---").collect::<Vec<_>>().join("|")
     );
     for name in names {
-        let preset = presets()
-            .into_iter()
-            .find(|p| p.name == name)
-            .expect("preset");
+        let preset = presets().iter().find(|p| p.name == name).expect("preset");
         let params = ModelParams {
             preset: Some(name.clone()),
             ..Default::default()

@@ -1,4 +1,4 @@
-//! Physics tests from theory for every force law (issue 4): symmetry, reparametrisation and
+//! Physics tests from theory for every force law: symmetry, reparametrisation and
 //! scale invariance, exactness of the regression for linear laws, solver residuals, validation.
 
 use geophase::geometry::{predict, AnalysisOptions, Circle, Gait, PredictParams};
@@ -589,7 +589,9 @@ fn coulomb_and_granular_surface_do_not_depend_on_their_force_scale() {
         .chain([0, 40, 80, 120, 150].map(|k| (format!("granular-surface k = {k}"), surface(k))))
         .collect();
     let gait = Circle::new(6.0, 0.0).unwrap();
-    let mut reference: Option<(&str, [[f64; 2]; 3], [f64; 3])> = None;
+    // The first case of each law: (law, A at the probe shape, net displacement of the gait).
+    type Reference = (&'static str, [[f64; 2]; 3], [f64; 3]);
+    let mut reference: Option<Reference> = None;
     for (name, p) in &cases {
         let s = p.build().unwrap();
         let mut st = SolverStats::default();

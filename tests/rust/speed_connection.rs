@@ -1,5 +1,6 @@
 //! The connection A(α) of every preset on its default `predict` grid against values saved
-//! before the speed work of issue 10 (`tests/reference/connection_presets.json`).
+//! before the solver was made faster (`tests/reference/connection_presets.json`), so that no
+//! speed-up can change the numbers.
 //!
 //! Grid: `predict`'s default, 51 × 51 nodes on [−R, R]², R = 1.2 × the preset's amplitude
 //! ([`predict::RANGE_MARGIN`], [`predict::DEFAULT_GRID`]). Saved: every node with even i and
@@ -237,21 +238,20 @@ fn halved_regression_of_odd_laws_equals_the_full_one() {
             assert_eq!(st.failures, 0);
             let mut full = [[0.0; 2]; 3];
             for (dir, xi) in dirs.iter().zip(&xis) {
-                for r in 0..3 {
-                    for c in 0..2 {
-                        full[r][c] += 2.0 / k as f64 * xi[r] * dir[c];
+                for (row, x) in full.iter_mut().zip(xi) {
+                    for (entry, d) in row.iter_mut().zip(dir) {
+                        *entry += 2.0 / k as f64 * x * d;
                     }
                 }
             }
             let scale = full.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
-            for r in 0..3 {
-                for c in 0..2 {
-                    let err = (halved.a[r][c] - full[r][c]).abs() / scale;
+            for (r, row) in full.iter().enumerate() {
+                for (c, &want) in row.iter().enumerate() {
+                    let err = (halved.a[r][c] - want).abs() / scale;
                     assert!(
                         err < 1e-9,
-                        "{name} {alpha:?} A[{r}][{c}]: {} vs {} ({err:.1e})",
+                        "{name} {alpha:?} A[{r}][{c}]: {} vs {want} ({err:.1e})",
                         halved.a[r][c],
-                        full[r][c]
                     );
                 }
             }
@@ -259,7 +259,7 @@ fn halved_regression_of_odd_laws_equals_the_full_one() {
     }
 }
 
-/// Issue 11: `predict --substrate granular-subsurface --depth 1e308 --amplitude 5 --grid 11`
+/// `predict --substrate granular-subsurface --depth 1e308 --amplitude 5 --grid 11`
 /// overflows every force, so every solve fails; the grid must be refused naming `depth`, not
 /// returned with viscous numbers.
 #[test]

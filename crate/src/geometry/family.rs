@@ -88,13 +88,12 @@ mod tests {
         let b = family_connection(&field, [1.25, 0.0]).unwrap();
         for n in 0..81 {
             let a = field.linear_part(n);
-            for r in 0..3 {
-                for c in 0..2 {
+            for (r, row) in a.iter().enumerate() {
+                for (c, &want) in row.iter().enumerate() {
                     let v = b.entries[r][c].values()[n];
                     assert!(
-                        (v - a[r][c]).abs() < 1e-14 * a[r][c].abs().max(1e-3),
-                        "{n} {r} {c}: {v} {}",
-                        a[r][c]
+                        (v - want).abs() < 1e-14 * want.abs().max(1e-3),
+                        "{n} {r} {c}: {v} {want}"
                     );
                 }
             }

@@ -19,7 +19,7 @@
 //!    the linearity ansatz and non-commutativity), `bands` (uncertainty bands over parameter
 //!    ranges) and `track` (the sidewinding track angle and contact fraction);
 //! 10. `calibrate`: the substrate parameter at which direct RFT of a measured template moves
-//!    the body as far per cycle as the animal did.
+//!     the body as far per cycle as the animal did.
 //!
 //! Units: w dimensionless (κλ_s); x, y in BL and θ in rad per cycle. Fields are row-major,
 //! index i·m + j with i the w₁ index.

@@ -139,6 +139,10 @@ fn between(a: f64, b: f64) -> f64 {
     d.min(std::f64::consts::PI - d).to_degrees()
 }
 
+/// A track being laid: its points, and the node range of its patch at the previous step
+/// (`None` once the patch has lifted).
+type Track = (Vec<[f64; 2]>, Option<(usize, usize)>);
+
 /// The track angle of a body in the world (module doc).
 pub fn measure(body: &WorldBody) -> MeasuredTrack {
     let steps = body.positions.len();
@@ -160,7 +164,7 @@ pub fn measure(body: &WorldBody) -> MeasuredTrack {
         / steps.max(1) as f64;
     let threshold = STATIC_FRACTION * mean_speed;
     // Tracks: points, and the node range of their patch at the previous step.
-    let mut tracks: Vec<(Vec<[f64; 2]>, Option<(usize, usize)>)> = Vec::new();
+    let mut tracks: Vec<Track> = Vec::new();
     for k in 0..steps {
         let is_static = |i: usize| body.contact[k][i] >= CONTACT && speed(k, i) < threshold;
         let mut patches = Vec::new();

@@ -44,7 +44,7 @@ pub struct Facts<'a> {
 pub fn warnings(facts: &Facts) -> Vec<String> {
     let mut out = Vec::new();
     for (k, f) in facts.fits.iter().enumerate().take(2) {
-        if !(f.r2 >= MIN_R2) {
+        if f.r2.is_nan() || f.r2 < MIN_R2 {
             out.push(format!(
                 "mode {} sine fit r² = {:.2} < {MIN_R2}: not an undulatory midline? (body parts of a non-undulating animal, or points out of order)",
                 k + 1,

@@ -195,7 +195,9 @@ mod tests {
     fn nodes_mirror_through_the_grid_centre() {
         assert_eq!(mirror_node(5, 0), 24);
         assert_eq!(mirror_node(5, 12), 12);
-        assert_eq!(mirror_node(4, 1 * 4 + 3), 2 * 4);
+        // Row 1, column 3 of a 4 × 4 grid goes to row 2, column 0.
+        let m = 4;
+        assert_eq!(mirror_node(m, m + 3), 2 * m);
         assert_eq!(source_node(&(2..5), 5, 3), 21);
         assert_eq!(source_node(&(2..5), 5, 13), 13);
         let mut v = [1.0, -2.0, 3.0, 4.0, 5.0, 6.0, 0.1];

@@ -73,7 +73,16 @@ fn same_pca(a: &str, b: &str) {
 fn every_shared_hdf5_file_loads_or_is_refused_with_a_reason() {
     // (file, layout, trials, frames of the first trial, points, units, fps), from the files
     // themselves (h5py listing) and shared/data/README.md.
-    let table: [(&str, &str, usize, usize, usize, &str, Option<f64>); 9] = [
+    type Expected = (
+        &'static str,
+        &'static str,
+        usize,
+        usize,
+        usize,
+        &'static str,
+        Option<f64>,
+    );
+    let table: [Expected; 9] = [
         (
             "dlc_CollectedData_Pranav.h5",
             "DeepLabCut HDF5",

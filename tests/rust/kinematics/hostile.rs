@@ -1,4 +1,4 @@
-//! Hostile inputs (Reliability issue): every file a user might feed the `pca` command by
+//! Hostile inputs: every file a user might feed the `pca` command by
 //! mistake is refused with a message that names the file and says why, or loads, and none
 //! panics. Each case asserts the message it must show; the CLI and the page repeat a subset
 //! (tests/node/hostile.test.mjs, tests/e2e/hostile.test.mjs).
@@ -272,7 +272,7 @@ fn control_characters_are_escaped_in_messages() {
 #[test]
 fn dlc_multi_animal_with_unique_body_parts_under_single() {
     // maDLC: one animal with 4 body parts, and a landmark under the `single` individual.
-    let mut rows = vec![
+    let mut rows = [
         String::from("scorer"),
         String::from("individuals"),
         String::from("bodyparts"),

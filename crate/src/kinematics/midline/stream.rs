@@ -19,16 +19,17 @@ use super::sniff::{self, Kind};
 use super::{read_whole, Format, Loaded, ReadOptions};
 use crate::error::{Error, Result};
 
-/// What is done with the bytes.
+/// What is done with the bytes. The parsers are boxed: they hold their read buffers and
+/// record state (about 1 kB), which the waiting modes need not carry.
 enum Mode {
     /// Holding the head until it tells the format.
     Head,
     /// Gathering the whole file (zip, WCON, JSON, or a file refused by its head).
     Whole,
     /// Parsing long CSV as it arrives.
-    Csv(Records<LongCsv>),
+    Csv(Box<Records<LongCsv>>),
     /// Parsing DeepLabCut CSV as it arrives.
-    Dlc(Records<Dlc>),
+    Dlc(Box<Records<Dlc>>),
 }
 
 /// The chunked reader of one file.
@@ -178,14 +179,14 @@ impl Reader {
                 .format
                 .unwrap_or_else(|| Format::detect(&self.file, text))
             {
-                Format::Csv => Mode::Csv(Records::new(
+                Format::Csv => Mode::Csv(Box::new(Records::new(
                     &self.file,
                     LongCsv::new(&self.file, &self.opts),
-                )),
-                Format::Dlc => Mode::Dlc(Records::new(
+                ))),
+                Format::Dlc => Mode::Dlc(Box::new(Records::new(
                     &self.file,
                     Dlc::new(&self.file, self.opts.min_likelihood),
-                )),
+                ))),
                 Format::Wcon | Format::Json | Format::Hdf5(_) => Mode::Whole,
             },
         )

@@ -31,6 +31,9 @@ pub fn table_path(h5: &H5) -> Option<String> {
         .find(|p| h5.has(p) && h5.attr_string(p, "values_block_0_kind").is_some())
 }
 
+/// A body part and the columns of its x, y and likelihood (`None` where absent).
+type Part = (String, [Option<usize>; 3]);
+
 /// One column's place: its block, its position in the block, and its labels.
 struct Column {
     block: usize,
@@ -97,17 +100,18 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
             ));
         }
         for (pos, l) in labels.into_iter().enumerate() {
-            let (individual, part, coord) =
-                match l.as_slice() {
-                    [_, bp, c] => (String::new(), bp.clone(), c.clone()),
-                    [_, ind, bp, c] => (ind.clone(), bp.clone(), c.clone()),
-                    other => return Err(h5.fail(
+            let (individual, part, coord) = match l.as_slice() {
+                [_, bp, c] => (String::new(), bp.clone(), c.clone()),
+                [_, ind, bp, c] => (ind.clone(), bp.clone(), c.clone()),
+                other => {
+                    return Err(h5.fail(
                         &path,
                         format!(
                             "column label {other:?} is not (scorer, [individual,] bodypart, coord)"
                         ),
-                    )),
-                };
+                    ))
+                }
+            };
             columns.push(Column {
                 block: blocks.len(),
                 pos,
@@ -121,8 +125,8 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
     if columns.is_empty() {
         return Err(h5.fail(&path, "has no value columns"));
     }
-    // (individual, [(body part, [x, y, likelihood] columns)]) in column order.
-    let mut inds: Vec<(String, Vec<(String, [Option<usize>; 3])>)> = Vec::new();
+    // Individuals with their body parts, in column order.
+    let mut inds: Vec<(String, Vec<Part>)> = Vec::new();
     for (c, col) in columns.iter().enumerate() {
         let slot = match col.coord.as_str() {
             "x" => 0,

@@ -147,7 +147,7 @@ impl H5 {
             .read_raw_bytes()
             .map_err(|e| self.fail(path, format!("cannot be read ({e})")))?;
         let size = size as usize;
-        let rows = if size == 0 { 0 } else { bytes.len() / size };
+        let rows = bytes.len().checked_div(size).unwrap_or(0);
         let fields = fields
             .into_iter()
             .map(|f| (f.name, f.byte_offset as usize, f.datatype))

@@ -54,8 +54,8 @@ pub fn read(h5: &H5, skeletons: &str) -> Result<Pose> {
             )
         });
     let mut worms: BTreeMap<i64, Vec<usize>> = BTreeMap::new();
-    for r in 0..t.rows {
-        worms.entry(worm[r] as i64).or_default().push(r);
+    for (r, &w) in worm.iter().enumerate().take(t.rows) {
+        worms.entry(w as i64).or_default().push(r);
     }
     let mut trials = Vec::with_capacity(worms.len());
     for (w, mut rows) in worms {

@@ -38,7 +38,7 @@ for (const [name, p] of [
   ['granular-surface', { substrate: 'granular-surface' }],
   ['coulomb', { substrate: 'coulomb' }],
   // n = 1.5 has a region of a second solution branch, and its ambiguity search;
-  // n = 1 (the default, the configuration) has none.
+  // n = 1 (the default) has none.
   ['sidewinding', { substrate: 'sidewinding', waves: 1.5 }],
   ['sidewinding n = 1', { substrate: 'sidewinding' }],
 ]) {

@@ -28,5 +28,5 @@ fi
 # PCA of 10^5 frames x 100 points from a 272 MiB CSV, through the CLI's chunked reading:
 # CPU time and peak RSS of the whole process (bench/RESULTS.md, "PCA from CSV text").
 node scripts/bench-pca.mjs
-# wasm / native on the same rows and probes (bench/RESULTS.md, session 7).
+# wasm / native on the same rows and probes (bench/RESULTS.md, the "wasm / native" rows).
 node scripts/bench-ratio.mjs

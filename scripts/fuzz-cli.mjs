@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Fuzzer of the CLI's flags (issue 11, "no panic on any input"): generated command lines for
+// Fuzzer of the CLI's flags (no panic on any input: every bad line exits 2): generated command lines for
 // every command, run in-process through the CLI's own parser (www/cli/main.mjs `prepare`) and
 // each command's `check` (the bindings' `work`: every check the command makes before its
 // first solve, without solving), so an execution costs well under a millisecond.

@@ -65,7 +65,8 @@ fn connection(c: &mut Criterion) {
 
 /// Whole grids per law (warm starts along rows, ambiguity probes included, image rows for the
 /// laws without handedness): divide by m² for the cost per grid point as a height function sees
-/// it. 21 × 21 for every law; 51 × 51 and 101 × 101 (issue 10) for the granular laws.
+/// it. 21 × 21 for every law; 51 × 51 and 101 × 101 (the page's
+/// finest grids) for the granular laws.
 fn grids(c: &mut Criterion) {
     let d = ModelParams::default;
     let subsurface = (

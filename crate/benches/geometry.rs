@@ -1,4 +1,4 @@
-//! Geometry benchmarks (issue 5): a 101 × 101 mpc solve, and gait integrals on a ready grid
+//! Geometry benchmarks: a 101 × 101 mpc solve, and gait integrals on a ready grid
 //! (target ≤ 1 ms each in wasm, so dragging a gait stays interactive).
 //!
 //! Run with `cargo bench -p geophase --bench geometry`. The connection is sampled once

@@ -1,5 +1,5 @@
-//! Criterion benchmark of the pooled PCA on 100 000 frames × 100 points (issue 3 target:
-//! under 2 s in wasm, memory below 300 MB). The profiles are serpenoid κλ_s = w₁ sin + w₂ cos
+//! Criterion benchmark of the pooled PCA on 100 000 frames × 100 points (target: under
+//! 2 s in wasm, memory below 300 MB, so that a long recording loads on the page). The profiles are serpenoid κλ_s = w₁ sin + w₂ cos
 //! on a circular gait plus 5 % noise, generated directly (not through midlines) so that the
 //! benchmark times the covariance and the eigen-decomposition only.
 //!

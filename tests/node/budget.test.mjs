@@ -1,4 +1,4 @@
-// Issue 11 through the CLI and the node bindings: the work budget (W = grid² × directions ×
+// The work budget through the CLI and the node bindings: the work budget (W = grid² × directions ×
 // segments, crate/src/geometry/budget.rs) refuses a run beyond the limit before any solve,
 // with exit 2 and a message naming the estimate, the limit and `--force`; and `height` and
 // `predict` list the failed (masked) and ambiguous grid nodes as [w1, w2].
@@ -13,7 +13,7 @@ import { ROOT, cli, json, fails } from './helpers.mjs';
 
 const g = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
 
-// The issue's run at the largest accepted body (segments <= 2000) on a nonlinear law:
+// The run at the largest accepted body (segments <= 2000) on a nonlinear law:
 // W = 401² × 360 × 2000 = 1.16e11, 2300 times the limit of 5e7.
 const HUGE = ['--substrate', 'granular-surface', '--grid', '401', '--directions', '360', '--segments', '2000'];
 const HUGE_PARAMS = { substrate: 'granular-surface', grid: 401, directions: 360, segments: 2000, range: 8 };
@@ -29,7 +29,7 @@ test('a height beyond the work budget is refused with exit 2, the estimate, the 
   assert.match(fails(2, 'curve', ...HUGE, '--kind', 'amplitude', '--from', '1', '--to', '6', '--samples', '3'), REFUSAL);
   assert.match(fails(2, 'sweep', ...HUGE, '--amplitudes', '2:6:2'), REFUSAL);
   assert.match(fails(2, 'optimize', ...HUGE, '--objective', 'x'), REFUSAL);
-  // The issue's literal --segments 5000 is beyond the body's own bound (<= 2000), refused as fast.
+  // --segments 5000 is beyond the body's own bound (<= 2000), refused as fast.
   assert.match(fails(2, 'height', '--substrate', 'viscous', '--grid', '401', '--directions', '360', '--segments', '5000', '--range', '8'), /--segments: 5000 \(must be in \[8, 2000\]/);
 });
 
@@ -83,7 +83,7 @@ test('height and predict list the masked nodes (NaN in the connection) and the a
 });
 
 test('the sidewinder preset with the printed b = 0.5 lists its ambiguous nodes, all below w2 = -4', () => {
-  // Issue 11: with the printed contact b = 0.5 the sidewinder's force balance has several
+  // With the printed contact b = 0.5 the sidewinder's force balance has several
   // solutions below w2 ≈ −4; on 25 nodes over ±10 the ambiguity probes (every 4th node) find
   // that region. (The preset's own b = 7.23, a 34 % mean contact, has none on this grid.)
   const h = json('height', '--preset', 'sidewinder', '--contact-b', '0.5', '--grid', '25', '--range', '10');

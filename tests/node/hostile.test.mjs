@@ -1,4 +1,4 @@
-// Hostile inputs through the CLI (Reliability issue): each is refused with exit 2 and a single
+// Hostile inputs through the CLI: each is refused with exit 2 and a single
 // stderr line that names the file and says why, or loads; none gives exit 1 (a bug).
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';

@@ -24,7 +24,7 @@ test('observe measures the displacement per cycle that direct RFT simulated', ()
   assert.equal(o.frame, 'world');
   // The net motion per cycle is one pose of SE(2) in the body frame; its length is invariant,
   // so the measured centroid displacement must match it up to the noise and the cycle
-  // detection (3 % is the issue's closure tolerance).
+  // detection (3 %: noise and cycle detection each cost about 1 %).
   const rel = Math.abs(o.displacement_per_cycle.mean / made.net.bl - 1);
   assert.ok(rel < 0.03, `${o.displacement_per_cycle.mean} against ${made.net.bl}`);
   assert.ok(o.displacement_per_cycle.n >= 3, `${o.displacement_per_cycle.n} cycles`);
@@ -38,7 +38,7 @@ test('observe measures the displacement per cycle that direct RFT simulated', ()
 
 test('calibrate recovers the drag ratio the midlines were simulated with', () => {
   const c = json('calibrate', worm, '--substrate', 'viscous', '--fit', 'drag_ratio');
-  // Closure: within 5 % of 2 (the issue's tolerance; the template is measured from noisy
+  // Closure: within 5 % of 2 (the template is measured from noisy
   // midlines, so kappa_m lambda_s and n carry a few per cent of error into the fit).
   assert.ok(Math.abs(c.fitted.drag_ratio / 2 - 1) < 0.05, `${c.fitted.drag_ratio}`);
   assert.ok(c.interval[0] <= c.fitted.drag_ratio && c.fitted.drag_ratio <= c.interval[1]);

@@ -1,4 +1,4 @@
-//! Issue 11: the work budget at every command that samples a connection grid, and the failed
+//! The work budget at every command that samples a connection grid, and the failed
 //! (masked) and ambiguous nodes listed in the results.
 //!
 //! The over-budget runs below would take days; each is refused before its first solve, so a
@@ -12,7 +12,7 @@ use geophase::geometry::{
 use geophase::physics::{ConnectionField, ModelParams, SolverStats, Substrate};
 use geophase::Error;
 
-/// The issue's run at the largest accepted body (`segments` ≤ 2000): granular surface, a
+/// The run at the largest accepted body (`segments` ≤ 2000): granular surface, a
 /// nonlinear law, so W = 401² × 360 × 2000 = 1.16 × 10¹¹, 2300 times the limit.
 fn huge() -> (ModelParams, AnalysisOptions) {
     let model = ModelParams {
@@ -225,7 +225,7 @@ fn height_and_predict_list_the_masked_and_ambiguous_nodes_by_coordinates() {
 #[test]
 fn ambiguous_nodes_are_the_sampling_report_as_coordinates() {
     // The sidewinder preset with the printed contact b = 0.5 has several force-balance
-    // solutions below w2 ≈ −4 (issue 11: three for α̇ = ±e₂ at (−1, −8.33)); on 25 nodes over
+    // solutions below w2 ≈ −4 (three for α̇ = ±e₂ at (−1, −8.33)); on 25 nodes over
     // ±10 the probes find that region. (With the preset's b = 7.23 of a 34 % mean contact they
     // find none on this grid.)
     let model = ModelParams {

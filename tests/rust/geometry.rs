@@ -3,7 +3,7 @@
 //! (frames against direct RFT, curves, the optimiser) are in `swimmers.rs`.
 //!
 //! Every tolerance says where it comes from. Printed numbers (run with `--nocapture`) are the
-//! ones quoted in the closing note.
+//! ones quoted in the README's tables.
 
 use geophase::geometry::signed_area;
 use geophase::geometry::{

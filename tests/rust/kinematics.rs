@@ -106,7 +106,7 @@ fn noise_free_serpenoid_gives_sin_cos_pair() {
             rep.lambda_s,
             rep.lambda_s_source
         );
-        // Foundation issue: noise-free serpenoid data → two modes with > 99 % of the variance.
+        // Noise-free serpenoid data → two modes with > 99 % of the variance.
         assert!(vf[0] + vf[1] > 0.99);
         for f in &rep.fit {
             // Fitted n within 2 % of the generating n (brief), with r² near 1.

@@ -28,7 +28,7 @@ fn viscous_gait_five_entries_agree_within_one_percent() {
     // O(h²) grid error (< 0.1 % at 51 nodes). For the centred forward gait dθ = 0 and dy = 0
     // by the body's fore–aft symmetry, so the bracket, the exp map and the group composition
     // only enter at third order in the amplitude; at κ_mλ_s = 3 (half the animal's) they stay
-    // below 1 %, the tolerance.
+    // below 1 %, the bound asked of the prediction at small amplitude.
     let model = ModelParams {
         drag_ratio: Some(1.5),
         waves: Some(0.73),
@@ -313,7 +313,7 @@ fn the_family_height_function_integrates_to_the_directional_line_integral() {
 
 #[test]
 fn sandfish_directional_prediction_recovers_the_body_velocity_integral_and_rft() {
-    // The bar: the directional line integral within 2 % (as a vector) of the
+    // The bar for the directional prediction: the line integral within 2 % (as a vector) of the
     // body-velocity integral with the true ξ, and within 3 % of direct RFT in length, where the
     // linear connection is 22 % short (README table). Grid 41, the default K, local cubic.
     let model = ModelParams {

@@ -3,7 +3,7 @@
 //! optimiser, gait specs and the height maps.
 //!
 //! Every tolerance says where it comes from. Printed numbers (run with `--nocapture`) are the
-//! ones quoted in the closing note.
+//! ones quoted in the README's tables.
 
 use geophase::geometry::{
     curve, gait_integral, height_map, minimum_perturbation, optimize, predict, AnalysisOptions,

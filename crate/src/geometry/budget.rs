@@ -1,4 +1,5 @@
-//! The work budget of a run that samples connection grids (issue 11, "Bounds and budgets").
+//! The work budget of a run that samples connection grids: a run whose cost is out of bounds
+//! is refused before it starts.
 //!
 //! **What it counts.** Sampling A on an m × m grid solves the force balance of
 //! [`crate::physics::solve`] at every node for every fitted shape-velocity direction, and
@@ -15,17 +16,18 @@
 //! upper bound of the work.
 //!
 //! **Why the limit is [`WORK_LIMIT`].** Measured CPU cost per unit of W (bench/RESULTS.md,
-//! session 7: wasm in node, one core, K = 8, N = 100, so 800 units per grid point of a
+//! "The work budget's limit": wasm in node, one core, K = 8, N = 100, so 800 units per grid point of a
 //! nonlinear law): sidewinding at n = 1.5 (the costliest: a second solution branch and its
 //! search) 1.30–1.42 ms per point → 1.8 µs per unit ([`COSTLIEST_SECONDS_PER_UNIT`]), at n = 1
 //! 0.56–0.60 ms → 0.75 µs, granular surface 0.20–0.23 ms → 0.29 µs, Coulomb 0.10 ms →
 //! 0.13 µs, granular subsurface 0.06 ms → 0.08 µs, viscous 0.04–0.05 ms for its 200 units →
-//! 0.25 µs. (Session 3 measured 5.0 µs for sidewinding; the limit was set then.) W = 5 × 10⁷
+//! 0.25 µs. (The limit was chosen when sidewinding cost 5.0 µs per unit; the solver has since
+//! got faster under it.) W = 5 × 10⁷
 //! is then about 1½ minutes of one core for the costliest law, 15 s for the granular surface
 //! and under 15 s for the others, while every default run fits with room (a nonlinear law at
 //! its defaults stays within up to a 249 × 249 grid; the page's grids are 21–41). Beyond it a
 //! run is refused before any solve with the estimate, the limit and what to change, unless
-//! `force` is set; the issue's run at the largest accepted body, `--grid 401 --directions 360
+//! `force` is set; the run at the largest accepted body, `--grid 401 --directions 360
 //! --segments 2000`, is W = 1.2 × 10¹¹: about 2½ days at that rate.
 
 use crate::error::{Error, Result};

@@ -1,6 +1,6 @@
 //! Synthetic serpenoid midlines: the built-in example and the ground truth of the tests.
 //!
-//! Convention of the foundation issue: body length L, s from the head (0) to the tail (L),
+//! Convention (the same in every module): body length L, s from the head (0) to the tail (L),
 //! κ(s,t)·λ_s = w₁ sin(2πns/L + φ) + w₂ cos(2πns/L + φ) with λ_s = L/n, and the gait
 //! w₁ = r sin t + x_c, w₂ = r₂ cos t (r₂ = r unless set), which sends the wave from head to tail. The tangent
 //! angle is integrated in closed form and the positions by Simpson's rule on 4 sub-steps per

@@ -5,7 +5,7 @@
 //!
 //! Ranges are physical bounds, not numerical conveniences: a depth of 10³⁰⁸ cm or 10⁶ waves
 //! on a 100-segment body is refused with the range in the message instead of producing
-//! numbers (issue "Reliability"). Units: lengths of the body in body lengths (BL); depth in
+//! numbers. Units: lengths of the body in body lengths (BL); depth in
 //! cm; forces per unit length in the units of each law (only ratios matter for ξ).
 
 use crate::error::{Error, Result};

@@ -1,4 +1,4 @@
-//! Bad input: every case of the list gets an error naming the file, the line or
+//! Bad input: every structural error of a midline file gets an error naming the file, the line or
 //! record, and the field; partial problems are skipped and counted.
 
 use geophase::kinematics::{analyze, PcaOptions, PcaReport};

@@ -35,7 +35,7 @@ fn circular_gait_gives_template_radius() {
     let tpl = rep.template.clone().flatten().expect("cycles found");
     // Each trial starts at a random phase and turns 6π: 2 full cycles per trial, 3 trials.
     assert_eq!(tpl.cycles, 6);
-    // Issue: template radius within 2 %. The modes are sampled sines with ‖v‖² = N/2, and
+    // Template radius within 2 %. The modes are sampled sines with ‖v‖² = N/2, and
     // the spline/curvature error at 60 raw points is ~1e-4, so 2 % is a loose bound.
     assert!(
         (tpl.radius.mean / 6.0 - 1.0).abs() < 0.02,

@@ -1,4 +1,5 @@
-//! Long CSV reader: one row per (frame, point), the CLI contract of the foundation issue.
+//! Long CSV reader: one row per (frame, point), the simplest format a tracker can write and
+//! the CLI's reference input.
 //!
 //! The header names the columns: `frame` (or `t`/`time` when there is no `frame`), `point`,
 //! the first columns whose names start with `x` and with `y` (else the first other columns

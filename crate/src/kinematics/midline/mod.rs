@@ -6,7 +6,7 @@
 //! the facade can count what it skips. Array layout: `points[j]` is point `j` along the body.
 //!
 //! Readers take the file *text* and its name (for messages) so that they also run in wasm:
-//! [`csv`] (long CSV, the CLI contract of the foundation issue), [`wcon`] (Worm tracker
+//! [`csv`] (long CSV, the CLI's reference input), [`wcon`] (Worm tracker
 //! Commons), [`dlc`] (DeepLabCut) and [`json`] (the project's own format); [`prep`] fills
 //! gaps, orders points head to tail and sets times. [`read_bytes`] takes the raw bytes
 //! instead: [`sniff`] tells what they are (refusing empty, image and binary files by name),
@@ -303,7 +303,7 @@ pub fn select_nodes(loaded: &mut Loaded, wanted: &[String]) -> Result<()> {
     Ok(())
 }
 
-/// Checks a whole trial list for the structural errors the issue lists: fewer than 4
+/// Checks a whole trial list for the structural errors no later stage can recover from: fewer than 4
 /// points per frame, and point counts that differ between frames of one file. Frames
 /// without any point (a `null` frame) are missing, not malformed.
 pub fn check_point_counts(trials: &[Trial]) -> Result<()> {

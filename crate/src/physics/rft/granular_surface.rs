@@ -16,8 +16,8 @@
 //!
 //! f = −c [sgn(v·t) f_t t + sgn(v·n) f_n n] (c = contact) − belly. **Units:** the fit gives the
 //! force (N) on the measured plate at 8 mm depth; we use it as the force per plate length ℓ_p,
-//! and W (default 0.016 N in [`crate::physics::substrates`]) is the weight on the same length, W = m g ℓ_p / L. The paper and
-//! issue do not give ℓ_p; we estimate ℓ_p ≈ 3.8 cm ≈ L/10 for *Ch. occipitalis* from granular
+//! and W (default 0.016 N in [`crate::physics::substrates`]) is the weight on the same length, W = m g ℓ_p / L. The paper does
+//! not give ℓ_p; we estimate ℓ_p ≈ 3.8 cm ≈ L/10 for *Ch. occipitalis* from granular
 //! RFT, where a wall of depth d in glass beads feels α d²/2 ≈ 0.048 N/cm (α ≈ 0.15 N/cm³) against
 //! the fit's 0.18 N at ψ = π/2. The belly force is then ≈ 2 % of the wall force, consistent with
 //! Schiebel et al.'s finding that it barely changes RFT predictions (with W = m g, i.e. ℓ_p = L,

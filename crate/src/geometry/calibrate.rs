@@ -24,6 +24,19 @@ use crate::physics::substrate::param_of;
 
 /// Samples of f over the range before the root is bracketed.
 pub const SAMPLES: usize = 9;
+/// Fraction of the catalogue range by which the search starts inside an open lower bound
+/// (a parameter that must be > 0 is not evaluated at 0; 10⁻⁶ of the range changes no result
+/// beyond the root tolerance).
+const OPEN_BOUND_NUDGE: f64 = 1e-6;
+/// hi/lo above which the samples are spaced logarithmically (evenly spaced samples of a range
+/// over several decades would leave all but one of them in the top decade).
+const LOG_SPACING_RATIO: f64 = 10.0;
+/// Relative bracket width at which the regula falsi stops (10⁻⁶: far below the spread of any
+/// measured displacement, which the interval reports).
+const ROOT_TOLERANCE: f64 = 1e-6;
+/// Regula falsi iterations before giving up: a cap against a misbehaving f, not a tolerance
+/// (the Illinois variant converges superlinearly on a bracketed root).
+const ROOT_ITERATIONS: usize = 100;
 
 /// Inputs of `calibrate`.
 #[derive(Debug, Clone, serde::Deserialize)]
@@ -125,14 +138,15 @@ pub fn calibrate(p: &CalibrateParams) -> Result<Calibration> {
     }
     let gait = Circle::new(p.amplitude, p.offset)?;
     let lowest = if spec.min_exclusive {
-        spec.min + (spec.max - spec.min) * 1e-6
+        spec.min + (spec.max - spec.min) * OPEN_BOUND_NUDGE
     } else {
         spec.min
     };
     let [lo, hi] = p.range.unwrap_or([lowest, spec.max]);
     spec.check(lo)?;
     spec.check(hi)?;
-    if !(lo < hi) {
+    // Both ends are finite here (`check` refuses NaN and infinities).
+    if lo >= hi {
         return Err(Error::param(
             "range",
             format!("needs lo < hi, got {lo}:{hi}"),
@@ -145,7 +159,7 @@ pub fn calibrate(p: &CalibrateParams) -> Result<Calibration> {
         let net = simulate(&swimmer, &gait, DEFAULT_STEPS, &mut SolverStats::default())?.net;
         Ok(net[0])
     };
-    let log = lo > 0.0 && hi / lo > 10.0;
+    let log = lo > 0.0 && hi / lo > LOG_SPACING_RATIO;
     let at = |k: usize| {
         let u = k as f64 / (SAMPLES - 1) as f64;
         if log {
@@ -166,12 +180,12 @@ pub fn calibrate(p: &CalibrateParams) -> Result<Calibration> {
         };
         let (mut a, mut b, mut fa, mut fb) = (xs[k], xs[k + 1], ys[k] - target, ys[k + 1] - target);
         let mut side = 0;
-        for _ in 0..100 {
+        for _ in 0..ROOT_ITERATIONS {
             if fa == 0.0 {
                 return Ok(Some(a));
             }
             let c = (a * fb - b * fa) / (fb - fa);
-            if !c.is_finite() || (b - a).abs() <= 1e-6 * c.abs().max(1e-12) {
+            if !c.is_finite() || (b - a).abs() <= ROOT_TOLERANCE * c.abs().max(1e-12) {
                 return Ok(Some(if c.is_finite() { c } else { 0.5 * (a + b) }));
             }
             let fc = f(c)? - target;

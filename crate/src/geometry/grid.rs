@@ -21,6 +21,11 @@ use std::sync::OnceLock;
 pub const GRID_NODES: (usize, usize) = (5, 401);
 /// Largest half-width R: the node spacing 2R / (m − 1) and every node stay finite.
 pub const MAX_RANGE: f64 = f64::MAX / 2.0;
+/// Allowance of [`Grid::contains`], relative to the grid's width: a point computed on the
+/// boundary (a gait at the range, an axis value lo + i·step) may land a few ulps outside it,
+/// and 10⁻⁹ of the width covers that rounding at any grid size while admitting nothing that
+/// interpolation would have to extrapolate visibly.
+pub const CONTAINS_TOLERANCE: f64 = 1e-9;
 
 /// `m × m` nodes on [lo, hi]².
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,7 +78,7 @@ impl Grid {
 
     /// True when `p` lies in the grid (with a rounding allowance).
     pub fn contains(&self, p: [f64; 2]) -> bool {
-        let eps = 1e-9 * (self.hi - self.lo);
+        let eps = CONTAINS_TOLERANCE * (self.hi - self.lo);
         p.iter().all(|&w| w >= self.lo - eps && w <= self.hi + eps)
     }
 

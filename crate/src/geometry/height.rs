@@ -50,6 +50,10 @@ const GAUSS4: [(f64, f64); 4] = [
 
 /// Masked-area fractions below this are rounding of cancelling row integrals, not area.
 const MASK_ROUNDING: f64 = 1e-9;
+/// A segment whose extent along an axis is below this (in w, κλ_s) crosses no grid line of
+/// that axis: it is parallel to them up to rounding, and dividing by its extent would give
+/// meaningless crossing parameters (grid steps are ≥ 10⁻⁶ in practice).
+const PARALLEL: f64 = 1e-14;
 
 /// Phases used for boundary integrals.
 pub const BOUNDARY_SAMPLES: usize = 720;
@@ -260,7 +264,7 @@ fn crossings(grid: &Grid, p: [f64; 2], q: [f64; 2]) -> Vec<f64> {
     let mut cuts = vec![0.0, 1.0];
     for axis in 0..2 {
         let (a, b) = (p[axis], q[axis]);
-        if (b - a).abs() < 1e-14 {
+        if (b - a).abs() < PARALLEL {
             continue;
         }
         let (k0, k1) = ((a.min(b) - lo) / h, (a.max(b) - lo) / h);

@@ -47,11 +47,20 @@ pub struct MpcParams {
     pub max_iterations: usize,
 }
 
+/// Default CG tolerance: the relative 10⁻¹⁰ the force balance is solved to
+/// ([`crate::physics::solve::TOLERANCE`]), so that β is as precise as the connection it comes
+/// from.
+pub const DEFAULT_TOLERANCE: f64 = 1e-10;
+/// Default CG iteration cap: the preconditioned CG needs O(√m)–O(m) iterations on an m × m
+/// grid (module doc), far fewer than 20 000 at the largest grid (401 nodes a side), so the cap
+/// only stops a solve that does not converge.
+pub const DEFAULT_MAX_ITERATIONS: usize = 20_000;
+
 impl Default for MpcParams {
     fn default() -> Self {
         MpcParams {
-            tolerance: 1e-10,
-            max_iterations: 20_000,
+            tolerance: DEFAULT_TOLERANCE,
+            max_iterations: DEFAULT_MAX_ITERATIONS,
         }
     }
 }

@@ -45,6 +45,16 @@ mod bfgs;
 pub const MAX_ORDER: usize = 4;
 /// Boundary samples of the objective and its gradient.
 pub const SAMPLES: usize = 360;
+/// r(φ) below this fraction of the mean radius p[2] counts as a pinched gait (the polar
+/// parametrisation degenerates as r → 0; 10⁻³ refuses it well before).
+const MIN_RADIUS: f64 = 1e-3;
+/// Penalty stages of the bound: μ starts at [`FIRST_PENALTY`] × max |height| and grows by
+/// [`PENALTY_GROWTH`] per stage (the quadratic-penalty method, Nocedal & Wright §17.1), each
+/// stage a BFGS run from the last one's optimum with a quarter of the iterations. At the last
+/// μ (10⁴ × the height scale) the bound is nearly hard; the final projection makes it exact.
+const PENALTY_STAGES: i32 = 4;
+const FIRST_PENALTY: f64 = 10.0;
+const PENALTY_GROWTH: f64 = 10.0;
 
 /// The displacement component to maximise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -225,7 +235,7 @@ fn value_and_gradient(
     let mut grad = vec![0.0; p.len()];
     for t in phases(&f, SAMPLES) {
         let (w, v) = (f.shape(t), f.shape_velocity(t));
-        if !height.grid().contains(w) || radius(p, t) <= 1e-3 * p[2].abs() {
+        if !height.grid().contains(w) || radius(p, t) <= MIN_RADIUS * p[2].abs() {
             return None;
         }
         j += comp.row_primitive(w) * v[1] * dt;
@@ -323,10 +333,10 @@ pub fn ascend(
         .iter()
         .fold(0.0, |m: f64, v| m.max(v.abs()));
     let mut used = 0;
-    for stage in 0..4 {
-        let mu = 10.0 * scale.max(1e-12) * 10f64.powi(stage);
+    for stage in 0..PENALTY_STAGES {
+        let mu = FIRST_PENALTY * scale.max(1e-12) * PENALTY_GROWTH.powi(stage);
         let eval = |q: &[f64]| penalised(height, row, q, d, bound, mu);
-        let (q, it) = bfgs(&eval, p.clone(), iterations / 4 + 1);
+        let (q, it) = bfgs(&eval, p.clone(), iterations / PENALTY_STAGES as usize + 1);
         (p, used) = (q, used + it);
     }
     project(&mut p, d, bound);

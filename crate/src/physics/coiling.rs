@@ -17,6 +17,17 @@ use crate::physics::body::{posture, Frame, ShapeBasis};
 /// per cent in amplitude).
 pub const GAIT_SAMPLES: usize = 64;
 
+/// First amplitude of [`coiling_amplitude`]'s doubling search. Any positive value brackets the
+/// limit (one that already coils leaves the bisection on [0, it]); 4 is below the one-wave
+/// limit 2π² ≈ 19.7, which three doublings then bracket.
+const FIRST_AMPLITUDE: f64 = 4.0;
+/// Amplitude beyond which [`coiling_amplitude`] stops: far above any undulating animal
+/// (κ_mλ_s ≤ 10 in Tables S1/S2), so a body that has not coiled by then cannot.
+const LARGEST_AMPLITUDE: f64 = 1e4;
+/// Relative width of the bisection's final bracket (0.1 %: the limit is quoted with 3
+/// significant digits, and [`GAIT_SAMPLES`] already leaves a few per cent of slack).
+const BISECTION_TOLERANCE: f64 = 1e-3;
+
 /// Twice the signed area of the triangle (a, b, c).
 fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
     (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
@@ -66,17 +77,18 @@ fn circle_coils(basis: &ShapeBasis, r: f64) -> Result<bool> {
 }
 
 /// The smallest amplitude κ_mλ_s of a centred circular gait with a self-crossing shape, to
-/// 0.1 % (`None` when none below 10⁴ does: a body too short to coil).
+/// [`BISECTION_TOLERANCE`] (`None` when none below [`LARGEST_AMPLITUDE`] does: a body too
+/// short to coil).
 pub fn coiling_amplitude(basis: &ShapeBasis) -> Result<Option<f64>> {
-    let (mut lo, mut hi) = (0.0, 4.0);
+    let (mut lo, mut hi) = (0.0, FIRST_AMPLITUDE);
     while !circle_coils(basis, hi)? {
         lo = hi;
         hi *= 2.0;
-        if hi > 1e4 {
+        if hi > LARGEST_AMPLITUDE {
             return Ok(None);
         }
     }
-    while hi - lo > 1e-3 * hi {
+    while hi - lo > BISECTION_TOLERANCE * hi {
         let mid = 0.5 * (lo + hi);
         if circle_coils(basis, mid)? {
             hi = mid;

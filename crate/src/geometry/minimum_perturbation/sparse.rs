@@ -16,14 +16,19 @@ pub struct Block5 {
     off: [Vec<f64>; 4],
 }
 
+/// SSOR relaxation ω ≈ 2 / (1 + c π h) (the optimal-ω form of Young's SOR theory for the
+/// Laplacian, h the grid step in cells): c = 3.5 minimised the iterations on 41² and 101²
+/// C. elegans connections (ω = 1.8 on 101²: half the iterations of ω = 1).
+const SSOR_C: f64 = 3.5;
+/// Largest ω used: SSOR diverges at ω = 2, and close to it convergence is erratic.
+const MAX_OMEGA: f64 = 1.95;
+
 impl Block5 {
     /// Zero matrix for an m × m grid with b × b blocks.
     pub fn new(m: usize, b: usize) -> Self {
         let len = m * m * b * b;
-        // SSOR relaxation ω ≈ 2 / (1 + c π h): c = 3.5 minimised the iterations on 41² and
-        // 101² C. elegans connections (ω = 1.8 on 101²: half the iterations of ω = 1).
-        let omega =
-            (2.0 / (1.0 + 3.5 * std::f64::consts::PI / (m.max(2) - 1) as f64)).clamp(1.0, 1.95);
+        let omega = (2.0 / (1.0 + SSOR_C * std::f64::consts::PI / (m.max(2) - 1) as f64))
+            .clamp(1.0, MAX_OMEGA);
         Block5 {
             m,
             b,

@@ -6,6 +6,22 @@
 
 use nalgebra::{DMatrix, DVector};
 
+/// Armijo's sufficient-increase constant c₁ (Nocedal & Wright §3.1 suggest 10⁻⁴).
+const ARMIJO: f64 = 1e-4;
+/// Backtracking factor of the line search (halving, Nocedal & Wright Alg. 3.1 with ρ = ½).
+const BACKTRACK: f64 = 0.5;
+/// Smallest step tried (after about 33 halvings the step is below the rounding of the point,
+/// so the search has stalled).
+const MIN_STEP: f64 = 1e-10;
+/// Curvature sᵀy below which the BFGS update is skipped (it would divide by rounding noise;
+/// Nocedal & Wright §6.1 require sᵀy > 0).
+const MIN_CURVATURE: f64 = 1e-14;
+/// Relative change of J below which the ascent has converged (a few ulps of J's magnitude).
+const STOP: f64 = 1e-13;
+/// Floor of the magnitudes divided by (|g| for the first inverse Hessian, |J| in the stop
+/// test), so that a zero gradient or objective does not divide by zero.
+const TINY: f64 = 1e-12;
+
 /// An objective with its gradient; None outside the feasible set.
 pub type ObjectiveFn<'a> = dyn Fn(&[f64]) -> Option<(f64, Vec<f64>)> + 'a;
 
@@ -16,13 +32,13 @@ pub fn bfgs(eval: &ObjectiveFn, mut p: Vec<f64>, iterations: usize) -> (Vec<f64>
         return (p, 0);
     };
     let mut hinv =
-        DMatrix::<f64>::identity(n, n) / g.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
+        DMatrix::<f64>::identity(n, n) / g.iter().map(|v| v * v).sum::<f64>().sqrt().max(TINY);
     for it in 0..iterations {
         let gv = DVector::from_vec(g.clone());
         let mut dir = &hinv * &gv;
         if dir.dot(&gv) <= 0.0 {
             // Lost curvature information: restart from the gradient.
-            hinv = DMatrix::identity(n, n) / gv.norm().max(1e-12);
+            hinv = DMatrix::identity(n, n) / gv.norm().max(TINY);
             dir = &hinv * &gv;
         }
         let slope = dir.dot(&gv);
@@ -30,12 +46,12 @@ pub fn bfgs(eval: &ObjectiveFn, mut p: Vec<f64>, iterations: usize) -> (Vec<f64>
         let accepted = loop {
             let trial: Vec<f64> = p.iter().zip(dir.iter()).map(|(a, b)| a + t * b).collect();
             if let Some((jt, gt)) = eval(&trial) {
-                if jt >= j + 1e-4 * t * slope {
+                if jt >= j + ARMIJO * t * slope {
                     break Some((trial, jt, gt));
                 }
             }
-            t *= 0.5;
-            if t < 1e-10 {
+            t *= BACKTRACK;
+            if t < MIN_STEP {
                 break None;
             }
         };
@@ -46,13 +62,13 @@ pub fn bfgs(eval: &ObjectiveFn, mut p: Vec<f64>, iterations: usize) -> (Vec<f64>
         // Ascent on J is descent on −J: y = −(g_new − g_old).
         let y = DVector::from_iterator(n, g.iter().zip(&gt).map(|(a, b)| a - b));
         let sy = s.dot(&y);
-        if sy > 1e-14 {
+        if sy > MIN_CURVATURE {
             let rho = 1.0 / sy;
             let i = DMatrix::<f64>::identity(n, n);
             let a = &i - rho * &s * y.transpose();
             hinv = &a * &hinv * a.transpose() + rho * &s * s.transpose();
         }
-        let done = (jt - j).abs() <= 1e-13 * jt.abs().max(1e-12);
+        let done = (jt - j).abs() <= STOP * jt.abs().max(TINY);
         (p, j, g) = (trial, jt, gt);
         if done {
             return (p, it + 1);

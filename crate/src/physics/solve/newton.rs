@@ -21,8 +21,19 @@ const STAGE_TOLERANCE: f64 = 1e-6;
 /// handed to the continuation early rather than ground through many damped steps). The direct
 /// attempt also gives up at its first stalled line search, without Levenberg–Marquardt steps.
 pub(super) const DIRECT_ITERATIONS: usize = 15;
-/// Smallest line-search step tried before a step counts as stalled.
+/// Smallest line-search step tried before a step counts as stalled (8 halvings: sidewinding's
+/// accepted steps need 4–8, see the parent module's note).
 const MIN_STEP: f64 = 1.0 / 256.0;
+/// Factor of each backtracking step (halving: the classic Armijo backtracking, Nocedal & Wright
+/// Alg. 3.1, without a sufficient-decrease constant since any decrease of |R| is accepted).
+const BACKTRACK: f64 = 0.5;
+/// Levenberg–Marquardt damping λ, relative to diag JᵀJ: first and last value tried, and the
+/// factor between tries. 10⁻³ is Marquardt's usual start (almost the Gauss–Newton step); at
+/// 10⁶ the step is steepest descent shortened a million-fold, below which no decrease that
+/// the line search missed is left to find.
+const LM_FIRST_DAMPING: f64 = 1e-3;
+const LM_LAST_DAMPING: f64 = 1e6;
+const LM_DAMPING_GROWTH: f64 = 10.0;
 /// Iterations of an intermediate continuation stage. A stage that converges does so in 2–6
 /// iterations; one that has not after 8 is cheaper to retry with a shorter step than to grind
 /// on (measured on sidewinding, 21 × 21 over ±8: failed 40-iteration stages were a third of all
@@ -82,6 +93,8 @@ impl Problem<'_> {
     /// `iters` iterations, with Levenberg–Marquardt rescue steps when `rescue`. Returns the last
     /// iterate (always finite) and whether it converged. The Jacobian is assembled only at
     /// accepted iterates.
+    // Seven arguments: the problem, its start, and the stage's gain, tolerance, iteration cap,
+    // rescue switch and work tally; a struct for one private call site would only rename them.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn newton(
         &self,
@@ -139,7 +152,7 @@ impl Problem<'_> {
                     }
                     return (xi, false);
                 }
-                t *= 0.5;
+                t *= BACKTRACK;
             }
         }
         let converged = done(&r, scale);
@@ -147,7 +160,8 @@ impl Problem<'_> {
     }
 
     /// A Levenberg–Marquardt step (JᵀJ + λ diag JᵀJ) d = −JᵀR that decreases |R|, if one exists
-    /// for λ from 10⁻³ to 10⁶ (relative); its slopes are left in `slopes`.
+    /// for λ from [`LM_FIRST_DAMPING`] to [`LM_LAST_DAMPING`] (relative); its slopes are left in
+    /// `slopes`.
     fn damped_step(
         &self,
         xi: &Vector3<f64>,
@@ -160,8 +174,8 @@ impl Problem<'_> {
         let jtj = jac.transpose() * jac;
         let g = jac.transpose() * r;
         let diag = Matrix3::from_diagonal(&jtj.diagonal());
-        let mut lambda = 1e-3;
-        while lambda <= 1e6 {
+        let mut lambda = LM_FIRST_DAMPING;
+        while lambda <= LM_LAST_DAMPING {
             if let Some(d) = (jtj + diag * lambda).lu().solve(&(-g)) {
                 let trial = xi + d;
                 let (rt, st) = self.residual(&trial, gain, slopes);
@@ -170,7 +184,7 @@ impl Problem<'_> {
                 }
                 *rejected += 1;
             }
-            lambda *= 10.0;
+            lambda *= LM_DAMPING_GROWTH;
         }
         None
     }

@@ -94,6 +94,32 @@ fn or<T: Clone>(mine: &Option<T>, theirs: &Option<T>) -> Option<T> {
 }
 
 impl ModelParams {
+    /// Nothing given (the same as `default()`, usable in constants such as the preset table).
+    pub const EMPTY: ModelParams = ModelParams {
+        substrate: None,
+        drag_ratio: None,
+        depth: None,
+        c_s: None,
+        c_f: None,
+        c_l: None,
+        gamma: None,
+        mu: None,
+        mu_forward: None,
+        mu_backward: None,
+        mu_transverse: None,
+        mu_skin: None,
+        weight: None,
+        regularization: None,
+        contact_a: None,
+        contact_b: None,
+        base_substrate: None,
+        preset: None,
+        waves: None,
+        segments: None,
+        frame: None,
+        directions: None,
+    };
+
     /// These parameters with every field that is not given taken from `base`.
     pub fn over(&self, base: &ModelParams) -> ModelParams {
         ModelParams {
@@ -200,6 +226,11 @@ impl ModelParams {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn empty_is_the_default() {
+        assert_eq!(ModelParams::EMPTY, ModelParams::default());
+    }
 
     #[test]
     fn given_values_win_over_the_base_even_when_they_equal_a_default() {

@@ -1,5 +1,9 @@
 //! Presets for the paper's five systems, from Tables S1 and S2 of Rieser, Chong et al. 2024.
 //!
+//! The numbers are one table (`table.rs`): a row per preset as the paper prints it (the
+//! shovel-nosed snake below and at the surface, the sidewinder on sand and on two boards), with
+//! the table or figure each value comes from; `preset_of` makes a [`Preset`] of a row.
+//!
 //! Each [`Preset`] carries the substrate and law parameters ([`ModelParams`]), the waves n, the
 //! animal's average κ_mλ_s (the gait amplitude) and its measured displacement per cycle ± sd
 //! (BL/cycle), for plotting against predictions. Where Table S1 gives two curvature data sets
@@ -37,6 +41,9 @@ use crate::physics::substrate::{Substrate, DEFAULT_BASE};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
+use table::{Row, Varied, TABLE};
+
+mod table;
 
 /// One of the paper's systems.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -103,38 +110,6 @@ pub struct MeanSd {
     pub sd: f64,
 }
 
-/// The paper's spread of a system's inputs and where it plots it.
-struct Extras {
-    amplitude_sd: f64,
-    body_length: Length,
-    ranges: Vec<Range>,
-    figure: &'static str,
-    track_angle: Option<MeanSd>,
-}
-
-/// `mean ± sd` of a table entry as a range.
-fn sd(name: &'static str, mean: f64, sd: f64, source: &'static str) -> Range {
-    Range {
-        name,
-        lo: mean - sd,
-        hi: mean + sd,
-        source,
-    }
-}
-
-impl Preset {
-    fn with(self, e: Extras) -> Preset {
-        Preset {
-            amplitude_sd: e.amplitude_sd,
-            body_length: e.body_length,
-            ranges: e.ranges,
-            figure: e.figure,
-            track_angle: e.track_angle,
-            ..self
-        }
-    }
-}
-
 /// The displayed parameters of a substrate: its own, and for sidewinding the base law's too.
 fn shown_keys(params: &ModelParams) -> Vec<&'static str> {
     let substrate = params.substrate();
@@ -148,21 +123,33 @@ fn shown_keys(params: &ModelParams) -> Vec<&'static str> {
         .collect()
 }
 
-fn make(
-    name: &'static str,
-    description: &'static str,
-    (params, waves): (ModelParams, f64),
-    amplitude: f64,
-    (displacement, displacement_sd): (f64, f64),
-    source: &'static str,
-) -> Preset {
+/// `mean ± sd` as a range.
+fn spread(name: &'static str, m: MeanSd, source: &'static str) -> Range {
+    Range {
+        name,
+        lo: m.mean - m.sd,
+        hi: m.mean + m.sd,
+        source,
+    }
+}
+
+/// The [`Preset`] of a row: its parameters with n and the contact, the value of every
+/// parameter its substrate reads, and its ranges.
+fn preset_of(row: &Row) -> Preset {
+    let contact = row.contact.map(|c| {
+        (
+            c.a,
+            crate::geometry::offset_for_mean_contact(c.a, c.mean_fraction),
+        )
+    });
     let params = ModelParams {
-        waves: Some(waves),
-        ..params
+        waves: Some(row.waves.mean),
+        contact_a: contact.map(|c| c.0),
+        contact_b: contact.map(|c| c.1),
+        ..row.params.clone()
     };
-    let shown = shown_keys(&params);
     let substrate = params.substrate();
-    let values = shown
+    let values = shown_keys(&params)
         .into_iter()
         .filter_map(|key| {
             let owner = if substrate.spec().params.iter().any(|p| p.key == key) {
@@ -173,201 +160,40 @@ fn make(
             params.resolved_value(owner, key).ok().map(|v| (key, v))
         })
         .collect();
-    let none = Length {
-        value: 1.0,
-        unit: "BL",
-    };
+    let ranges = row
+        .varied
+        .iter()
+        .filter_map(|v| match v {
+            Varied::Waves => Some(spread("waves", row.waves, row.table)),
+            Varied::Amplitude => Some(spread("amplitude", row.amplitude, row.table)),
+            Varied::Param(key, sd) => params
+                .value(key)
+                .map(|mean| spread(*key, MeanSd { mean, sd: *sd }, row.table)),
+            Varied::Range(r) => Some(*r),
+        })
+        .collect();
     Preset {
-        name,
-        description,
-        waves,
+        name: row.name,
+        description: row.description,
+        waves: row.waves.mean,
         values,
         params,
-        amplitude,
-        displacement,
-        displacement_sd,
-        source,
-        amplitude_sd: 0.0,
-        body_length: none,
-        ranges: Vec::new(),
-        figure: "",
-        track_angle: None,
+        amplitude: row.amplitude.mean,
+        displacement: row.displacement.mean,
+        displacement_sd: row.displacement.sd,
+        source: row.source,
+        amplitude_sd: row.amplitude.sd,
+        body_length: row.body_length,
+        ranges,
+        figure: row.figure,
+        track_angle: row.track_angle,
     }
-}
-
-const S1: &str = "Table S1";
-const S2: &str = "Table S2";
-const MM: &str = "mm";
-const CM: &str = "cm";
-
-/// The sidewinding contact of the sidewinder presets: a = 15 and the b of a 34 % mean contact.
-fn sidewinding_contact() -> (Option<f64>, Option<f64>) {
-    (
-        Some(15.0),
-        Some(crate::geometry::offset_for_mean_contact(15.0, 0.34)),
-    )
-}
-
-/// A sidewinder on an oak board (Table S2): Coulomb friction with the catalogue's Hu et al. 2009
-/// coefficients under the sidewinding contact.
-fn board(
-    name: &'static str,
-    description: &'static str,
-    waves: (f64, f64),
-    amplitude: (f64, f64),
-    phi: MeanSd,
-) -> Preset {
-    let (contact_a, contact_b) = sidewinding_contact();
-    let params = ModelParams {
-        substrate: Some(Substrate::Sidewinding),
-        base_substrate: Some(Substrate::Coulomb),
-        contact_a,
-        contact_b,
-        ..ModelParams::default()
-    };
-    make(
-        name,
-        description,
-        (params, waves.0),
-        amplitude.0,
-        (0.58, 0.05),
-        "Rieser, Chong et al. 2024 Table S2; Hu et al. 2009 (friction)",
-    )
-    .with(Extras {
-        amplitude_sd: amplitude.1,
-        body_length: Length {
-            value: 48.6,
-            unit: CM,
-        },
-        ranges: vec![
-            sd("waves", waves.0, waves.1, S2),
-            sd("amplitude", amplitude.0, amplitude.1, S2),
-        ],
-        figure: "9C",
-        track_angle: Some(phi),
-    })
-}
-
-fn build() -> Vec<Preset> {
-    let base = ModelParams::default;
-    let (contact_a, contact_b) = sidewinding_contact();
-    vec![
-        make(
-            "c-elegans",
-            "C. elegans swimming in buffer (viscous RFT, drag ratio 1.5)",
-            (ModelParams { substrate: Some(Substrate::Viscous), drag_ratio: Some(1.5), ..base() }, 0.73),
-            7.9,
-            (0.20, 0.06),
-            "Rieser, Chong et al. 2024 Table S1; Fang-Yen et al. 2010",
-        )
-        .with(Extras {
-            amplitude_sd: 1.1,
-            body_length: Length { value: 1.1, unit: MM },
-            ranges: vec![
-                Range { name: "drag_ratio", lo: 1.5, hi: 2.5, source: "Fig. 6E (d_a = 1.5, 2, 2.5)" },
-                sd("waves", 0.73, 0.10, S1),
-                sd("amplitude", 7.9, 1.1, S1),
-            ],
-            figure: "5A",
-            track_angle: None,
-        }),
-        make(
-            "sandfish",
-            "Sandfish lizard S. scincus swimming in 0.3 mm glass beads at 7.6 cm (tracked data, kappa*lambda 4.3; the Sharpe 2015 per-cycle data set has 7.5)",
-            (ModelParams { substrate: Some(Substrate::GranularSubsurface), depth: Some(7.6), ..base() }, 1.0),
-            4.3,
-            (0.27, 0.09),
-            "Rieser, Chong et al. 2024 Table S1; Maladen et al. 2009; Sharpe et al. 2015",
-        )
-        .with(Extras {
-            amplitude_sd: 1.2,
-            body_length: Length { value: 10.6, unit: CM },
-            ranges: vec![sd("waves", 1.0, 0.1, S1), sd("amplitude", 4.3, 1.2, S1)],
-            figure: "5B",
-            track_angle: None,
-        }),
-        make(
-            "shovelnose-subsurface",
-            "Shovel-nosed snake Ch. occipitalis inside 0.3 mm glass beads at 7.6 cm (two-PC projection, kappa*lambda 4.1; previously reported 6.0)",
-            (ModelParams { substrate: Some(Substrate::GranularSubsurface), depth: Some(7.6), ..base() }, 3.5),
-            4.1,
-            (0.16, 0.04),
-            "Rieser, Chong et al. 2024 Table S1; Sharpe et al. 2015",
-        )
-        .with(Extras {
-            amplitude_sd: 1.7,
-            body_length: Length { value: 31.8, unit: CM },
-            ranges: vec![sd("waves", 3.5, 0.7, S1), sd("amplitude", 4.1, 1.7, S1)],
-            figure: "5C",
-            track_angle: None,
-        }),
-        make(
-            "shovelnose-surface",
-            "Shovel-nosed snake Ch. occipitalis on the surface of 0.3 mm glass beads, track depth 0.8 cm, skin friction 0.109, belly friction 0.109 forward / 0.137 backward, weight 16.4 g (0.016 N per 3.8 cm plate length of a 38 cm body)",
-            (ModelParams {
-                substrate: Some(Substrate::GranularSurface),
-                depth: Some(0.8),
-                mu: Some(0.109),
-                mu_backward: Some(0.137),
-                weight: Some(0.016),
-                ..base()
-            }, 1.9),
-            5.1,
-            (0.44, 0.03),
-            "Rieser, Chong et al. 2024 Table S1; Schiebel et al. 2020; Sharpe et al. 2015",
-        )
-        .with(Extras {
-            amplitude_sd: 0.7,
-            body_length: Length { value: 38.0, unit: CM },
-            ranges: vec![sd("waves", 1.90, 0.14, S1), sd("amplitude", 5.1, 0.7, S1), sd("mu", 0.109, 0.016, S1)],
-            figure: "5D",
-            track_angle: None,
-        }),
-        make(
-            "sidewinder",
-            "Sidewinder rattlesnake Cr. cerastes sidewinding on sand: surface granular RFT at 1.2 cm with friction 0.2, weight 98 g (0.075 N per 3.8 cm plate length of a 48.6 cm body), contact a = 15, b = 7.23 (34% mean contact as the text says; the printed b = 0.5 gives 49%)",
-            (ModelParams {
-                substrate: Some(Substrate::Sidewinding),
-                base_substrate: Some(Substrate::GranularSurface),
-                depth: Some(1.2),
-                mu: Some(0.2),
-                weight: Some(0.075),
-                contact_a,
-                contact_b,
-                ..base()
-            }, 1.5),
-            8.2,
-            (0.49, 0.03),
-            "Rieser, Chong et al. 2024 Table S2; Marvi et al. 2014; Astley et al. 2015",
-        )
-        .with(Extras {
-            amplitude_sd: 1.8,
-            body_length: Length { value: 48.6, unit: CM },
-            ranges: vec![sd("waves", 1.50, 0.19, S2), sd("amplitude", 8.2, 1.8, S2)],
-            figure: "9C",
-            track_angle: Some(MeanSd { mean: 38.1, sd: 8.1 }),
-        }),
-        board(
-            "sidewinder-smooth-board",
-            "Sidewinder rattlesnake Cr. cerastes on a smooth oak board: Coulomb friction 0.11 forward / 0.14 backward / 0.19 transverse (Hu et al. 2009; the paper gives none), contact a = 15, b = 7.23",
-            (1.51, 0.15),
-            (8.8, 1.5),
-            MeanSd { mean: 29.7, sd: 7.3 },
-        ),
-        board(
-            "sidewinder-rough-board",
-            "Sidewinder rattlesnake Cr. cerastes on an oak board roughened with glass beads: Coulomb friction as on the smooth board (no coefficients in the paper), contact a = 15, b = 7.23",
-            (1.53, 0.13),
-            (8.9, 1.4),
-            MeanSd { mean: 28.6, sd: 7.3 },
-        ),
-    ]
 }
 
 /// Every preset, in the paper's order.
 pub fn presets() -> &'static [Preset] {
     static PRESETS: OnceLock<Vec<Preset>> = OnceLock::new();
-    PRESETS.get_or_init(build)
+    PRESETS.get_or_init(|| TABLE.iter().map(preset_of).collect())
 }
 
 /// The preset called `name`.
@@ -449,5 +275,15 @@ mod tests {
         .unwrap();
         assert_eq!(r.substrate, Some(Substrate::Viscous));
         assert!(preset("eel").is_err());
+    }
+
+    #[test]
+    fn every_varied_parameter_is_given_in_its_row() {
+        for (row, p) in TABLE.iter().zip(presets()) {
+            assert_eq!(row.varied.len(), p.ranges.len(), "{}", row.name);
+            for r in &p.ranges {
+                assert!(r.lo < r.hi, "{} {}", row.name, r.name);
+            }
+        }
     }
 }

@@ -168,7 +168,7 @@ fn preset_of(row: &Row) -> Preset {
             Varied::Amplitude => Some(spread("amplitude", row.amplitude, row.table)),
             Varied::Param(key, sd) => params
                 .value(key)
-                .map(|mean| spread(*key, MeanSd { mean, sd: *sd }, row.table)),
+                .map(|mean| spread(key, MeanSd { mean, sd: *sd }, row.table)),
             Varied::Range(r) => Some(*r),
         })
         .collect();

@@ -31,6 +31,9 @@ pub mod geometry;
 pub mod kinematics;
 pub mod physics;
 
+#[cfg(feature = "figures")]
+pub mod figure;
+
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
 

@@ -8,8 +8,8 @@
 //!
 //! Sub-modules mirror the page's panels: `kinematics` (data, PCA), `physics` (connection,
 //! height function, predictions), `geometry` (gait integrals, curves, the optimiser),
-//! `animation` (the body along the direct RFT trajectory) and `plots` (plotters drawing on
-//! the page's canvases on the main thread, or to SVG).
+//! `animation` (the body along the direct RFT trajectory) and `plots` (the figures of
+//! [`crate::figure`] on the page's canvases on the main thread, or to SVG).
 
 mod analysis;
 mod animation;
@@ -18,6 +18,7 @@ mod geometry;
 mod kinematics;
 mod locomotion;
 mod physics;
+#[cfg(feature = "figures")]
 mod plots;
 mod science;
 mod work;
@@ -28,6 +29,7 @@ pub use assembly::{cold_probes, Assembly};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
 pub use kinematics::{example_csv, midline_kind, pca, preset_example, PcaReader};
 pub use physics::{connection, height, predict, presets, substrates};
+#[cfg(feature = "figures")]
 pub use plots::{
     plot_body, plot_covariance, plot_curve, plot_density, plot_height, plot_modes, plot_optimum,
     plot_performance, plot_variance,

@@ -1,10 +1,8 @@
 //! Exports for the science tools: error decomposition, uncertainty bands and SVG figures
 //! (`predict --decompose`, `--vary`, `reproduce`, the species view).
 //!
-//! Results are plain objects (serde-wasm-bindgen); figures are SVG strings from
-//! plotters' SVG backend ([`svg`]), so node and workers draw without a canvas.
-
-pub(crate) mod svg;
+//! Results are plain objects (serde-wasm-bindgen); figures are SVG strings of
+//! [`crate::figure::species`], so node and workers draw without a canvas.
 
 use super::geometry::CURVE_KEYS;
 use super::physics::{predict_params, with_options, PREDICT_KEYS};
@@ -174,18 +172,20 @@ pub fn curve_band(params: JsValue, vary: Vec<String>) -> Result<JsValue, JsError
 
 /// `svg_line({title, x_label, y_label, lines: [{label, x, y, dashed, color}], shades: [{label,
 /// x, lo, hi, color}], crosses: [{label, x, y, x_err, y_err, color}], width, height})` → SVG text.
+#[cfg(feature = "figures")]
 #[wasm_bindgen]
 pub fn svg_line(figure: JsValue) -> Result<String, JsError> {
-    let f: svg::LineFigure = serde_wasm_bindgen::from_value(figure)
+    let f: crate::figure::species::LineFigure = serde_wasm_bindgen::from_value(figure)
         .map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
-    svg::line_figure(&f).map_err(|e| JsError::new(&format!("invalid figure: {e}")))
+    f.svg().map_err(|e| JsError::new(&format!("invalid figure: {e}")))
 }
 
 /// `svg_map({title, m, lo, hi, values (m*m row-major, i = w1), gaits: [{amplitude, offset}],
 /// sequential, width, height})` → SVG text.
+#[cfg(feature = "figures")]
 #[wasm_bindgen]
 pub fn svg_map(figure: JsValue) -> Result<String, JsError> {
-    let f: svg::MapFigure = serde_wasm_bindgen::from_value(figure)
+    let f: crate::figure::species::MapFigure = serde_wasm_bindgen::from_value(figure)
         .map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
-    svg::map_figure(&f).map_err(|e| JsError::new(&format!("invalid figure: {e}")))
+    f.svg().map_err(|e| JsError::new(&format!("invalid figure: {e}")))
 }

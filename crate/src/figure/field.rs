@@ -4,7 +4,10 @@
 //! optional vector field (e.g. a row (A_c,w1, A_c,w2) of the local connection) as a quiver.
 //! Layout: `values[i * m + j]` at (axis[i], axis[j]), i = w1 index, as in the bindings.
 
-use super::{bad_input, diverging, drawn, Chart, Scale, MASKED};
+use super::axes::Plane;
+use super::palette::{diverging, BLACK, MASKED};
+use super::pen::{drawn, Pen, Rect};
+use super::{abs_max, bad_input};
 use crate::error::Result;
 use contour::ContourBuilder;
 use plotters::prelude::*;
@@ -15,7 +18,8 @@ const BANDS: usize = 16;
 const ARROWS: usize = 15;
 
 /// An m × m field on the square grid `axis` × `axis`.
-pub(crate) struct Field {
+#[derive(Clone, Debug)]
+pub struct Field {
     pub axis: Vec<f64>,
     pub values: Vec<f64>,
 }
@@ -35,6 +39,11 @@ impl Field {
         Ok(Field { axis, values })
     }
 
+    /// Largest |value| over the finite nodes: the colour scale runs over −vmax..vmax.
+    pub fn vmax(&self) -> f64 {
+        abs_max(&self.values)
+    }
+
     pub fn step(&self) -> f64 {
         (self.axis[self.axis.len() - 1] - self.axis[0]) / (self.axis.len() - 1) as f64
     }
@@ -47,12 +56,7 @@ impl Field {
 
     /// Draws the filled contours, the isolines and the masked cells on `chart`, coloured
     /// by [`diverging`] over −vmax..vmax.
-    pub fn draw<DB: DrawingBackend>(
-        &self,
-        chart: &mut Chart<DB>,
-        s: Scale,
-        vmax: f64,
-    ) -> Result<()> {
+    pub fn draw<DB: DrawingBackend>(&self, pen: &Pen<DB>, plane: &Plane, vmax: f64) -> Result<()> {
         let m = self.axis.len();
         let h = self.step();
         // The contour crate wants row-major in y (w2) with the value of index x at x + ½.
@@ -71,48 +75,39 @@ impl Field {
         let dv = 2.0 * vmax / BANDS as f64;
         let thresholds: Vec<f64> = (1..BANDS).map(|k| -vmax + dv * k as f64).collect();
         let ext = self.extent();
-        let background = Rectangle::new(
-            [(ext.start, ext.start), (ext.end, ext.end)],
+        pen.rect(
+            cell(plane, (ext.start, ext.start), (ext.end, ext.end)),
             diverging(-vmax + dv / 2.0, vmax).filled(),
-        );
-        chart
-            .draw_series(std::iter::once(background))
-            .map_err(drawn)?;
+        )?;
         // Superlevel sets painted in ascending order; holes are cut as keyholes, so that they
         // keep the lower levels painted before.
         let contours = builder.contours(&grid, &thresholds).map_err(drawn)?;
         for contour in &contours {
             let color = diverging(contour.threshold() + dv / 2.0, vmax);
-            let rings = contour.geometry().0.iter().map(keyhole);
-            chart
-                .draw_series(rings.map(|ring| Polygon::new(ring, color.filled())))
-                .map_err(drawn)?;
+            for ring in contour.geometry().0.iter().map(keyhole) {
+                pen.polygon(ring.into_iter().map(|p| plane.at(p)), color)?;
+            }
         }
         let lines = builder.lines(&grid, &thresholds).map_err(drawn)?;
         for line in &lines {
             let zero = line.threshold().abs() < dv / 4.0;
-            let style = BLACK
-                .mix(if zero { 0.8 } else { 0.35 })
-                .stroke_width(s.px(if zero { 1.5 } else { 0.75 }));
-            let paths = line
-                .geometry()
-                .0
-                .iter()
-                .map(|ls| ls.0.iter().map(|c| (c.x, c.y)).collect::<Vec<_>>());
-            chart
-                .draw_series(paths.map(|p| PathElement::new(p, style)))
-                .map_err(drawn)?;
+            let style = pen.stroke(
+                BLACK.mix(if zero { 0.8 } else { 0.35 }),
+                if zero { 1.5 } else { 0.75 },
+            );
+            for ls in &line.geometry().0 {
+                pen.path(ls.0.iter().map(|c| plane.at((c.x, c.y))), style)?;
+            }
         }
-        let masked = (0..m * m)
-            .filter(|&k| !self.values[k].is_finite())
-            .map(|k| {
-                let (a, b) = (self.axis[k / m], self.axis[k % m]);
-                Rectangle::new(
-                    [(a - h / 2.0, b - h / 2.0), (a + h / 2.0, b + h / 2.0)],
-                    MASKED.filled(),
-                )
-            });
-        chart.draw_series(masked).map_err(drawn)?;
+        for k in (0..m * m).filter(|&k| !self.values[k].is_finite()) {
+            let (a, b) = (self.axis[k / m], self.axis[k % m]);
+            let r = cell(
+                plane,
+                (a - h / 2.0, b - h / 2.0),
+                (a + h / 2.0, b + h / 2.0),
+            );
+            pen.rect(r, MASKED.filled())?;
+        }
         Ok(())
     }
 
@@ -121,8 +116,8 @@ impl Field {
     /// finite: a failed solve) get no arrow.
     pub fn draw_quiver<DB: DrawingBackend>(
         &self,
-        chart: &mut Chart<DB>,
-        s: Scale,
+        pen: &Pen<DB>,
+        plane: &Plane,
         u: &[f64],
         v: &[f64],
     ) -> Result<()> {
@@ -147,8 +142,8 @@ impl Field {
             return Ok(());
         }
         let scale = 0.9 * stride as f64 * self.step() / longest;
-        let style = BLACK.mix(0.75).stroke_width(s.px(1.0));
-        let arrows = nodes.iter().flat_map(|&k| {
+        let style = pen.stroke(BLACK.mix(0.75), 1.0);
+        for &k in &nodes {
             let (x, y) = (self.axis[k / m], self.axis[k % m]);
             let (dx, dy) = (u[k] * scale, v[k] * scale);
             let tip = (x + dx, y + dy);
@@ -160,20 +155,28 @@ impl Field {
                     tip.1 - (sn * dx + c * dy) / 3.0,
                 )
             };
-            [
-                PathElement::new(vec![(x, y), tip], style),
-                PathElement::new(vec![head(1.0), tip, head(-1.0)], style),
-            ]
-        });
-        chart.draw_series(arrows).map_err(drawn)?;
+            pen.path([(x, y), tip].map(|p| plane.at(p)), style)?;
+            pen.path([head(1.0), tip, head(-1.0)].map(|p| plane.at(p)), style)?;
+        }
         Ok(())
+    }
+}
+
+/// The pixel box of the data box with corners `a`, `b`.
+pub(crate) fn cell(plane: &Plane, a: (f64, f64), b: (f64, f64)) -> Rect {
+    let (p, q) = (plane.at(a), plane.at(b));
+    Rect {
+        left: p.0.min(q.0),
+        top: p.1.min(q.1),
+        right: p.0.max(q.0),
+        bottom: p.1.max(q.1),
     }
 }
 
 /// One ring for a polygon with holes: the exterior, then each hole entered and left along a
 /// zero-width cut from the exterior's first point (holes run the other way round, so the
 /// non-zero fill rule leaves them empty).
-pub(super) fn keyhole(polygon: &geo_types::Polygon<f64>) -> Vec<(f64, f64)> {
+pub(crate) fn keyhole(polygon: &geo_types::Polygon<f64>) -> Vec<(f64, f64)> {
     let pt = |c: &geo_types::Coord<f64>| (c.x, c.y);
     let mut ring: Vec<(f64, f64)> = polygon.exterior().0.iter().map(pt).collect();
     let Some(&start) = ring.first() else {

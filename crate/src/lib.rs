@@ -38,6 +38,9 @@ pub mod kinematics;
 pub mod physics;
 pub mod shape;
 
+#[cfg(feature = "figures")]
+pub mod figure;
+
 #[cfg(target_arch = "wasm32")]
 pub mod bindings;
 

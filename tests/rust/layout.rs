@@ -11,7 +11,7 @@ use std::fs;
 use std::path::Path;
 
 /// Layers, bottom to top: a file may use its own layer and the ones below.
-const LAYERS: [(&str, u8); 9] = [
+const LAYERS: [(&str, u8); 10] = [
     ("error.rs", 0),
     ("se2.rs", 0),
     ("shape", 1),
@@ -19,6 +19,7 @@ const LAYERS: [(&str, u8); 9] = [
     ("physics", 3),
     ("geometry", 4),
     ("analysis", 5),
+    ("figure", 6),
     ("bindings", 7),
     ("lib.rs", 8),
 ];

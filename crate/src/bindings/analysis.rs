@@ -10,7 +10,7 @@
 //!    computes `connection_rows({..model, range, grid}, start, end)` → `{start, end,
 //!    values, probes, solver}`, `values` a `Float64Array((end − start) · m · 7)` row-major over
 //!    (i, j, entry) with the entries A_x,w1, A_x,w2, A_y,w1, A_y,w2, A_θ,w1, A_θ,w2, residual
-//!    ([`ConnectionRows`]), `probes` a `Float64Array(k · 8)`: per ambiguity probe of these rows
+//!    ([`super::wire`]), `probes` a `Float64Array(k · 8)`: per ambiguity probe of these rows
 //!    the node index i·m + j, A's six entries from the viscous start and 1 if that failed
 //!    ([`Probe`]), so the pool, not the main thread, does the probes' cold solves;
 //! 3. `new Analysis({..model, range, grid, mpc}, bands)` assembles the field
@@ -24,12 +24,13 @@
 //! pose per cycle in the posture frame, [`simulate`]) and the page's `Analysis` puts it in the
 //! requested frame (`rft(gait, net)`: conjugated by β(α₀) for mpc, main text "mpc").
 
-use super::assembly::{bands_of, worker_model, worker_result};
 use super::geometry::gait_of;
 use super::physics::{height_object, keys, predict_params};
-use super::{from_js, from_json, js_error, to_js, to_json};
+use super::wire::{bands_of, grid_params, grid_params_json, worker_model, worker_result};
+use super::{from_js, js_error, to_js, to_json};
 use crate::geometry::budget::Work;
 use crate::geometry::curves::{curve_series, Curve, CurveParams};
+use crate::geometry::frame_change::trajectory_in_frame;
 use crate::geometry::grid::Grid;
 use crate::geometry::maps::GaitSpec;
 use crate::geometry::minimum_perturbation::MpcParams;
@@ -42,36 +43,9 @@ use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::{simulate, DEFAULT_STEPS};
 use crate::physics::solve::SolverStats;
-use crate::se2::conjugate;
 use js_sys::{Array, Float64Array, Reflect};
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
-
-/// `{..model, range, grid, mpc, force}`: one model on one grid.
-#[derive(Deserialize)]
-pub(super) struct GridParams {
-    #[serde(flatten)]
-    pub(super) model: ModelParams,
-    range: f64,
-    grid: usize,
-    #[serde(default)]
-    pub(super) mpc: MpcParams,
-    #[serde(default)]
-    pub(super) force: bool,
-}
-
-/// Keys of [`GridParams`] besides the model's.
-const GRID_KEYS: [&str; 4] = ["range", "grid", "mpc", "force"];
-
-pub(super) fn grid_params(params: JsValue) -> Result<(GridParams, Grid), JsError> {
-    grid_params_json(to_json(params)?)
-}
-
-fn grid_params_json(json: serde_json::Value) -> Result<(GridParams, Grid), JsError> {
-    let p: GridParams = from_json(json, &keys(&GRID_KEYS))?;
-    let grid = Grid::symmetric(p.range, p.grid).map_err(js_error)?;
-    Ok((p, grid))
-}
 
 fn curve_params(json: serde_json::Value) -> Result<CurveParams, JsError> {
     let p = super::geometry::curve_params(json)?;
@@ -280,16 +254,12 @@ impl Analysis {
         let net: [f64; 3] = net
             .try_into()
             .map_err(|_| JsError::new("invalid net pose: expected [dx, dy, dtheta]"))?;
-        let d = match &self.model.mpc {
-            Some(m) => conjugate(m.beta_at(gait.shape(0.0)), net),
-            None => net,
-        };
-        to_js(&Displacement::from(d))
+        to_js(&Displacement::from(self.model.in_frame(gait.as_ref(), net)))
     }
 
     /// `in_frame(animation, amplitude, offset)` → the `animation` result of that circle with
     /// `positions`, `poses` and `net` in the analysis frame: a copy for mean and head, the mpc
-    /// frame's (`animation::in_mpc_frame`) for mpc, so the animation ends at the table's Δ.
+    /// frame's ([`trajectory_in_frame`]) for mpc, so the animation ends at the table's Δ.
     pub fn in_frame(
         &self,
         animation: JsValue,
@@ -319,7 +289,8 @@ impl Analysis {
             return Ok(out.into());
         };
         let gait = crate::geometry::gait::Circle::new(amplitude, offset).map_err(js_error)?;
-        let net = super::animation::in_mpc_frame(mpc, &gait, steps, &mut positions, &mut poses)
+        let beta = |a: [f64; 2]| mpc.beta_at(a);
+        let net = trajectory_in_frame(&beta, &gait, steps, &mut poses, &mut positions)
             .map_err(js_error)?;
         let set = |k: &str, v: JsValue| {
             Reflect::set(&out, &k.into(), &v)

@@ -7,12 +7,11 @@
 use super::physics::keys;
 use super::{from_js, js_error, to_js};
 use crate::geometry::gait::{Circle, Gait};
-use crate::geometry::minimum_perturbation::Mpc;
 use crate::geometry::predict::{Displacement, PredictParams};
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
 use crate::physics::ModelParams;
-use crate::se2::{compose, inverse};
+use crate::se2::compose;
 use js_sys::{Float64Array, Object, Reflect};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
@@ -87,43 +86,6 @@ pub(crate) fn frames(
     })
 }
 
-/// An `animation` result re-expressed for the mpc body frame g'(t) = β(α₀)⁻¹ · g(t) · β(α(t))
-/// (SI "Minimum perturbation coordinates"), so that g'(0) is the identity and g'(T) the
-/// conjugated net pose `predict` reports in mpc: the poses change, the body does not move
-/// differently, only the world is placed by β(α₀)⁻¹. α(t_n) is the circle's shape at
-/// t_n = n T / steps, as in [`frames`]. Returns the new net pose.
-pub(crate) fn in_mpc_frame(
-    mpc: &Mpc,
-    gait: &Circle,
-    steps: usize,
-    positions: &mut [f64],
-    poses: &mut [f64],
-) -> crate::Result<[f64; 3]> {
-    if steps == 0 || poses.len() != 3 * (steps + 1) || positions.len() % (2 * (steps + 1)) != 0 {
-        return Err(crate::Error::param(
-            "animation",
-            "poses and positions do not match its steps",
-        ));
-    }
-    let h = gait.period() / steps as f64;
-    let place = inverse(mpc.beta_at(gait.shape(0.0)));
-    for (n, pose) in poses.chunks_exact_mut(3).enumerate() {
-        let g = compose(
-            place,
-            compose(
-                [pose[0], pose[1], pose[2]],
-                mpc.beta_at(gait.shape(n as f64 * h)),
-            ),
-        );
-        pose.copy_from_slice(&g);
-    }
-    for p in positions.chunks_exact_mut(2) {
-        let w = compose(place, [p[0], p[1], 0.0]);
-        p.copy_from_slice(&w[..2]);
-    }
-    Ok([poses[3 * steps], poses[3 * steps + 1], poses[3 * steps + 2]])
-}
-
 fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
     Reflect::set(obj, &key.into(), value)
         .map(|_| ())
@@ -136,7 +98,8 @@ fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
 /// nodes)` `[step][node]` contact weights c(s) ∈ [0, 1]; `poses` is `Float64Array((steps + 1)
 /// * 3)` `[step][x, y, θ]` of the body frame, starting at the identity; `net = {dx, dy,
 /// dtheta, bl}` is the pose after one cycle (the direct RFT Δ of `predict` in frames mean and
-/// head; for frame mpc the poses are of the mean frame: `Analysis.in_frame` re-expresses them).
+/// head; for frame mpc the poses are of the mean frame: `Analysis.in_frame` re-expresses them,
+/// [`crate::geometry::frame_change::trajectory_in_frame`]).
 #[wasm_bindgen]
 pub fn animation(params: JsValue) -> Result<JsValue, JsError> {
     let p: AnimationParams = from_js(params, &keys(&["amplitude", "offset", "steps"]))?;

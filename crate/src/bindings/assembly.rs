@@ -14,140 +14,17 @@
 //! 4. `a.finish()` → the [`Analysis`] (the assembly is consumed): bit for bit
 //!    `new Analysis(params, bands)`, with the same solver counts.
 
-use super::analysis::{grid_params, Analysis, GridParams};
-use super::{js_error, to_js};
-use crate::geometry::budget::Work;
-use crate::geometry::grid::Grid;
+use super::analysis::Analysis;
+use super::js_error;
+use super::wire::{
+    bands_of, grid_params, probes_of, stats_of, worker_model, worker_result, GridParams,
+};
 use crate::physics::branches::{cold_probes as solve_cold, Flood, Probe};
-use crate::physics::connection::{ConnectionField, ConnectionRows, SampleReport};
+use crate::physics::connection::{ConnectionField, SampleReport};
 use crate::physics::model::Swimmer;
 use crate::physics::solve::SolverStats;
-use js_sys::{Array, Float64Array, Reflect};
-use serde::Deserialize;
+use js_sys::Array;
 use wasm_bindgen::prelude::*;
-
-/// Probes as a flat `Float64Array`: per probe the node, A's six entries, failed (0 or 1).
-fn probes_array(probes: &[Probe]) -> Float64Array {
-    let flat: Vec<f64> = probes
-        .iter()
-        .flat_map(|p| {
-            std::iter::once(p.node as f64)
-                .chain(p.a)
-                .chain([f64::from(u8::from(p.failed))])
-        })
-        .collect();
-    Float64Array::from(flat.as_slice())
-}
-
-fn field(value: &JsValue, what: &str, k: &str) -> Result<JsValue, JsError> {
-    Reflect::get(value, &k.into()).map_err(|_| JsError::new(&format!("invalid {what}: no `{k}`")))
-}
-
-/// The `probes` of a `connection_rows` or `cold_probes` result.
-fn probes_of(value: &JsValue, what: &str) -> Result<Vec<Probe>, JsError> {
-    let flat: Float64Array = field(value, what, "probes")?
-        .dyn_into()
-        .map_err(|_| JsError::new(&format!("invalid {what}: `probes` is not a Float64Array")))?;
-    let flat = flat.to_vec();
-    if flat.len() % Probe::ENTRIES != 0 {
-        return Err(JsError::new(&format!(
-            "invalid {what}: `probes` is not a whole number of probes"
-        )));
-    }
-    flat.chunks_exact(Probe::ENTRIES)
-        .map(|c| {
-            let node = Some(c[0])
-                .filter(|v| v.fract() == 0.0 && *v >= 0.0)
-                .ok_or_else(|| {
-                    JsError::new(&format!("invalid {what}: a probe node is not an index"))
-                })?;
-            Ok(Probe {
-                node: node as usize,
-                a: [c[1], c[2], c[3], c[4], c[5], c[6]],
-                failed: c[7] != 0.0,
-            })
-        })
-        .collect()
-}
-
-/// The `solver` tally of a worker's result.
-fn stats_of(value: &JsValue, what: &str) -> Result<SolverStats, JsError> {
-    #[derive(Deserialize)]
-    struct Stats {
-        solves: u64,
-        failures: u64,
-        evaluations: u64,
-        rejected: u64,
-    }
-    let s: Stats = serde_wasm_bindgen::from_value(field(value, what, "solver")?)
-        .map_err(|e| JsError::new(&format!("invalid {what} solver: {e}")))?;
-    Ok(SolverStats {
-        solves: s.solves,
-        failures: s.failures,
-        evaluations: s.evaluations,
-        rejected: s.rejected,
-    })
-}
-
-/// One `connection_rows` result.
-fn band(value: &JsValue) -> Result<(ConnectionRows, SolverStats), JsError> {
-    let index = |k: &str| -> Result<usize, JsError> {
-        field(value, "band", k)?
-            .as_f64()
-            .filter(|v| v.fract() == 0.0 && *v >= 0.0)
-            .map(|v| v as usize)
-            .ok_or_else(|| JsError::new(&format!("invalid band: `{k}` is not a row index")))
-    };
-    let values: Float64Array = field(value, "band", "values")?
-        .dyn_into()
-        .map_err(|_| JsError::new("invalid band: `values` is not a Float64Array"))?;
-    let rows = ConnectionRows {
-        rows: index("start")?..index("end")?,
-        values: values.to_vec(),
-        probes: probes_of(value, "band")?,
-    };
-    Ok((rows, stats_of(value, "band")?))
-}
-
-/// Every band of `bands` and their summed solver tally.
-pub(super) fn bands_of(bands: &Array) -> Result<(Vec<ConnectionRows>, SolverStats), JsError> {
-    let mut stats = SolverStats::default();
-    let mut rows = Vec::with_capacity(bands.length() as usize);
-    for value in bands.iter() {
-        let (r, s) = band(&value)?;
-        stats.merge(s);
-        rows.push(r);
-    }
-    Ok((rows, stats))
-}
-
-/// The model and grid of a worker call (`connection_rows`, `cold_probes`): refused, like
-/// `plan`, when the whole grid's work exceeds the budget without `force`.
-pub(super) fn worker_model(params: JsValue) -> Result<(Swimmer, Grid), JsError> {
-    let (p, grid) = grid_params(params)?;
-    let swimmer = p.model.build().map_err(js_error)?;
-    Work::of(&swimmer, &grid).check(p.force).map_err(js_error)?;
-    Ok((swimmer, grid))
-}
-
-/// A worker call's result: `fields`, then the `probes` (flat, [`probes_array`]) and the
-/// `solver` tally that [`bands_of`] and [`Assembly::feed`] read back.
-pub(super) fn worker_result(
-    fields: Vec<(&str, JsValue)>,
-    probes: &[Probe],
-    stats: &SolverStats,
-) -> Result<JsValue, JsError> {
-    let obj = js_sys::Object::new();
-    let tail = [
-        ("probes", probes_array(probes).into()),
-        ("solver", to_js(stats)?),
-    ];
-    for (k, v) in fields.into_iter().chain(tail) {
-        Reflect::set(&obj, &k.into(), &v)
-            .map_err(|_| JsError::new("internal error: cannot build the worker's result"))?;
-    }
-    Ok(obj.into())
-}
 
 /// `cold_probes({..model, range, grid, force}, nodes)` → `{probes, solver}`: the cold solves
 /// (from the viscous start) at `nodes` for [`Assembly::pending`].

@@ -1,11 +1,12 @@
-//! Exports for the data panel: the built-in example, the kind of a file, and the PCA of
-//! midline files.
+//! Exports for the data panel: the built-in example, the kind of a file, the PCA of midline
+//! files and the observed path of its cycles.
 
 use super::{field_names, from_js, js_error, to_js};
 use crate::kinematics::midline::sniff::{self, Kind};
 use crate::kinematics::midline::Format;
 use crate::kinematics::observe::observe_inputs;
-use crate::kinematics::report::{analyze, analyze_inputs, Inputs, PcaOptions};
+use crate::kinematics::observed_path::{observed_path as observed_path_of, CycleSpan};
+use crate::kinematics::report::{analyze, analyze_inputs, Inputs, PcaOptions, Projection};
 use crate::kinematics::synthetic::{example_csv as synthetic_csv, ExampleOptions};
 use crate::Error;
 use js_sys::{Array, Reflect, Uint8Array};
@@ -154,5 +155,30 @@ pub fn midline_kind(name: &str, bytes: &[u8]) -> Result<String, JsError> {
             };
             Ok(Format::detect(name, text).name().into())
         }
+    }
+}
+
+/// `observed_path(pca)` → `{points, sd, cycles}` or `null`: the cycle-averaged (w1, w2) path
+/// of a `pca` report with `include_projections` and `include_cycles` (its other keys are
+/// ignored): `points` and `sd` are `[w1, w2]` per phase, mean and sample sd over `cycles`
+/// cycles, 64 phases from the highest w2 ([`crate::kinematics::observed_path()`]); `null` without a usable cycle.
+#[wasm_bindgen]
+pub fn observed_path(pca: JsValue) -> Result<JsValue, JsError> {
+    #[derive(serde::Deserialize)]
+    struct Report {
+        #[serde(default)]
+        projections: Option<Vec<Projection>>,
+        #[serde(default)]
+        cycles: Option<Vec<CycleSpan>>,
+    }
+    let report: Report = serde_wasm_bindgen::from_value(pca)
+        .map_err(|e| JsError::new(&format!("invalid pca report: {e}")))?;
+    let path = observed_path_of(
+        &report.projections.unwrap_or_default(),
+        &report.cycles.unwrap_or_default(),
+    );
+    match path {
+        Some(p) => to_js(&p),
+        None => Ok(JsValue::NULL),
     }
 }

@@ -20,13 +20,14 @@ mod locomotion;
 mod physics;
 mod plots;
 mod science;
+mod wire;
 mod work;
 
 pub use analysis::{connection_rows, plan, rft_net, sampled_rows, Analysis};
 pub use animation::animation;
 pub use assembly::{cold_probes, Assembly};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
-pub use kinematics::{example_csv, midline_kind, pca, preset_example, PcaReader};
+pub use kinematics::{example_csv, midline_kind, observed_path, pca, preset_example, PcaReader};
 pub use physics::{connection, height, predict, presets, substrates};
 pub use plots::{
     plot_body, plot_covariance, plot_curve, plot_density, plot_height, plot_modes, plot_optimum,

@@ -5,6 +5,7 @@
 //!    polyline), clockwise = forward for the serpenoid;
 //! 3. `minimum_perturbation`: the body frame that makes A small (Hodge–Helmholtz gauge
 //!    change; SI "Minimum perturbation coordinates", Hatton & Choset 2015);
+//!    `frame_change` re-expresses net poses and trajectories in such an offset frame;
 //! 4. `height`: height functions dA = ∇ × A and DA = dA + [A₁, A₂], and the Stokes integral
 //!    Δ ≈ ∬_γ dA dα over a gait (main text Eq. "Δ ≈ ∬ ∇×A dα");
 //! 5. `sampled`: a model's connection sampled once ([`SampledModel`]) on the grid of the
@@ -31,6 +32,7 @@ pub(crate) mod curves;
 pub(crate) mod decomposition;
 pub(crate) mod family;
 pub(crate) mod fill;
+pub(crate) mod frame_change;
 pub(crate) mod gait;
 pub(crate) mod grid;
 pub(crate) mod height;
@@ -57,6 +59,7 @@ pub use decomposition::{
 };
 pub use family::{family_connection, family_height};
 pub use fill::MAX_FILLED_SHARE;
+pub use frame_change::{net_in_frame, trajectory_in_frame};
 pub use gait::{signed_area, Circle, Ellipse, Fourier, Gait, Polyline};
 pub use grid::{Grid, ScalarField};
 pub use height::{exp_corrected, line_integral, HeightFunction};

@@ -4,11 +4,12 @@
 //! The connection A is sampled in the posture frame (mean for mpc, see
 //! [`crate::physics::body`]); [`SampledModel::connection`] and [`SampledModel::height`] give A,
 //! dA and DA in the requested frame, and [`SampledModel::rft`] the direct-RFT net pose per cycle
-//! in that frame (conjugated by β(α₀) for mpc, [`crate::se2::conjugate`]). Fields are row-major
+//! in that frame (conjugated by β(α₀) for mpc, [`crate::geometry::frame_change`]). Fields are row-major
 //! like every [`crate::geometry::grid::ScalarField`]. [`SampledModel::flagged`] lists the nodes
 //! where the force balance failed (masked) or has a second solution (ambiguous), as (w1, w2).
 
 use crate::error::Result;
+use crate::geometry::frame_change::net_in_frame;
 use crate::geometry::gait::Gait;
 use crate::geometry::grid::Grid;
 use crate::geometry::height::HeightFunction;
@@ -19,7 +20,6 @@ use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
-use crate::se2::conjugate;
 use serde::Serialize;
 
 /// A swimmer with its connection sampled on a grid, in one frame.
@@ -125,9 +125,15 @@ impl SampledModel {
     /// Direct-RFT net pose per cycle of `gait`, in the requested frame.
     pub fn rft(&self, gait: &dyn Gait, steps: usize, stats: &mut SolverStats) -> Result<[f64; 3]> {
         let net = simulate(&self.swimmer, gait, steps, stats)?.net;
-        Ok(match &self.mpc {
-            Some(m) => conjugate(m.beta_at(gait.shape(0.0)), net),
+        Ok(self.in_frame(gait, net))
+    }
+
+    /// A net pose per cycle of `gait` in the posture frame (a direct-RFT `net`), in the
+    /// requested frame: itself, or conjugated by β(α₀) for mpc ([`net_in_frame`]).
+    pub fn in_frame(&self, gait: &dyn Gait, net: [f64; 3]) -> [f64; 3] {
+        match &self.mpc {
+            Some(m) => net_in_frame(&|a| m.beta_at(a), gait, net),
             None => net,
-        })
+        }
     }
 }

@@ -11,7 +11,8 @@
 //!    give the shape variables (w₁, w₂), and each mode's sine fit;
 //! 5. `template`: gait cycles in (w₁, w₂), the fitted serpenoid circle and the density;
 //! 6. `report`: the whole `pca` command, files → [`PcaReport`];
-//! 7. [`observe`]: the motion through the world per gait cycle (displacement, rotation, slip).
+//! 7. [`observe`]: the motion through the world per gait cycle (displacement, rotation, slip);
+//!    `observed_path`: the cycles' average path in (w₁, w₂), mean ± sd per phase.
 //!
 //! `synthetic` makes serpenoid midlines (the built-in example, and ground truth for tests).
 //! Layout: frame-major arrays, N values per frame; lengths in file units, κλ_s dimensionless.
@@ -21,6 +22,7 @@ pub(crate) mod examples;
 mod loading;
 pub mod midline;
 pub mod observe;
+pub(crate) mod observed_path;
 pub(crate) mod pca;
 pub(crate) mod plausibility;
 mod pooling;
@@ -32,6 +34,7 @@ pub(crate) mod template;
 
 pub use curvature::{curvature, ZeroCrossings};
 pub use examples::{example_names, preset_example, preset_example_csv};
+pub use observed_path::{observed_path, CycleSpan, ObservedPath, PHASES};
 pub use pca::{wrap, ModeFit, Pca};
 pub use report::{
     analyze, analyze_inputs, analyze_motion, analyze_trials, curvatures, load_files, pool,

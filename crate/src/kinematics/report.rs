@@ -107,13 +107,14 @@ impl Default for PcaOptions {
 }
 
 /// Projections of one trial, frame by frame.
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Projection {
     /// Trial name.
     pub trial: String,
     /// Frame numbers of the used frames.
     pub frame: Vec<f64>,
     /// Times (s), `null` where unknown.
+    #[serde(default)]
     pub t: Vec<Option<f64>>,
     /// w[k] = (w₁, …, w_K) at frame k.
     pub w: Vec<Vec<f64>>,

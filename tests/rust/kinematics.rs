@@ -30,6 +30,8 @@ mod readers;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "kinematics/regressions.rs"]
 mod regressions;
+#[path = "kinematics/strict_readers.rs"]
+mod strict_readers;
 #[path = "kinematics/templates.rs"]
 mod templates;
 

@@ -104,13 +104,30 @@ pub fn require_uncoiled(
             return Err(Error::param(
                 flag,
                 format!(
-                    "{value} puts the body through itself at (w1, w2) = ({:.3}, {:.3}); RFT does not apply to a self-crossing backbone ({limit})",
-                    alpha[0], alpha[1]
+                    "{} puts the body through itself at (w1, w2) = ({}, {}); RFT does not apply to a self-crossing backbone ({limit})",
+                    short(value, None),
+                    short(alpha[0], Some(3)),
+                    short(alpha[1], Some(3))
                 ),
             ));
         }
     }
     Ok(())
+}
+
+/// Magnitudes from which a number in a message is written in exponent form.
+const EXPONENT_FORM: (f64, f64) = (1e-4, 1e6);
+
+/// `v` for a message: as written (`digits` decimals) between the [`EXPONENT_FORM`] bounds,
+/// else in exponent form (`1e300`, not 301 digits).
+fn short(v: f64, digits: Option<usize>) -> String {
+    let plain = v == 0.0 || (EXPONENT_FORM.0..EXPONENT_FORM.1).contains(&v.abs()) || !v.is_finite();
+    match (plain, digits) {
+        (true, None) => format!("{v}"),
+        (true, Some(d)) => format!("{v:.d$}"),
+        (false, None) => format!("{v:e}"),
+        (false, Some(d)) => format!("{v:.d$e}"),
+    }
 }
 
 /// The shapes of the circular gait of `amplitude` and `offset` checked by [`require_uncoiled`].
@@ -135,6 +152,22 @@ mod tests {
         let circle = ShapeBasis::from_modes(vec![1.0; 101], vec![0.0; 101], 1.0).unwrap();
         assert!(coils(&circle, [1.5 * std::f64::consts::TAU, 0.0]).unwrap());
         assert!(!coils(&circle, [0.9 * std::f64::consts::TAU, 0.0]).unwrap());
+    }
+
+    #[test]
+    fn huge_or_tiny_numbers_are_written_in_exponent_form() {
+        assert_eq!(short(1e300, None), "1e300");
+        assert_eq!(short(-2.5e-7, None), "-2.5e-7");
+        assert_eq!(short(100000.0, None), "100000");
+        assert_eq!(short(12.25, Some(3)), "12.250");
+        assert_eq!(short(0.0, Some(3)), "0.000");
+        assert_eq!(short(-1e300, Some(3)), "-1.000e300");
+        let basis = ShapeBasis::serpenoid(1.0, 100).unwrap();
+        let err = require_uncoiled(&basis, circle_shapes(1e300, 0.0), "amplitude", 1e300)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("`amplitude`: 1e300 puts"), "{err}");
+        assert!(err.len() < 300, "{err}");
     }
 
     #[test]

@@ -6,6 +6,7 @@
 //! not a coordinate name. Each individual is one trial; its body parts, in column order,
 //! are the midline points head to tail. A point whose likelihood is below `min_likelihood`,
 //! or with an empty/`NaN` cell, is missing ([`DEFAULT_MIN_LIKELIHOOD`] explains the default).
+//! A likelihood outside 0..1 is refused, and so is a file whose likelihoods are all NaN.
 //! Multi-animal files put landmarks under the individual `single` (DLC's `uniquebodyparts`);
 //! it is skipped when real individuals exist. The frame number is the numeric index when
 //! there is one, else the data row's 0-based position. Lengths are in the file's unit (px).
@@ -70,6 +71,8 @@ pub(super) struct Dlc {
     layout: Option<Layout>,
     trials: Vec<Trial>,
     dropped: usize,
+    /// Likelihood cells read, and those of them empty or NaN.
+    likelihoods: (usize, usize),
     row: usize,
 }
 
@@ -87,6 +90,7 @@ impl Dlc {
             layout: None,
             trials: Vec::new(),
             dropped: 0,
+            likelihoods: (0, 0),
             row: 0,
         }
     }
@@ -100,6 +104,13 @@ impl Dlc {
             return Err(Error::Data {
                 file: self.file,
                 message: "no data rows after the header".into(),
+            });
+        }
+        let (read, nan) = self.likelihoods;
+        if read > 0 && nan == read {
+            return Err(Error::Data {
+                file: self.file,
+                message: all_nan(read),
             });
         }
         Ok((self.trials, self.dropped))
@@ -164,7 +175,18 @@ impl Rows for Dlc {
             for (bp, p) in parts {
                 let (x, y) = (cell(p.x, "x", bp)?, cell(p.y, "y", bp)?);
                 let l = match p.likelihood {
-                    Some(c) => cell(c, "likelihood", bp)?,
+                    Some(c) => {
+                        let l = cell(c, "likelihood", bp)?;
+                        self.likelihoods.0 += 1;
+                        match l {
+                            None => self.likelihoods.1 += 1,
+                            Some(l) if !(0.0..=1.0).contains(&l) => {
+                                return Err(perr(file, line, out_of_range(bp, l)))
+                            }
+                            Some(_) => {}
+                        }
+                        l
+                    }
                     None => Some(1.0),
                 };
                 points.push(match (x, y, l) {
@@ -185,6 +207,22 @@ impl Rows for Dlc {
         }
         Ok(())
     }
+}
+
+/// Why a file whose `count` likelihoods are all NaN (or empty) is refused: its points are
+/// all missing, which the frame count alone would report as "a missing point".
+pub(super) fn all_nan(count: usize) -> String {
+    format!(
+        "every likelihood is NaN or empty ({count} points): the file holds no point the network rated, so none can be used"
+    )
+}
+
+/// Why a likelihood outside 0..1 (DeepLabCut's are probabilities) is refused.
+pub(super) fn out_of_range(part: &str, l: f64) -> String {
+    format!(
+        "field `{}.likelihood`: {l} is not a likelihood (expected 0 to 1)",
+        snippet(part)
+    )
 }
 
 /// The column layout from the header rows (`scorer`, `individuals`?, `bodyparts`, `coords`).

@@ -20,6 +20,7 @@ pub mod archive;
 pub mod csv;
 mod decimal;
 pub mod dlc;
+mod duplicate_keys;
 pub mod hdf5;
 pub mod json;
 pub mod prep;

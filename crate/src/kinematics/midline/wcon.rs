@@ -9,6 +9,7 @@
 //! convert to seconds and millimetres ([`super::units`]), so the report's lengths are in mm.
 //! Errors name the file, the data record (1-based) and the field.
 
+use super::duplicate_keys::{first_duplicate, lines_before};
 use super::sniff::snippet;
 use super::units::{self, Unit};
 use super::{coordinate, RawFrame, Trial};
@@ -24,12 +25,51 @@ fn err(file: &str, message: String) -> Error {
 }
 
 /// Parses JSON text, turning syntax errors into a [`Error::Parse`] with the line.
+/// The line (CR, LF and CRLF each end one) and 1-based byte column of `serde_json`'s error
+/// position, which counts only LFs: its `line` and `column` give the offset, recounted here.
+fn position(text: &str, line: usize, column: usize) -> (usize, usize) {
+    let start = match line.checked_sub(2) {
+        Some(n) => text
+            .match_indices('\n')
+            .nth(n)
+            .map_or(text.len(), |(i, _)| i + 1),
+        None => 0,
+    };
+    let at = (start + column.saturating_sub(1)).min(text.len());
+    let bytes = text.as_bytes();
+    let line_start = bytes[..at]
+        .iter()
+        .rposition(|&b| b == b'\n' || b == b'\r')
+        .map_or(0, |i| i + 1);
+    (lines_before(bytes, at), at - line_start + 1)
+}
+
+/// A key repeated within one object is refused too ([`super::duplicate_keys`]): `serde_json`
+/// would keep the last.
 pub fn parse_json(file: &str, text: &str) -> Result<Value> {
-    serde_json::from_str(text).map_err(|e| Error::Parse {
-        file: file.to_string(),
-        line: Some(e.line()),
-        message: format!("invalid JSON (column {}): {e}", e.column()),
-    })
+    let value = serde_json::from_str(text).map_err(|e| {
+        let (line, column) = position(text, e.line(), e.column());
+        let what = e.to_string();
+        // serde_json ends its message with its own (LF-only) position; ours replaces it.
+        let what = what.split(" at line ").next().unwrap_or(&what);
+        Error::Parse {
+            file: file.to_string(),
+            line: Some(line),
+            message: format!("invalid JSON (column {column}): {what}"),
+        }
+    })?;
+    match first_duplicate(text) {
+        None => Ok(value),
+        Some(d) => Err(Error::Parse {
+            file: file.to_string(),
+            line: Some(d.second),
+            message: format!(
+                "duplicate key `{}` in one object (first on line {}): the second would silently replace the first",
+                snippet(&d.key),
+                d.first
+            ),
+        }),
+    }
 }
 
 fn unit(

@@ -16,7 +16,7 @@ use super::file::H5;
 use super::pickle::{self, Value};
 use super::{frame, point, trial, Pose};
 use crate::error::Result;
-use crate::kinematics::midline::dlc::UNIQUE_INDIVIDUAL;
+use crate::kinematics::midline::dlc::{all_nan, out_of_range, UNIQUE_INDIVIDUAL};
 
 /// The table of a DeepLabCut file: `/df_with_missing/table`, or the `table` of another top
 /// group written by pandas with column labels (`values_block_0_kind`).
@@ -97,17 +97,18 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
             ));
         }
         for (pos, l) in labels.into_iter().enumerate() {
-            let (individual, part, coord) =
-                match l.as_slice() {
-                    [_, bp, c] => (String::new(), bp.clone(), c.clone()),
-                    [_, ind, bp, c] => (ind.clone(), bp.clone(), c.clone()),
-                    other => return Err(h5.fail(
+            let (individual, part, coord) = match l.as_slice() {
+                [_, bp, c] => (String::new(), bp.clone(), c.clone()),
+                [_, ind, bp, c] => (ind.clone(), bp.clone(), c.clone()),
+                other => {
+                    return Err(h5.fail(
                         &path,
                         format!(
                             "column label {other:?} is not (scorer, [individual,] bodypart, coord)"
                         ),
-                    )),
-                };
+                    ))
+                }
+            };
             columns.push(Column {
                 block: blocks.len(),
                 pos,
@@ -177,6 +178,8 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
             .unwrap_or(f64::NAN)
     };
     let mut dropped = 0;
+    // Likelihood values read, and those of them NaN.
+    let mut likelihoods = (0usize, 0usize);
     let mut trials = Vec::with_capacity(inds.len());
     for (ind, parts) in &inds {
         let mut frames = Vec::with_capacity(table.rows);
@@ -187,7 +190,20 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
                     return Err(h5.fail(&path, format!("body part `{bp}` lacks x or y")));
                 };
                 let p = point(h5, &path, value(row, *x), value(row, *y))?;
-                let l = l.map_or(1.0, |c| value(row, c));
+                let l = match l {
+                    Some(c) => {
+                        let l = value(row, *c);
+                        likelihoods.0 += 1;
+                        if l.is_nan() {
+                            likelihoods.1 += 1;
+                        } else if !(0.0..=1.0).contains(&l) {
+                            let why = out_of_range(bp, l);
+                            return Err(h5.fail(&path, format!("row {row}: {why}")));
+                        }
+                        l
+                    }
+                    None => 1.0,
+                };
                 points.push(match p {
                     Some(_) if l.is_nan() => None,
                     Some(q) if l >= min_likelihood => Some(q),
@@ -206,6 +222,9 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
             frames.push(frame(f, None, row, points));
         }
         trials.push(trial(h5, Some(ind), frames));
+    }
+    if likelihoods.0 > 0 && likelihoods.1 == likelihoods.0 {
+        return Err(h5.fail(&path, all_nan(likelihoods.0)));
     }
     let names: Vec<String> = inds
         .first()

@@ -182,7 +182,7 @@ impl HeightField {
 }
 
 /// `gait_extent(gait)` → the largest |w1|, |w2| the gait reaches (κλ_s), the extent the CLI
-/// takes for its default grid range ([`crate::geometry::maps::extent`]); the page sizes its
+/// takes for its default grid range ([`crate::analysis::maps::extent`]); the page sizes its
 /// grid and tells a gait that left the grid by it.
 #[wasm_bindgen]
 pub fn gait_extent(gait: JsValue) -> Result<f64, JsError> {
@@ -191,7 +191,7 @@ pub fn gait_extent(gait: JsValue) -> Result<f64, JsError> {
 
 /// `gait_path(gait, samples)` → `Float64Array(2 · n)`, the gait's points (w1, w2) interleaved
 /// (row-major, one row per point): α(t) at `samples` evenly spaced phases of one cycle
-/// ([`crate::geometry::gait::phases`]), or a polyline's own vertices. The page draws the gait
+/// ([`crate::shape::gait::phases`]), or a polyline's own vertices. The page draws the gait
 /// with it, so that the drawn path is the integrated one.
 #[wasm_bindgen]
 pub fn gait_path(gait: JsValue, samples: usize) -> Result<js_sys::Float64Array, JsError> {

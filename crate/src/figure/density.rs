@@ -13,7 +13,7 @@ use super::palette::{sequential, time, GREEN, WHITE};
 use super::pen::Pen;
 use super::{bad_input, gait_path, Figure, Placed};
 use crate::error::Result;
-use crate::geometry::gait::Ellipse;
+use crate::shape::gait::Ellipse;
 use plotters::prelude::*;
 use serde::Deserialize;
 

@@ -13,7 +13,7 @@ use super::palette::{diverging, BLACK};
 use super::pen::Pen;
 use super::{bad_input, gait_path, Figure, Placed};
 use crate::error::Result;
-use crate::geometry::gait::{Circle, Gait};
+use crate::shape::gait::{Circle, Gait};
 use plotters::prelude::*;
 use serde::Deserialize;
 

@@ -38,7 +38,7 @@ pub mod variance;
 pub(crate) mod testing;
 
 use crate::error::{Error, Result};
-use crate::geometry::gait::Gait;
+use crate::shape::gait::Gait;
 use pen::{drawn, Pen};
 use plotters::prelude::{DrawingBackend, IntoDrawingArea, SVGBackend};
 

@@ -12,7 +12,7 @@ use super::palette::{diverging, BLACK, GREEN, PURPLE};
 use super::pen::Pen;
 use super::{bad_input, gait_path, Figure, Placed};
 use crate::error::Result;
-use crate::geometry::gait::Circle;
+use crate::shape::gait::Circle;
 use plotters::prelude::DrawingBackend;
 use serde::Deserialize;
 

@@ -1,5 +1,5 @@
 //! A shaded band between two curves over the same abscissae (an uncertainty band: min..max of
-//! a curve over varied parameters, crate::geometry::bands), drawn at 20 % opacity in its
+//! a curve over varied parameters, crate::analysis::bands), drawn at 20 % opacity in its
 //! series colour and broken where a value is withheld.
 
 use super::bad_input;

@@ -129,7 +129,7 @@ pub fn plot_optimum(
 mod tests {
     use super::*;
     use crate::figure::pen::Pen;
-    use crate::geometry::gait::{Circle, Gait};
+    use crate::shape::gait::{Circle, Gait};
     use plotters::prelude::IntoDrawingArea;
     use wasm_bindgen::JsCast;
     use wasm_bindgen_test::wasm_bindgen_test;

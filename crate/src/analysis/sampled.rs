@@ -10,8 +10,6 @@
 
 use crate::error::Result;
 use crate::geometry::frame_change::net_in_frame;
-use crate::shape::gait::Gait;
-use crate::shape::grid::Grid;
 use crate::geometry::height::HeightFunction;
 use crate::geometry::minimum_perturbation::{minimum_perturbation, Mpc, MpcParams};
 use crate::physics::ambiguity::SampleReport;
@@ -21,6 +19,8 @@ use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
+use crate::shape::gait::Gait;
+use crate::shape::grid::Grid;
 use serde::Serialize;
 
 /// A swimmer with its connection sampled on a grid, in one frame.

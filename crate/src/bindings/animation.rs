@@ -6,12 +6,12 @@
 
 use super::physics::keys;
 use super::{from_js, js_error, to_js};
-use crate::shape::gait::{Circle, Gait};
 use crate::analysis::predict::{Displacement, PredictParams};
 use crate::physics::simulate::simulate;
 use crate::physics::solve::SolverStats;
 use crate::physics::ModelParams;
 use crate::se2::compose;
+use crate::shape::gait::{Circle, Gait};
 use js_sys::{Float64Array, Object, Reflect};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;

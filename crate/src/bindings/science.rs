@@ -178,7 +178,8 @@ pub fn curve_band(params: JsValue, vary: Vec<String>) -> Result<JsValue, JsError
 pub fn svg_line(figure: JsValue) -> Result<String, JsError> {
     let f: crate::figure::species::LineFigure = serde_wasm_bindgen::from_value(figure)
         .map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
-    f.svg().map_err(|e| JsError::new(&format!("invalid figure: {e}")))
+    f.svg()
+        .map_err(|e| JsError::new(&format!("invalid figure: {e}")))
 }
 
 /// `svg_map({title, m, lo, hi, values (m*m row-major, i = w1), gaits: [{amplitude, offset}],
@@ -188,5 +189,6 @@ pub fn svg_line(figure: JsValue) -> Result<String, JsError> {
 pub fn svg_map(figure: JsValue) -> Result<String, JsError> {
     let f: crate::figure::species::MapFigure = serde_wasm_bindgen::from_value(figure)
         .map_err(|e| JsError::new(&format!("invalid figure: {e}")))?;
-    f.svg().map_err(|e| JsError::new(&format!("invalid figure: {e}")))
+    f.svg()
+        .map_err(|e| JsError::new(&format!("invalid figure: {e}")))
 }

@@ -15,13 +15,13 @@
 use super::physics::keys;
 use super::{from_json, js_error, to_js, to_json};
 use crate::analysis::budget::Work;
-use crate::shape::grid::Grid;
 use crate::geometry::minimum_perturbation::MpcParams;
 use crate::physics::branches::Probe;
 use crate::physics::connection::ConnectionRows;
 use crate::physics::model::Swimmer;
 use crate::physics::params::ModelParams;
 use crate::physics::solve::SolverStats;
+use crate::shape::grid::Grid;
 use js_sys::{Array, Float64Array, Reflect};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;

@@ -11,8 +11,8 @@
 //! ((steps + 1) × 3, step n at t_n = n T / steps), `positions` row-major `[step][node][x, y]`.
 
 use crate::error::{Error, Result};
-use crate::shape::gait::Gait;
 use crate::se2::{compose, conjugate, inverse};
+use crate::shape::gait::Gait;
 
 /// The net pose per cycle `net` of the base frame in the frame offset by `beta`, for a cycle
 /// of `gait` (which starts at shape `gait.shape(0)`).
@@ -60,8 +60,8 @@ pub fn trajectory_in_frame(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shape::gait::Circle;
     use crate::se2::exp;
+    use crate::shape::gait::Circle;
     use approx::assert_relative_eq;
 
     const STEPS: usize = 16;

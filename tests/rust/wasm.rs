@@ -66,6 +66,8 @@ mod bindings {
     }
 
     #[wasm_bindgen_test]
+    // The constant is the point: it is the build's configuration, which this test checks.
+    #[allow(clippy::assertions_on_constants)]
     fn the_build_has_simd128() {
         // .cargo/config.toml turns simd128 on for wasm32 (the dual numbers' gradient pairs,
         // crate/src/physics/rft/dual.rs); a RUSTFLAGS variable would silently replace it.

@@ -75,7 +75,7 @@ pub(super) fn probes_of(value: &JsValue, what: &str) -> Result<Vec<Probe>, JsErr
         .dyn_into()
         .map_err(|_| JsError::new(&format!("invalid {what}: `probes` is not a Float64Array")))?;
     let flat = flat.to_vec();
-    if flat.len() % Probe::ENTRIES != 0 {
+    if !flat.len().is_multiple_of(Probe::ENTRIES) {
         return Err(JsError::new(&format!(
             "invalid {what}: `probes` is not a whole number of probes"
         )));

@@ -270,7 +270,10 @@ impl MapFigure {
 impl Figure for MapFigure {
     fn draw<DB: DrawingBackend>(&self, pen: &Pen<DB>) -> Result<Placed> {
         let m = self.m;
-        if m < 2 || self.values.len() != m * m || !(self.hi > self.lo) {
+        if m < 2
+            || self.values.len() != m * m
+            || self.hi.partial_cmp(&self.lo) != Some(std::cmp::Ordering::Greater)
+        {
             return Err(bad_input("map values do not form an m×m grid over lo < hi"));
         }
         let gaits = self

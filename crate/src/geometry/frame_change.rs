@@ -35,7 +35,10 @@ pub fn trajectory_in_frame(
     poses: &mut [f64],
     positions: &mut [f64],
 ) -> Result<[f64; 3]> {
-    if steps == 0 || poses.len() != 3 * (steps + 1) || positions.len() % (2 * (steps + 1)) != 0 {
+    if steps == 0
+        || poses.len() != 3 * (steps + 1)
+        || !positions.len().is_multiple_of(2 * (steps + 1))
+    {
         return Err(Error::param(
             "animation",
             "poses and positions do not match its steps",

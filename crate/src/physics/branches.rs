@@ -149,7 +149,7 @@ pub(crate) fn probes_of_row(
     row: &[NodeSolve],
     stats: &mut SolverStats,
 ) -> Result<Vec<Probe>> {
-    if swimmer.law().is_linear() || i % PROBE != 0 {
+    if swimmer.law().is_linear() || !i.is_multiple_of(PROBE) {
         return Ok(Vec::new());
     }
     (0..axis.len())

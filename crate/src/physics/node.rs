@@ -61,7 +61,7 @@ pub(crate) fn solve_node(
     let ctx = swimmer.contact(alpha, &posture)?;
     let law = swimmer.law();
     let k = dirs.len();
-    let solved = if law.is_odd() && !law.is_linear() && k % 2 == 0 {
+    let solved = if law.is_odd() && !law.is_linear() && k.is_multiple_of(2) {
         k / 2
     } else {
         k

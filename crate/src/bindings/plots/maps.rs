@@ -45,12 +45,15 @@ fn ambiguous_of(height: &JsValue) -> Result<Vec<[f64; 2]>, JsError> {
     Ok(read_optional(nodes, "ambiguous_nodes")?.unwrap_or_default())
 }
 
+/// The connection's two rows along w1 and w2, one value per grid node.
+type QuiverRows = (Vec<f64>, Vec<f64>);
+
 /// The connection row `height.connection.{c}_w1, {c}_w2` when `options.quiver` is set.
 fn quiver_of(
     height: &JsValue,
     component: &str,
     options: JsValue,
-) -> Result<Option<(Vec<f64>, Vec<f64>)>, JsError> {
+) -> Result<Option<QuiverRows>, JsError> {
     let opts: HeightOptions = read_optional(options, "options")?.unwrap_or_default();
     if !opts.quiver {
         return Ok(None);

@@ -121,7 +121,7 @@ fn wide_text(bytes: &[u8]) -> Option<&'static str> {
     };
     for (big, what32, what16) in [(false, UTF32LE, UTF16LE), (true, UTF32BE, UTF16BE)] {
         let wide = units(4, big).into_iter().map(char::from_u32).collect();
-        if head.len() % 4 == 0 && textual(wide) {
+        if head.len().is_multiple_of(4) && textual(wide) {
             return Some(what32);
         }
         let mut u16s: Vec<u16> = units(2, big).into_iter().map(|u| u as u16).collect();
@@ -130,7 +130,7 @@ fn wide_text(bytes: &[u8]) -> Option<&'static str> {
             u16s.pop();
         }
         let narrow = char::decode_utf16(u16s).map(|c| c.ok()).collect();
-        if head.len() % 2 == 0 && textual(narrow) {
+        if head.len().is_multiple_of(2) && textual(narrow) {
             return Some(what16);
         }
     }

@@ -4,9 +4,9 @@
 //! a bug; refusals (bad numbers, gaits leaving the grid, degenerate polygons) are expected.
 #![no_main]
 use geophase::analysis::GaitSpec;
-use geophase::shape::{Grid, ScalarField};
 use geophase::geometry::HeightFunction;
 use geophase::physics::ConnectionField;
+use geophase::shape::{Grid, ScalarField};
 use std::sync::OnceLock;
 
 fn height() -> &'static HeightFunction {

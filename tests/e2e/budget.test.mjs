@@ -1,4 +1,4 @@
-// The work budget on the page (issue 11, www/budget.js): before sampling a grid whose work
+// The work budget on the page (www/budget.js): before sampling a grid whose work
 // (grid² × directions × segments, the bindings' `work`) exceeds the limit, the page asks;
 // declined, nothing starts and the previous analysis stays; agreed, the grid is sampled.
 // granular-subsurface on 251 nodes is W = 251² × 8 × 100 = 5.04e7, just over the limit of

@@ -1,6 +1,6 @@
 // End-to-end test of two plot options in headless Chromium (playwright-core): the connection
-// as a quiver over the height function (issue 13) and the uncertainty band behind the
-// performance curve (issue 12), drawn into their canvases, kept in the URL hash over a reload,
+// as a quiver over the height function and the uncertainty band behind the
+// performance curve, drawn into their canvases, kept in the URL hash over a reload,
 // and the band's numbers equal to the CLI's `curve --vary` for the same model.
 // Needs `make build`. Run: node --test tests/e2e/plots.test.mjs
 import { test, before, after } from 'node:test';

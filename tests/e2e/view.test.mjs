@@ -1,4 +1,4 @@
-// End-to-end test of the view layer of issue 13 in headless Chromium (playwright-core):
+// End-to-end test of the view layer in headless Chromium (playwright-core):
 // the new plots draw for the built-in example and the worm file, every export kind downloads
 // contents that match the numbers shown, the view survives a reload and a copied link, and
 // the body animation advances and ends where the direct RFT table says. Saves the README's

@@ -1,6 +1,6 @@
 //! Assembling a pooled grid in steps, so that the ambiguity search's cold solves run in the
 //! worker pool and not in the thread that holds the [`Analysis`] (the page's main thread,
-//! issue 9: no task over 50 ms; bare sidewinding's flood on 41 × 41 is ~2.6 s of cold solves).
+//! which must stay responsive; bare sidewinding's flood on 41 × 41 is ~2.6 s of cold solves).
 //!
 //! Protocol (after `connection_rows`, see [`super::analysis`]):
 //! 1. `const a = new Assembly({..model, range, grid, mpc, force}, bands)` assembles the bands

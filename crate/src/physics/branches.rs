@@ -3,8 +3,8 @@
 //!
 //! Failed solves are masked, never read as results; warm starts save Newton iterations.
 //! Every grid row (fixed w1, i.e. a band of the worker pool) is solved on its own, so bands
-//! stay bit-identical to the serial field: the centre node (w1, w2 ≈ 0) from the viscous start, then outwards along w2 in both
-//! directions, direction by direction, each node's Newton started from the secant
+//! stay bit-identical to the serial field: the centre node (w1, w2 ≈ 0) from the viscous
+//! start, then outwards along w2 in both directions, direction by direction, each node's Newton started from the secant
 //! extrapolation of the two previous converged nodes (predictor–corrector continuation), and
 //! from the previous node's solution itself if that fails. The secant start leaves a relative
 //! force residual of 1–8 % where the previous solution left 20–60 %: one Newton iteration

@@ -1,21 +1,20 @@
 //! Sampling the connection on a grid by continuation: warm starts, the probes of the
 //! ambiguity search, failed nodes.
 //!
-//! Failed solves are masked, never read as results; warm starts save Newton iterations.
-//! Every grid row (fixed w1, i.e. a band of the worker pool) is solved on its own, so bands
-//! stay bit-identical to the serial field: the centre node (w1, w2 ≈ 0) from the viscous
-//! start, then outwards along w2 in both directions, direction by direction, each node's Newton started from the secant
-//! extrapolation of the two previous converged nodes (predictor–corrector continuation), and
-//! from the previous node's solution itself if that fails. The secant start leaves a relative
-//! force residual of 1–8 % where the previous solution left 20–60 %: one Newton iteration
-//! fewer (measured, bare sidewinding 21 × 21 over ±8: 34 057 → 27 463 evaluations; the
-//! presets' default grids: 10–14 % fewer; bench/RESULTS.md). Starting near the
-//! answer saves iterations and, where the force balance has several solutions (the sidewinder
-//! preset below w2 ≈ −4: multi-start Newton finds three for α̇ = ±e₂ at (w1, w2) =
-//! (−1, −8.33)), follows the branch connected to the unambiguous centre line instead of
-//! landing on a different one at every node (the checkerboard that cold starts from the
-//! viscous solution gave). A swimmer without handedness sweeps only the rows from the centre
-//! up; the others are their mirror images, and so are their cold solves
+//! Failed solves are masked, never read as results; warm starts save Newton iterations. Every grid
+//! row (fixed w1, i.e. a band of the worker pool) is solved on its own, so bands stay bit-identical
+//! to the serial field: the centre node (w1, w2 ≈ 0) from the viscous start, then outwards along w2
+//! in both directions, direction by direction, each node's Newton started from the secant
+//! extrapolation of the two previous converged nodes (predictor–corrector continuation), and from
+//! the previous node's solution itself if that fails. The secant start leaves a relative force
+//! residual of 1–8 % where the previous solution left 20–60 %: one Newton iteration fewer
+//! (measured, bare sidewinding 21 × 21 over ±8: 34 057 → 27 463 evaluations; the presets' default
+//! grids: 10–14 % fewer; bench/RESULTS.md). Starting near the answer saves iterations and, where
+//! the force balance has several solutions (the sidewinder preset below w2 ≈ −4: multi-start Newton
+//! finds three for α̇ = ±e₂ at (w1, w2) = (−1, −8.33)), follows the branch connected to the
+//! unambiguous centre line instead of landing on a different one at every node (the checkerboard
+//! that cold starts from the viscous solution gave). A swimmer without handedness sweeps only the
+//! rows from the centre up; the others are their mirror images, and so are their cold solves
 //! ([`crate::physics::mirror`]).
 //!
 //! **Failed nodes** (no convergence from the warm start, the viscous start or the

@@ -126,6 +126,7 @@ mod tests {
             .as_string()
             .unwrap();
         assert_eq!(out, crate::figure::svg(&modes, 400, 300).unwrap());
-        assert!(out.contains(">v1 (100.0%)<"), "{out}");
+        let texts = crate::figure::testing::texts(&out);
+        assert!(texts.iter().any(|t| t.text == "v1 (100.0%)"), "{out}");
     }
 }

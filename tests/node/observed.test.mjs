@@ -9,7 +9,7 @@ import { createRequire } from 'node:module';
 import path from 'node:path';
 import { ROOT } from './helpers.mjs';
 
-const g = createRequire(import.meta.url)(path.join(ROOT, 'www', 'pkg-node', 'geophase.js'));
+const g = createRequire(import.meta.url)(path.join(ROOT, 'pkg-node', 'geophase.js'));
 
 const pca = g.pca([{ name: 'example.csv', text: g.example_csv({}) }], {
   include_projections: true,

@@ -56,10 +56,13 @@ const markPixels = () => page.$eval('#performance-canvas', (c) => {
   return n;
 });
 
-/** gait-integral's curl for a --gait argument on the page's analysis (by default the one
- *  set up before the tests). */
-function cliCurl(gait, analysis = page.analysis) {
-  const params = JSON.parse(analysis);
+/** The analysis parameters on screen (<body data-analysis>). A gait mode or circle change
+ *  re-samples when the gait's sweep reaches past the grid, so each test reads them afresh. */
+const analysisShown = () => page.evaluate(() => document.body.dataset.analysis);
+
+/** gait-integral's curl for a --gait argument on the analysis on screen (or `analysis`). */
+async function cliCurl(gait, analysis) {
+  const params = JSON.parse(analysis ?? await analysisShown());
   const args = ['gait-integral', '--gait', gait];
   for (const [k, v] of Object.entries(params)) args.push(`--${k.replace(/_/g, '-')}`, String(v));
   const r = spawnSync(process.execPath, [path.join(ROOT, 'cli', 'geophase.mjs'), ...args], { encoding: 'utf8' });
@@ -99,7 +102,6 @@ before(async () => {
   // n = 1.5 waves: an offset along w1 turns the body (for n = 1 only y_c does, by symmetry).
   await change('waves', 1.5);
   await settle();
-  page.analysis = await page.evaluate(() => document.body.dataset.analysis);
 });
 
 after(async () => {
@@ -122,7 +124,7 @@ test('dragging the gait centre: Δθ goes from ≈0 to the turning value of gait
   assert.equal(spec.kind, 'offset', 'a horizontal drag keeps y_c = 0: the offset circle');
   assert.ok(spec.offset > 1, `centre moved to x_c = ${spec.offset}`);
   const got = await shown();
-  const want = cliCurl(`offset:${spec.amplitude},${spec.offset}`);
+  const want = await cliCurl(`offset:${spec.amplitude},${spec.offset}`);
   assertClose(got, want, 'dragged centre');
   assert.ok(Math.abs(got.dtheta) > 0.01, `an offset gait turns: Δθ ${got.dtheta}`);
   assert.equal(await page.$eval('#offset', (el) => Number(el.value)), spec.offset, 'the offset control follows');
@@ -150,7 +152,7 @@ test('a drawn closed path: the prediction equals gait-integral with the same pol
   assert.ok(spec.points.length >= 12, `${spec.points.length} points drawn`);
   const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'geophase-lab-')), 'drawn.txt');
   fs.writeFileSync(file, spec.points.map(([a, b]) => `${a} ${b}`).join('\n') + '\n');
-  assertClose(await shown(), cliCurl(file), 'drawn path');
+  assertClose(await shown(), await cliCurl(file), 'drawn path');
   // Not a circle: the mark is a line at its value, with no amplitude.
   const mark = await performanceMark(false);
   assert.equal(mark.value, (await shown()).dx);
@@ -166,13 +168,13 @@ test('the observed path: the data\'s cycle-averaged (w1, w2) loop, integrated li
   assert.equal(spec.points.length, 64, 'one point per phase bin (observed.js PHASES)');
   const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'geophase-lab-')), 'observed.txt');
   fs.writeFileSync(file, spec.points.map(([a, b]) => `${a} ${b}`).join('\n') + '\n');
-  assertClose(await shown(), cliCurl(file), 'observed path');
+  assertClose(await shown(), await cliCurl(file), 'observed path');
   await change('gait-mode', 'circle');
   await settle();
 });
 
 test('granular update: the progress bar advances by rows, and cancel leaves the previous result', async () => {
-  const before = { dx: await value('gm-dx'), grid: await page.$eval('#height-grid', (el) => el.textContent) };
+  const before = { dx: await value('gm-dx'), grid: await page.$eval('#height-grid', (el) => el.textContent), analysis: await analysisShown() };
   await page.evaluate(() => {
     window.progressSeen = [];
     const el = document.getElementById('progress');
@@ -196,7 +198,7 @@ test('granular update: the progress bar advances by rows, and cancel leaves the 
   for (let k = 1; k < partial.length; k++) assert.ok(partial[k][0] >= partial[k - 1][0], 'rows done never go back');
   assert.equal(await value('gm-dx'), before.dx, 'the previous prediction stays');
   assert.equal(await page.$eval('#height-grid', (el) => el.textContent), before.grid, 'the previous height map stays');
-  assert.equal(await page.evaluate(() => document.body.dataset.analysis), page.analysis, 'the analysis on screen is the old one');
+  assert.equal(await analysisShown(), before.analysis, 'the analysis on screen is the old one');
 });
 
 // The longest main-thread task of this update is measured by scripts/bench-page.mjs
@@ -211,7 +213,7 @@ test('a whole granular update lands on the 21 × 21 grid, with the CLI\'s number
   assert.equal(await page.$eval('#height-grid', (el) => el.textContent.includes('21')), true);
   const spec = JSON.parse(await page.$eval('#height-canvas', (el) => el.dataset.gait));
   assert.equal(spec.kind, 'offset');
-  assertClose(await shown(), cliCurl(`offset:${spec.amplitude},${spec.offset}`, analysis), 'granular update');
+  assertClose(await shown(), await cliCurl(`offset:${spec.amplitude},${spec.offset}`, analysis), 'granular update');
 });
 
 test('bare sidewinding: the ambiguity search runs in the pool and finds the CLI\'s nodes', async () => {

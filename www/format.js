@@ -1,16 +1,15 @@
 // Number formatting for the text read-outs (dom.js puts them on the page; the exports keep
 // the raw numbers).
+import { substrates } from './pkg/geophase.js';
 
 /** Below this magnitude a number reads "≈ 0": the force balance's relative tolerance (the
  *  bindings' catalogue `tolerance`), under which round-off (|dy|, |dθ| ~ 1e-17 for symmetric
- *  gaits) is not told apart from zero. Set once by the controls from the catalogue. */
-let tiny = 0;
-export function setZeroBelow(tolerance) {
-  tiny = tolerance;
-}
-/** The magnitude below which a number reads "≈ 0". */
-export const zeroBelow = () => tiny;
-export const isTiny = (v) => typeof v === 'number' && v !== 0 && Math.abs(v) < tiny;
+ *  gaits) is not told apart from zero. Read from the bindings on first use (the read-outs
+ *  show results, so the wasm is initialised by then). */
+// module-state: a memo of a constant of the Rust catalogue, read once; it never changes.
+let tolerance;
+export const zeroBelow = () => (tolerance ??= substrates().tolerance);
+export const isTiny = (v) => typeof v === 'number' && v !== 0 && Math.abs(v) < zeroBelow();
 
 export function fmt(v, digits = 4) {
   if (typeof v !== 'number') return String(v ?? '–');

@@ -5,15 +5,15 @@
 // (`gaitCommitted`).
 //
 // createGait(deps) is called once by main.js; deps: handles, state (app.js), shown (update.js
-// createAnalysisView), views (view.js).
+// createAnalysisView), views (view.js), controls (controls.js), status (status.js).
 import { observedPath } from './observed.js';
 import { gaitSpec, circleOf, circleState } from './gait-handles.js';
-import { reportError, clearError } from './status.js';
-import { readGait, readNumber, setGait } from './controls.js';
 import { setNote as setTemplateNote } from './panels/template.js';
 import { $ } from './dom.js';
 
-export function createGait({ handles, state, shown, views }) {
+export function createGait({ handles, state, shown, views, controls, status }) {
+  const { readGait, readNumber, setGait } = controls;
+  const { reportError, clearError } = status;
   /** A handle moved (the overlay is already redrawn): numbers from the ready field. The time
    *  from the event to the numbers is kept in <body data-ms-move> (bench-page.mjs). */
   function onHandleMove(gait) {

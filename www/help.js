@@ -29,11 +29,9 @@ const FIGURES = [
   ['optimum-panel', 'Fig. 4'], ['animation-panel', 'Fig. 1'],
 ];
 
-let count = 0;
-
-/** A "?" button that shows `text` under it; returns [button, text element]. */
-export function helpButton(text) {
-  const id = `help-${++count}`;
+/** A "?" button that shows `text` under it, the text element's id `id` (unique in the page,
+ *  for aria-controls); returns [button, text element]. */
+export function helpButton(text, id) {
   const button = document.createElement('button');
   Object.assign(button, { type: 'button', className: 'help', textContent: '?' });
   button.setAttribute('aria-label', 'explain');
@@ -87,10 +85,10 @@ function guide() {
 }
 
 export function initHelp() {
-  for (const [selector, text] of TERMS) {
+  for (const [i, [selector, text]] of TERMS.entries()) {
     const el = document.querySelector(selector);
     if (!el) continue;
-    const [button, note] = helpButton(text);
+    const [button, note] = helpButton(text, `help-term-${i}`);
     const host = el.tagName === 'CAPTION' ? el : el.closest('label') ?? el;
     if (host === el && el.tagName !== 'CAPTION') el.after(button, note);
     else host.append(button, note);

@@ -22,10 +22,10 @@ import { GaitHandles, circleState } from './gait-handles.js';
 import { observedPath } from './observed.js';
 import { onCanvasResize } from './canvas.js';
 import { makeCatalogue } from './catalogue.js';
-import { begin, reportError, clearError, onCancel } from './status.js';
-import { budgeted } from './budget.js';
+import { createStatus } from './status.js';
+import { createBudget } from './budget.js';
 import { newest } from './protocol.js';
-import { initControls, readModel, readGait, readGrid, readComponent, readOptions, setPresets } from './controls.js';
+import { createControls } from './controls.js';
 import { initDataPanel, format, setSource, showWarnings } from './panels/data.js';
 import { showPcaNumbers, drawModes } from './panels/modes.js';
 import { showTemplate, initTemplate } from './panels/template.js';
@@ -34,7 +34,7 @@ import { initDecomposition } from './panels/decomposition.js';
 import { createBand } from './panels/band.js';
 import { createViews, PANELS } from './view.js';
 import { createVisibility } from './visibility.js';
-import { createState, draw } from './app.js';
+import { createState, drawing } from './app.js';
 import { createGait } from './gait.js';
 import { createAnalysisView } from './update.js';
 import { $, $$ } from './dom.js';
@@ -50,7 +50,10 @@ function hasWasmSimd() {
 }
 
 /** The page's controllers, each created once with what it depends on. */
-function start(module) {
+function start(module, status) {
+  const { begin, reportError, clearError } = status;
+  const { draw } = drawing(status);
+  const budget = createBudget({ gp });
   const state = createState();
   const work = newest(); // the analysis and the gait's RFT; the cancel button aborts both
   const compute = new Compute(module, 'compute'); // PCA and the science panels
@@ -58,13 +61,13 @@ function start(module) {
   document.body.dataset.workers = String(pool.size);
   const analyses = new Analyses(gp, pool);
   // Worker calls of the panels, asked first beyond the work budget (budget.js).
-  const runFor = (who) => (method, payload) => compute.call(method, budgeted(gp, method, payload, who));
+  const runFor = (who) => (method, payload) => compute.call(method, budget.budgeted(method, payload, who));
 
   // The controllers call one another only from events, after all of them exist.
   const handles = new GaitHandles($('height-canvas'), gp, {
     onChange: (g) => gait.onHandleMove(g), onCommit: (g) => gait.onHandleCommit(g),
   });
-  initControls({
+  const controls = createControls({
     catalogue: makeCatalogue(gp.substrates()),
     onModel: () => shown.onModel(),
     onGait: () => gait.onGait(),
@@ -72,14 +75,15 @@ function start(module) {
     onPreset: (name) => shown.onPreset(name),
     onComponent: () => shown.redrawHeight(),
   });
-  onCancel(() => work.abortAll());
+  const { readModel, readGait, readGrid, readOptions } = controls;
+  status.onCancel(() => work.abortAll());
   try {
     state.presets = gp.presets();
-    setPresets(state.presets);
+    controls.setPresets(state.presets);
   } catch (e) {
     reportError('presets', e);
   }
-  const band = createBand({ run: runFor('band'), presets: () => state.presets, preset: () => state.preset, onBand: () => shown.redrawPerformance() });
+  const band = createBand({ begin, run: runFor('band'), presets: () => state.presets, preset: () => state.preset, onBand: () => shown.redrawPerformance() });
   const pcas = newest();
 
   async function runPca() {
@@ -122,12 +126,12 @@ function start(module) {
   const usePreset = (name) => { $('preset').value = name; shown.onPreset(name); };
   const views = createViews({
     gp, worker: new Compute(module, 'view'), visibility: createVisibility(PANELS), band,
-    readModel, readGait, readGrid, readOptions, readComponent, results: () => shown.shownResults(), loadFiles, usePreset,
+    controls, status, budget, results: () => shown.shownResults(), loadFiles, usePreset,
     // The animation in the model's frame (mpc: the analysis' β; see Analysis.in_frame).
     inFrame: (a, g) => shown.currentAnalysis()?.analysis.in_frame(a, g.amplitude, g.offset) ?? a,
   });
-  const shown = createAnalysisView({ gp, pool, analyses, handles, state, work, views, band });
-  const gait = createGait({ handles, state, shown, views });
+  const shown = createAnalysisView({ gp, pool, analyses, handles, state, work, views, band, controls, status, budget });
+  const gait = createGait({ handles, state, shown, views, controls, status });
 
   state.files = views.start.files;
   setSource(views.start.source);
@@ -154,6 +158,8 @@ function start(module) {
 }
 
 async function main() {
+  const status = createStatus();
+  const { begin, reportError } = status;
   window.addEventListener('error', (e) => reportError('page', e.error ?? e.message));
   window.addEventListener('unhandledrejection', (e) => reportError('page', e.reason));
   initHelp();
@@ -171,8 +177,8 @@ async function main() {
       : 'this browser has no WebAssembly SIMD, which geophase needs (Chrome or Edge 91+, Firefox 89+, Safari 16.4+)'));
     return;
   }
-  await start(module);
-  registerOffline();
+  await start(module, status);
+  registerOffline(status);
 }
 
 main();

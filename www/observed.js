@@ -6,6 +6,7 @@
 import * as gp from './pkg/geophase.js';
 
 /** One result per report: the page asks again for the same report when the gait mode changes. */
+// module-state: a pure memo of observed_path over pca reports, which are never mutated once made.
 const paths = new WeakMap();
 
 /** `{points, sd, cycles}` of `pca`, or null without a complete cycle. */

@@ -5,22 +5,23 @@
 //
 // createAnalysisView(deps) is called once by main.js; deps: gp (the bindings), pool,
 // analyses, handles (gait-handles.js), state (app.js), work (protocol.js `newest`), views
-// (view.js), band (panels/band.js).
+// (view.js), band (panels/band.js), controls (controls.js), status (status.js), budget
+// (budget.js).
 import { sweepParams, sweeps, rftOf, breathe } from './analysis.js';
-import { withinBudget } from './budget.js';
-import { begin, reportError, clearError, progress, timing, warn } from './status.js';
-import { readModel, readGait, readGrid, readComponent, readOptions, applyPreset, presetChanges } from './controls.js';
 import { showHeightNumbers, drawHeight, updateComponentChoices } from './panels/height.js';
 import { showSweepNumbers, showTurning, drawPerformance, showAnimal, animalOf, showPrediction } from './panels/performance.js';
 import { circleOf, circleState } from './gait-handles.js';
 import { percent } from './format.js';
 import { isCancelled, throwIfAborted } from './protocol.js';
-import { draw, warnFailures } from './app.js';
+import { drawing } from './app.js';
 import { $ } from './dom.js';
 
-export function createAnalysisView({ gp, pool, analyses, handles, state, work, views, band }) {
+export function createAnalysisView({ gp, pool, analyses, handles, state, work, views, band, controls, status, budget }) {
+  const { readModel, readGait, readGrid, readComponent, readOptions, applyPreset, presetChanges } = controls;
+  const { begin, reportError, clearError, progress, timing, warn } = status;
+  const { draw, warnFailures } = drawing(status);
   const extentOf = (spec) => gp.gait_extent(spec);
-  const sweepOf = () => withinBudget(gp, 'curve', sweepParams(readModel(), readGrid(), extentOf(handles.spec()), readOptions().bracket));
+  const sweepOf = () => budget.withinBudget('curve', sweepParams(readModel(), readGrid(), extentOf(handles.spec()), readOptions().bracket));
 
   /** The analysis on screen if it is the one of the current controls (else null: stale). */
   function currentAnalysis() {

@@ -4,17 +4,14 @@
 // below the fold compute and draw when they come into view (visibility.js).
 //
 // createViews(ctx) is called once by main.js after the controls exist; ctx: gp, worker (a
-// rpc.js Compute), visibility (visibility.js), band (panels/band.js), readModel, readGait,
-// readGrid, readOptions, readComponent, results() (update.js shownResults), loadFiles(files,
+// rpc.js Compute), visibility (visibility.js), band (panels/band.js), controls (controls.js),
+// status (status.js), budget (budget.js), results() (update.js shownResults), loadFiles(files,
 // name), usePreset(name), inFrame(animation, gait). It returns `start` ({files, source,
 // preset} to start from) and the hooks: onPca(files) after each PCA; onHeight(height) after
 // each height function; onModel() after each model or gait change; onSource(files, name)
 // when the data changes; redraw() after a resize.
 import { newest } from './protocol.js';
-import { draw as drawWith } from './app.js';
-import { budgeted } from './budget.js';
-import { begin, reportError, clearError } from './status.js';
-import { setGait, applyPreset } from './controls.js';
+import { drawing } from './app.js';
 import { addExports } from './export.js';
 import { loadView, saveView, saveFiles, loadFiles, forgetFiles } from './state.js';
 import * as shape from './panels/shape.js';
@@ -33,7 +30,10 @@ const finiteOr = (v) => (Number.isFinite(v) ? v : '');
 const jsonOf = (result, params) => ({ result, params });
 
 export function createViews(ctx) {
-  const { gp, worker, band } = ctx;
+  const { gp, worker, band, controls, status } = ctx;
+  const { setGait, applyPreset } = controls;
+  const { begin, reportError } = status;
+  const drawWith = drawing(status).draw;
   const whenVisible = ctx.visibility.whenVisible;
   const data = { pca: null, height: null, curves: {}, optimum: null, animation: null, params: {} };
   const runs = newest();
@@ -45,7 +45,7 @@ export function createViews(ctx) {
     const run = runs.start(kind);
     const end = begin(kind);
     try {
-      const value = await worker.call(type, budgeted(gp, type, payload, kind), run.signal);
+      const value = await worker.call(type, ctx.budget.budgeted(type, payload, kind), run.signal);
       data.params[kind] = payload;
       done(value);
       end();
@@ -58,10 +58,10 @@ export function createViews(ctx) {
   const draw = (kind, fn) => drawWith(`${kind} plot`, fn, $(`${kind}-canvas`) ?? $('body-canvas'));
   const player = animation.createAnimation({ draw: (n) => data.animation && draw('animation', () => animation.drawBody(gp, data.animation, n)), onStep: () => save() });
 
-  const model = () => ctx.readModel();
+  const model = () => controls.readModel();
   function gaitOrNull() {
     try {
-      return ctx.readGait();
+      return controls.readGait();
     } catch {
       return null;
     }
@@ -85,7 +85,7 @@ export function createViews(ctx) {
     const gait = gaitOrNull();
     if (!gait) return;
     for (const name of curves.PLOTS) {
-      job(`${name} curve`, 'curve', curves.curveParams(name, model(), gait, ctx.readGrid()), (c) => {
+      job(`${name} curve`, 'curve', curves.curveParams(name, model(), gait, controls.readGrid()), (c) => {
         data.curves[name] = c;
         curves.showCurveNumbers(c, name);
         draw(name, () => curves.drawCurve(gp, c, name));
@@ -96,7 +96,7 @@ export function createViews(ctx) {
   function runOptimum() {
     const gait = gaitOrNull();
     if (!gait) return;
-    const params = { ...model(), ...gait, ...ctx.readOptions(), objective: $('objective').value, grid: ctx.readGrid() };
+    const params = { ...model(), ...gait, ...controls.readOptions(), objective: $('objective').value, grid: controls.readGrid() };
     job('optimiser', 'optimize', params, (opt) => {
       data.optimum = opt;
       optimum.showOptimumNumbers(opt);
@@ -139,10 +139,10 @@ export function createViews(ctx) {
     });
     exportsFor($('height-panel'), 'height', {
       canvas: $('height-canvas'),
-      svg: (w, h) => svgHeight(gp, r().height, ctx.readComponent(), ctx.readGait(), w, h),
+      svg: (w, h) => svgHeight(gp, r().height, controls.readComponent(), controls.readGait(), w, h),
     }, () => r().height && {
       csv: heightCsv(r().height),
-      json: jsonOf(r().height, { ...model(), grid: ctx.readGrid(), range: r().heightRange }),
+      json: jsonOf(r().height, { ...model(), grid: controls.readGrid(), range: r().heightRange }),
     });
     exportsFor($('performance-panel'), 'performance', {
       canvas: $('performance-canvas'),
@@ -154,7 +154,7 @@ export function createViews(ctx) {
           ...['dx', 'dy', 'dtheta', 'bl'].map((k) => finiteOr(p.geometric?.[k])), ...['dx', 'dy', 'dtheta', 'bl'].map((k) => finiteOr(p.rft?.[k])), p.masked ?? 0]),
         meta: { first_row: 'the prediction at the chosen gait; then the sweep', solver: r().prediction.solver, sweep_solver: r().sweep?.solver },
       },
-      json: jsonOf({ prediction: r().prediction, sweep: r().sweep }, { ...model(), ...ctx.readGait(), ...ctx.readOptions(), grid: ctx.readGrid() }),
+      json: jsonOf({ prediction: r().prediction, sweep: r().sweep }, { ...model(), ...controls.readGait(), ...controls.readOptions(), grid: controls.readGrid() }),
     });
     for (const name of shape.PLOTS) {
       exportsFor($(`${name}-box`), name, {
@@ -167,7 +167,7 @@ export function createViews(ctx) {
       }, () => data.curves[name] && { csv: curves.curveCsv(data.curves[name]), json: jsonOf(data.curves[name], data.params[`${name} curve`]) });
     }
     exportsFor($('optimum-panel'), 'optimum', {
-      canvas: optimum.canvas(), svg: (w, h) => gp.plot_optimum({ width: w, height: h }, data.height, data.optimum, ctx.readGait(), { quiver: $('quiver').checked }),
+      canvas: optimum.canvas(), svg: (w, h) => gp.plot_optimum({ width: w, height: h }, data.height, data.optimum, controls.readGait(), { quiver: $('quiver').checked }),
     }, () => data.optimum && { csv: optimum.optimumCsv(data.optimum), json: jsonOf(data.optimum, data.params.optimiser) });
     exportsFor($('animation-panel'), 'animation', {
       canvas: animation.canvas(), svg: (w, h) => gp.plot_body({ width: w, height: h }, data.animation, animation.step()),

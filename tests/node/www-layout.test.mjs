@@ -82,3 +82,44 @@ test('www/ holds nothing of node: no CLI, no node build, no package.json', () =>
   assert.deepEqual(node, [], 'www/ is the site: the CLI is cli/, its wasm build pkg-node/ (a stale www/pkg-node of an older build can go)');
   assert.ok(fs.existsSync(path.join(ROOT, 'cli', 'geophase.mjs')), 'the CLI is cli/geophase.mjs');
 });
+
+/** Module-level mutable state of a source: top-level `let`/`var`, top-level `new Map()` (Set,
+ *  WeakMap, WeakSet, Array), and top-level `const` tables that the file mutates (`.set(`,
+ *  `.push(`, `x[k] =`, `x.k =`, ...). Top level is column 0 (the page's style: every
+ *  declaration inside a function is indented). A declaration preceded by a comment line
+ *  `// module-state: <why>` is allowed (a pure memo of an immutable input); state belongs in a
+ *  `createX(deps)` factory that main.js calls once. Returns [{line, name, why}]. */
+export function moduleState(text) {
+  const lines = text.split('\n');
+  const allowed = (i) => i > 0 && /^\/\/ module-state: \S/.test(lines[i - 1]);
+  const found = [];
+  lines.forEach((line, i) => {
+    const decl = line.match(/^(?:export\s+)?(let|var|const)\s+([A-Za-z_$][\w$]*)\s*=?\s*(.*)$/);
+    if (!decl || allowed(i)) return;
+    const [, kind, name, init] = decl;
+    if (kind !== 'const') return found.push({ line: i + 1, name, why: `top-level ${kind}` });
+    if (/^new\s+(Map|Set|WeakMap|WeakSet|Array)\b/.test(init)) return found.push({ line: i + 1, name, why: 'top-level collection' });
+    if (!/^[[{]/.test(init)) return undefined;
+    const esc = name.replace(/\$/g, '\\$');
+    const mutation = new RegExp(`(?<![\\w$.])${esc}\\s*(?:\\.\\s*(?:set|add|push|pop|shift|unshift|splice|delete|clear|sort|reverse|fill)\\s*\\(|(?:\\[[^\\]]*\\]|\\.[\\w$]+)\\s*(?:[-+*/%&|^]|\\?\\?|\\|\\||&&)?=(?!=))`);
+    if (lines.some((l, j) => j !== i && mutation.test(l))) found.push({ line: i + 1, name, why: 'top-level table that the module mutates' });
+    return undefined;
+  });
+  return found;
+}
+
+test('the state finder finds module-level state and passes factories and tables (so that the check below can fail)', () => {
+  const names = (t) => moduleState(t).map((f) => f.name);
+  assert.deepEqual(names('let count = 0;\nexport let x;\nvar y = 1;'), ['count', 'x', 'y']);
+  assert.deepEqual(names("const cache = new Map();\nconst seen = new Set();"), ['cache', 'seen']);
+  assert.deepEqual(names("const TABLE = { a: 1 };\nfunction f(k) {\n  TABLE[k] = 2;\n}"), ['TABLE']);
+  assert.deepEqual(names("const LIST = [];\nexport const add = (v) => LIST.push(v);"), ['LIST']);
+  assert.deepEqual(names("const TABLE = { a: 1 };\nconst ok = TABLE.a === 1;\nconst LIST = [1, 2];\nconst y = LIST.map((v) => v);"), []);
+  assert.deepEqual(names('export function createX() {\n  let n = 0;\n  const m = new Map();\n  return { m, n };\n}'), []);
+  assert.deepEqual(names('// module-state: a memo of a constant\nlet tolerance;\nlet other;'), ['other']);
+});
+
+test('no module-level mutable state in www/ (controllers are createX(deps) factories; memos carry a module-state comment)', () => {
+  const found = sources.flatMap((f) => moduleState(text.get(f)).map((s) => `${f}:${s.line} ${s.name} (${s.why})`));
+  assert.deepEqual(found, [], 'move the state into the module\'s createX(deps) factory, or justify a pure memo with a `// module-state: <why>` comment line above it');
+});

@@ -10,8 +10,8 @@
 // [[x, geometric min, max, rft min, max]] of the plotted measure (dx, or bl for sidewinding);
 // null where a run's gait reads masked nodes (the geometric band is withheld and broken there).
 // createBand(ctx) is called once by main.js; ctx: run(method, payload) (the worker call,
-// budgeted), presets(), preset() (the chosen one), onBand() (redraw the performance plot).
-import { begin } from '../status.js';
+// budgeted), presets(), preset() (the chosen one), onBand() (redraw the performance plot),
+// begin (status.js: marks the band's run).
 import { $ } from '../dom.js';
 
 // The curve's own abscissa: varying it moves nothing along an amplitude curve.
@@ -116,7 +116,7 @@ export function createBand(ctx) {
     if (shown) ctx.onBand();
     shown = null;
     status('computing', `band over ${vary}: computing…`, { vary });
-    const end = begin('band');
+    const end = ctx.begin('band');
     try {
       const r = await ctx.run('curve_band', { params, vary: [vary] });
       if (g !== gen) return end();

@@ -104,7 +104,7 @@ export const FLAGS = {
   smooth: f('smooth', T.nonneg, 'sigma', 'Gaussian smoothing along the body, sigma / L (default 0 = off)'),
   'lambda-s-mode': f('lambda_s_mode', T.oneOf('auto', 'zero_crossings', 'waves', 'user'), 'auto|zero_crossings|waves|user', 'how lambda_s is found'),
   'lambda-s': f('lambda_s', T.positive, 'L', 'lambda_s in file units (with --lambda-s-mode user)'),
-  'min-likelihood': f('min_likelihood', T.nonneg, 'p', 'DeepLabCut points below this likelihood are missing'),
+  'min-likelihood': f('min_likelihood', T.nonneg, 'p', catalogue ? catalogueHelp(catalogue.raw.min_likelihood) : 'DeepLabCut points below this likelihood are missing'),
   fps: f('fps', T.positive, 'Hz', 'frame rate for files without times'),
   nodes: f('nodes', T.names, 'a,b,c', 'midline through these named body parts, in this order (files that name their nodes: DeepLabCut, SLEAP, NWB; default the file\'s order)'),
   'fill-gaps': f('fill_gaps', T.whole, 'K', 'fill runs of <= K missing frames by interpolation in time'),

@@ -147,6 +147,11 @@ export function createControls({ catalogue, onModel, onGait, onOptions, onPreset
     return num('grid', 'grid');
   }
 
+  /** The `pca` reading options of the data panel: format and DeepLabCut's min likelihood. */
+  function readReading() {
+    return { format: $('format').value, min_likelihood: num('min-likelihood', 'min likelihood') };
+  }
+
   /** Options of predict and the sweep that do not change the height function. */
   function readOptions() {
     return { bracket: $('bracket').checked };
@@ -231,6 +236,10 @@ export function createControls({ catalogue, onModel, onGait, onOptions, onPreset
     limit('grid', { ...cat.raw.grid, integer: true });
     limit('amplitude', { min: 0, min_exclusive: true });
     $('grid').title += `; ${cat.raw.grid.min} to ${cat.raw.grid.max} (the engine's limits)`;
+    const likelihood = cat.raw.min_likelihood;
+    $('min-likelihood').value = String(likelihood.default);
+    $('min-likelihood-label').title = tooltip(likelihood);
+    limit('min-likelihood', likelihood);
     renderSubstrateParams();
     setGridDefault();
 
@@ -268,7 +277,7 @@ export function createControls({ catalogue, onModel, onGait, onOptions, onPreset
 
   initialise();
   return {
-    readNumber, readModel, readGait, readGrid, readOptions, readComponent, readPresetName,
+    readNumber, readModel, readGait, readGrid, readReading, readOptions, readComponent, readPresetName,
     presetValues, applyPreset, presetChanges, setGait, setPresets,
   };
 }

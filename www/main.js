@@ -26,7 +26,7 @@ import { createStatus } from './status.js';
 import { createBudget } from './budget.js';
 import { newest } from './protocol.js';
 import { createControls } from './controls.js';
-import { initDataPanel, format, setSource, showWarnings } from './panels/data.js';
+import { initDataPanel, setSource, showWarnings } from './panels/data.js';
 import { showPcaNumbers, drawModes } from './panels/modes.js';
 import { showTemplate, initTemplate } from './panels/template.js';
 import { initSpecies } from './panels/species.js';
@@ -95,7 +95,7 @@ function start(module, status) {
         state.exampleText ??= await compute.call('example_csv', EXAMPLE);
         files = [{ name: 'example.csv', text: state.exampleText }];
       }
-      const opts = { format: format(), include_template: true, include_projections: true, include_cycles: true };
+      const opts = { ...controls.readReading(), include_template: true, include_projections: true, include_cycles: true };
       const pca = await compute.call('pca', { files, opts }, run.signal);
       state.pca = pca;
       showPcaNumbers(pca);

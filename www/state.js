@@ -3,8 +3,12 @@
 // (`#view=<JSON>`), so that a reload keeps it and a copied link reproduces it; the page
 // without a hash starts from the defaults. The loaded files' text goes to localStorage where
 // it fits (browsers allow ~5 MB per origin), so that a reload keeps the data too;
-// `saveFiles` says whether it did.
+// `saveFiles` says whether it did. The hash names loaded files only when the user asks
+// (`LOADED` stands in for the names otherwise), so a shared link does not carry them.
 const FILES_KEY = 'geophase.files';
+
+/** The view's data source for loaded files whose names the link leaves out. */
+export const LOADED = 'loaded files';
 
 /** The view in the URL hash, or null. */
 export function loadView() {
@@ -52,16 +56,22 @@ export function saveFiles(files) {
   }
 }
 
-/** The kept files if their names match `source` (comma-separated), else null. */
+/** The kept files if their names match `source` (comma-separated; `LOADED`: whatever is
+ *  kept), else null. */
 export function loadFiles(source) {
   try {
     const files = JSON.parse(localStorage.getItem(FILES_KEY) ?? 'null');
-    return files && files.map((f) => f.name).join(', ') === source ? files : null;
+    return files && (source === LOADED || files.map((f) => f.name).join(', ') === source) ? files : null;
   } catch {
     return null;
   }
 }
 
+/** Removes every kept file (their names and text) from this browser. */
 export function forgetFiles() {
-  localStorage.removeItem(FILES_KEY);
+  try {
+    localStorage.removeItem(FILES_KEY);
+  } catch {
+    // no storage (private mode, storage disabled): nothing was kept
+  }
 }

@@ -1,7 +1,9 @@
 // The view panels: the shape-space, curves, optimiser and animation panels (computed in a
 // worker, drawn by Rust), the exports of every plot and result, the per-preset examples,
 // collapsible panels and the view state in the URL hash and localStorage (state.js). Panels
-// below the fold compute and draw when they come into view (visibility.js).
+// below the fold compute and draw when they come into view (visibility.js). The link names
+// loaded files only with *include file names in links*; *forget loaded files* removes every
+// kept file from this browser and their names from the link at once.
 //
 // createViews(ctx) is called once by main.js after the controls exist; ctx: gp, worker (a
 // rpc.js Compute), visibility (visibility.js), band (panels/band.js), controls (controls.js),
@@ -13,7 +15,7 @@
 import { newest } from './protocol.js';
 import { drawing } from './app.js';
 import { addExports } from './export.js';
-import { loadView, saveView, saveFiles, loadFiles, forgetFiles } from './state.js';
+import { loadView, saveView, saveFiles, loadFiles, forgetFiles, LOADED } from './state.js';
 import * as shape from './panels/shape.js';
 import * as curves from './panels/curves.js';
 import * as optimum from './panels/optimum.js';
@@ -28,6 +30,9 @@ export const PANELS = ['shape', 'curves', 'optimum', 'animation'];
 /** A CSV cell: the number, or empty where it is withheld (masked) or not computed yet. */
 const finiteOr = (v) => (Number.isFinite(v) ? v : '');
 const jsonOf = (result, params) => ({ result, params });
+const EXAMPLE = 'built-in example';
+/** True when `source` names files the user loaded (not the built-in or an animal's example). */
+const isLoaded = (source) => source !== EXAMPLE && !source.startsWith('example: ');
 
 export function createViews(ctx) {
   const { gp, worker, band, controls, status } = ctx;
@@ -37,7 +42,7 @@ export function createViews(ctx) {
   const whenVisible = ctx.visibility.whenVisible;
   const data = { pca: null, height: null, curves: {}, optimum: null, animation: null, params: {} };
   const runs = newest();
-  let source = 'built-in example';
+  let source = EXAMPLE;
 
   /** Newest-wins job in the view worker; `kind` shows in the status area (and in the question
    *  before a run beyond the work budget, budget.js). */
@@ -69,7 +74,13 @@ export function createViews(ctx) {
 
   // ---------- runs ----------
   function runShape(files) {
-    job('shape space', 'pca', { files, opts: { format: $('format').value, ...shape.PCA_EXTRAS } }, (pca) => {
+    let reading;
+    try {
+      reading = controls.readReading();
+    } catch {
+      return; // the data panel's own PCA reports the invalid field
+    }
+    job('shape space', 'pca', { files, opts: { ...reading, ...shape.PCA_EXTRAS } }, (pca) => {
       data.pca = pca;
       shape.showShapeNumbers(pca);
       redrawShape();
@@ -190,7 +201,9 @@ export function createViews(ctx) {
     for (const d of $$('details.collapse')) open[d.id] = d.open;
     return {
       model: model(), gait: gaitOrNull(), grid: $('grid').value, bracket: $('bracket').checked,
-      preset: $('preset').value, component: $('component').value, format: $('format').value, source,
+      preset: $('preset').value, component: $('component').value, format: $('format').value, source: linkSource(),
+      likelihood: $('min-likelihood').value,
+      ...($('link-names').checked ? { names: true } : {}),
       panels: {
         open, objective: $('objective').value, quiver: $('quiver').checked, step: animation.step(),
         heightQuiver: $('height-quiver').checked, band: band.choice(),
@@ -198,7 +211,22 @@ export function createViews(ctx) {
     };
   }
 
+  /** The source as the link states it: loaded files' names only when the user asked. */
+  const linkSource = () => (isLoaded(source) && !$('link-names').checked ? LOADED : source);
+
   let saveTimer = 0;
+  /** The view into the hash now; when a control holds an invalid value, the saved view with
+   *  its source replaced (so that names leave the link whatever the controls hold). */
+  function saveNow() {
+    clearTimeout(saveTimer);
+    try {
+      saveView(currentView());
+    } catch {
+      const v = loadView();
+      if (v) saveView({ ...v, source: linkSource(), names: $('link-names').checked || undefined });
+    }
+  }
+
   function save() {
     clearTimeout(saveTimer);
     saveTimer = setTimeout(() => {
@@ -223,11 +251,13 @@ export function createViews(ctx) {
     if (v.preset !== undefined) $('preset').value = v.preset;
     if (v.component) $('component').value = v.component;
     if (v.format) $('format').value = v.format;
+    if (v.likelihood) $('min-likelihood').value = v.likelihood;
     const p = v.panels ?? {};
     for (const [id, open] of Object.entries(p.open ?? {})) if ($(id)) $(id).open = open;
     if (p.objective) $('objective').value = p.objective;
     $('quiver').checked = Boolean(p.quiver);
     $('height-quiver').checked = Boolean(p.heightQuiver);
+    $('link-names').checked = Boolean(v.names);
     band.restore(p.band);
     restoredStep = p.step ?? 0;
     return { preset: v.preset || null, ...sourceFiles(v.source) };
@@ -236,13 +266,25 @@ export function createViews(ctx) {
 
   /** Files of a saved source: a preset example, kept file text, or (not available) the example. */
   function sourceFiles(name) {
-    if (!name || name === 'built-in example') return { files: null, source: 'built-in example' };
+    if (!name || name === EXAMPLE) return { files: null, source: EXAMPLE };
     const m = name.match(/^example: (.+)$/);
     if (m) return { files: exampleFiles(m[1]), source: name };
     const kept = loadFiles(name);
-    if (kept) return { files: kept, source: name };
-    $('state-note').textContent = `${name} is not stored in this browser: showing the built-in example; load the file again`;
-    return { files: null, source: 'built-in example' };
+    if (kept) return { files: kept, source: kept.map((f) => f.name).join(', ') };
+    $('state-note').textContent = `${name === LOADED ? 'the loaded files are' : `${name} is`} not stored in this browser: showing the built-in example; load the file again`;
+    return { files: null, source: EXAMPLE };
+  }
+
+  /** "forget loaded files": no kept file in this browser, no file name in the link, at once;
+   *  loaded files on screen give way to the built-in example. */
+  function forget() {
+    const shown = isLoaded(source);
+    forgetFiles();
+    if (shown) source = EXAMPLE;
+    saveNow();
+    $('state-note').textContent = '';
+    $('forget-note').textContent = `forgotten: this browser keeps no loaded file and the link names none${shown ? '; showing the built-in example' : ''}`;
+    if (shown) ctx.loadFiles(null, EXAMPLE);
   }
 
   function exampleFiles(preset) {
@@ -251,7 +293,10 @@ export function createViews(ctx) {
 
   function onSource(files, name) {
     source = name;
-    if (files) $('state-note').textContent = `${name}: ${saveFiles(files)}`;
+    if (files) {
+      $('state-note').textContent = `${name}: ${saveFiles(files)}`;
+      $('forget-note').textContent = '';
+    }
     else {
       forgetFiles();
       $('state-note').textContent = '';
@@ -310,6 +355,8 @@ export function createViews(ctx) {
   for (const d of $$('details.collapse')) d.addEventListener('toggle', save);
   for (const ev of ['input', 'change']) $('controls').addEventListener(ev, save);
   for (const id of ['component', 'height-quiver', 'band-controls']) $(id).addEventListener('change', save);
+  $('link-names').addEventListener('change', saveNow);
+  $('forget-files').addEventListener('click', forget);
   wireExports();
   const restored = restore(loadView());
   source = restored.source ?? source;

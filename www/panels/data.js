@@ -66,7 +66,8 @@ export function setSource(text) {
 }
 
 /** `gp` the bindings (their `midline_kind` refuses what is not midline data); onFiles(files)
- *  with files = [{name, bytes} or {name, file}]; onExample(); onFormat(); onError(err). */
+ *  with files = [{name, bytes} or {name, file}]; onExample(); onFormat() (the format or the
+ *  min likelihood changed); onError(err). */
 export function initDataPanel({ gp, onFiles, onExample, onFormat, onError }) {
   const input = $('file-input');
   const zone = $('drop-zone');
@@ -100,5 +101,6 @@ export function initDataPanel({ gp, onFiles, onExample, onFormat, onError }) {
   window.addEventListener('dragover', (e) => e.preventDefault());
   window.addEventListener('drop', (e) => e.preventDefault());
   $('format').addEventListener('change', () => onFormat());
+  $('min-likelihood').addEventListener('change', () => onFormat()); // a reading option, like the format
   $('use-example').addEventListener('click', () => onExample());
 }

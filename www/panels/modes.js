@@ -9,6 +9,7 @@ export function showPcaNumbers(pca) {
   setNumber('frames-total', pca.frames_total);
   setNumber('frames-used', pca.frames_used);
   setNumber('frames-skipped', pca.frames_skipped);
+  setNumber('points-dropped', pca.points_dropped_low_likelihood ?? 0);
   setNumber('points', pca.points);
   setNumber('body-length', pca.body_length);
   setNumber('lambda-s', pca.lambda_s);

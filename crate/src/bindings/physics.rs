@@ -174,12 +174,14 @@ pub fn predict(params: JsValue) -> Result<JsValue, JsError> {
 /// `substrates()` → the catalogue, the one source of every default, unit and range:
 /// `{substrates: [{name, label, description, source, interactive_grid, params: [{key, label,
 /// unit, default, min, min_exclusive, max, description, source}]}], body: [..params],
-/// mu: param, default_base, grid: {min, max}, tolerance}`. For `sidewinding`, `params` are the
+/// mu: param, default_base, grid: {min, max}, tolerance, min_likelihood: param}`. For `sidewinding`, `params` are the
 /// contact's; the base law's follow from its own entry. `grid` is the nodes per axis a grid
 /// accepts; `tolerance` the force balance's relative residual (a displacement below it, in BL
-/// or rad per cycle, is not told apart from zero).
+/// or rad per cycle, is not told apart from zero); `min_likelihood` the reading option of
+/// DeepLabCut files (`pca`'s `min_likelihood`: its default and accepted range).
 #[wasm_bindgen]
 pub fn substrates() -> Result<JsValue, JsError> {
+    use crate::kinematics::midline::dlc::{DEFAULT_MIN_LIKELIHOOD, MIN_LIKELIHOOD_RANGE};
     use crate::physics::substrate::{self, BODY, DEFAULT_BASE, MU};
     #[derive(serde::Serialize)]
     struct Nodes {
@@ -194,6 +196,7 @@ pub fn substrates() -> Result<JsValue, JsError> {
         default_base: substrate::Substrate,
         grid: Nodes,
         tolerance: f64,
+        min_likelihood: substrate::Param,
     }
     let (min, max) = crate::shape::grid::GRID_NODES;
     to_js(&Catalogue {
@@ -203,6 +206,17 @@ pub fn substrates() -> Result<JsValue, JsError> {
         default_base: DEFAULT_BASE,
         grid: Nodes { min, max },
         tolerance: crate::physics::solve::TOLERANCE,
+        min_likelihood: substrate::Param {
+            key: "min_likelihood",
+            label: "min likelihood",
+            unit: "",
+            default: DEFAULT_MIN_LIKELIHOOD,
+            min: MIN_LIKELIHOOD_RANGE.0,
+            min_exclusive: false,
+            max: MIN_LIKELIHOOD_RANGE.1,
+            description: "DeepLabCut points whose likelihood is below this are missing",
+            source: "DeepLabCut's pcutoff, the default of every new project's config.yaml",
+        },
     })
 }
 

@@ -136,10 +136,11 @@ fn check_options(o: &PcaOptions) -> Result<Head> {
             ));
         }
     }
-    if !(0.0..=1.0).contains(&o.min_likelihood) {
+    let (lo, hi) = crate::kinematics::midline::dlc::MIN_LIKELIHOOD_RANGE;
+    if !(lo..=hi).contains(&o.min_likelihood) {
         return Err(Error::param(
             "min_likelihood",
-            format!("must be in [0, 1], got {}", o.min_likelihood),
+            format!("must be in [{lo}, {hi}], got {}", o.min_likelihood),
         ));
     }
     if let Some(l) = o.lambda_s {

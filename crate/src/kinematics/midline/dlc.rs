@@ -36,6 +36,10 @@ struct Part {
 /// DLC itself, so it is missing here too unless the user asks otherwise.
 pub const DEFAULT_MIN_LIKELIHOOD: f64 = 0.6;
 
+/// The accepted range of `min_likelihood`, both ends included: a likelihood is a probability
+/// (0 keeps every point, 1 only the certain ones).
+pub const MIN_LIKELIHOOD_RANGE: (f64, f64) = (0.0, 1.0);
+
 /// The individual that multi-animal projects use for `uniquebodyparts` (landmarks and
 /// objects that belong to no animal).
 pub const UNIQUE_INDIVIDUAL: &str = "single";

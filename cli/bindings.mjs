@@ -24,3 +24,7 @@ export const CATALOGUE = bindings ? bindings.substrates() : null;
 /** The shared analysis options' defaults and the work limit (crate/src/analysis/options.rs,
  *  budget.rs), or null without a build. */
 export const OPTIONS = bindings ? bindings.analysis_options() : null;
+
+/** The names the `pca` options format, head and lambda_s_mode accept
+ *  (crate/src/kinematics: midline Format, prep Head, curvature LambdaSMode), or null without a build. */
+export const PCA_CHOICES = bindings ? bindings.pca_choices() : null;

@@ -2,10 +2,12 @@
 // and every substrate with the flags of its force law. Adding a flag or substrate is adding a
 // row; existing rows never change meaning.
 import { T, UsageError, shown } from './types.mjs';
-import { CATALOGUE, OPTIONS } from './bindings.mjs';
+import { CATALOGUE, OPTIONS, PCA_CHOICES } from './bindings.mjs';
 import { idOf, makeCatalogue } from '../www/catalogue.js';
 
 const f = (key, type, arg, help) => ({ key, type, arg, help });
+/** The key, type and arg of a `pca` option whose names the bindings list (`pca_choices`). */
+const choices = (key) => [key, T.oneOf(...(PCA_CHOICES?.[key] ?? [])), (PCA_CHOICES?.[key] ?? []).join('|')];
 const flagOf = idOf;
 
 /** Help text of a catalogue entry: description, range, unit and default. */
@@ -94,7 +96,7 @@ export const FLAGS = {
   to: f('to', T.real, 'b', 'last abscissa of the curve'),
   samples: f('points', T.count, 'N', 'points on the curve'),
   'drag-ratios': f('drag_ratios', T.list, 'r1,r2,...', 'one curve per viscous drag ratio'),
-  format: f('format', T.oneOf('auto', 'csv', 'wcon', 'dlc', 'json'), 'auto|csv|wcon|dlc|json', 'input format (default auto)'),
+  format: f('format', ...choices('format'), 'input format (default auto)'),
   points: f('points', T.count, 'N', 'resample each midline to N points (default 100)'),
   modes: f('modes', T.count, 'K', 'number of modes to return'),
   'frame-col': f('frame_col', T.string, 'NAME', 'CSV column of the frame index'),
@@ -102,13 +104,13 @@ export const FLAGS = {
   'x-col': f('x_col', T.string, 'NAME', 'CSV column of x'),
   'y-col': f('y_col', T.string, 'NAME', 'CSV column of y'),
   smooth: f('smooth', T.nonneg, 'sigma', 'Gaussian smoothing along the body, sigma / L (default 0 = off)'),
-  'lambda-s-mode': f('lambda_s_mode', T.oneOf('auto', 'zero_crossings', 'waves', 'user'), 'auto|zero_crossings|waves|user', 'how lambda_s is found'),
+  'lambda-s-mode': f('lambda_s_mode', ...choices('lambda_s_mode'), 'how lambda_s is found'),
   'lambda-s': f('lambda_s', T.positive, 'L', 'lambda_s in file units (with --lambda-s-mode user)'),
   'min-likelihood': f('min_likelihood', T.nonneg, 'p', 'DeepLabCut points below this likelihood are missing'),
   fps: f('fps', T.positive, 'Hz', 'frame rate for files without times'),
   nodes: f('nodes', T.names, 'a,b,c', 'midline through these named body parts, in this order (files that name their nodes: DeepLabCut, SLEAP, NWB; default the file\'s order)'),
   'fill-gaps': f('fill_gaps', T.whole, 'K', 'fill runs of <= K missing frames by interpolation in time'),
-  head: f('head', T.oneOf('first', 'last', 'auto'), 'first|last|auto', 'which end of the point list is the head'),
+  head: f('head', ...choices('head'), 'which end of the point list is the head'),
   projections: f('include_projections', T.boolean, '', 'add per-trial projections on the modes'),
   projections3: f('include_projections3', T.boolean, '', 'add per-trial projections on 3 modes'),
   cycles: f('include_cycles', T.boolean, '', 'add the gait cycles and their circle fits'),

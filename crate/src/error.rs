@@ -100,3 +100,12 @@ pub fn require_range(name: &str, value: usize, lo: usize, hi: usize) -> Result<u
         ))
     }
 }
+
+/// The names of an option's choices for a message: `a, b or c`.
+pub fn alternatives(names: &[&str]) -> String {
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        Some((last, _)) => last.to_string(),
+        None => String::new(),
+    }
+}

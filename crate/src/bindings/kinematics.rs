@@ -126,6 +126,24 @@ impl PcaReader {
     }
 }
 
+/// `pca_choices()` → `{format, head, lambda_s_mode}`: the names each of these `pca` options
+/// accepts, in the order listed to users (the CLI's flags and help read them from here).
+#[wasm_bindgen]
+pub fn pca_choices() -> Result<JsValue, JsError> {
+    use crate::kinematics::{curvature::LambdaSMode, midline::prep::Head};
+    #[derive(serde::Serialize)]
+    struct Choices {
+        format: [&'static str; 5],
+        head: [&'static str; 3],
+        lambda_s_mode: [&'static str; 4],
+    }
+    to_js(&Choices {
+        format: Format::CHOICES.map(|c| c.0),
+        head: Head::CHOICES.map(|c| c.0),
+        lambda_s_mode: LambdaSMode::CHOICES.map(|c| c.0),
+    })
+}
+
 /// `midline_kind(name, bytes)` → what the first bytes say the file is (`long CSV`, `WCON`,
 /// `DeepLabCut CSV`, `geophase JSON`, `zip archive`, `HDF5`), or an error naming the file and what it
 /// is instead (empty, an image, binary data). Cheap (looks at the head only): the page calls

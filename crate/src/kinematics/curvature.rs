@@ -10,7 +10,8 @@
 //!
 //! λ_s: the paper measures λ_s/2 as the arc length between adjacent zero crossings of κ;
 //! [`ZeroCrossings`] accumulates those gaps over frames and gives λ_s = 2 × mean gap,
-//! ignoring sign flickers smaller than a quarter of the frame's rms curvature.
+//! ignoring sign flickers smaller than a quarter of the frame's rms curvature; [`LambdaSMode`]
+//! chooses between that, L/n and the user's value.
 
 use std::f64::consts::PI;
 
@@ -81,6 +82,52 @@ pub fn unwrap(angles: &mut [f64]) {
 
 /// Fraction of rms(κ) that κ must pass on the far side of zero for a crossing to count.
 pub const HYSTERESIS: f64 = 0.5;
+
+/// How λ_s is found for each trial; read from its name (`auto`, `zero_crossings`, `waves`,
+/// `user`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(try_from = "String")]
+pub enum LambdaSMode {
+    /// The user's λ_s if one is given, else [`LambdaSMode::ZeroCrossings`].
+    Auto,
+    /// 2 × the mean arc length between adjacent zero crossings of κ ([`ZeroCrossings`]), L/n
+    /// for a trial without crossings.
+    ZeroCrossings,
+    /// L/n, with n the waves of mode 1's sine fit.
+    Waves,
+    /// The value the user gives.
+    User,
+}
+
+impl LambdaSMode {
+    /// Every choice with its name, in the order listed to users.
+    pub const CHOICES: [(&'static str, LambdaSMode); 4] = [
+        ("auto", LambdaSMode::Auto),
+        ("zero_crossings", LambdaSMode::ZeroCrossings),
+        ("waves", LambdaSMode::Waves),
+        ("user", LambdaSMode::User),
+    ];
+
+    /// The mode [`LambdaSMode::Auto`] stands for, given whether the user gave a λ_s.
+    pub fn resolve(self, user_value: bool) -> LambdaSMode {
+        match self {
+            LambdaSMode::Auto if user_value => LambdaSMode::User,
+            LambdaSMode::Auto => LambdaSMode::ZeroCrossings,
+            mode => mode,
+        }
+    }
+}
+
+impl TryFrom<String> for LambdaSMode {
+    type Error = String;
+    fn try_from(s: String) -> Result<LambdaSMode, String> {
+        let found = LambdaSMode::CHOICES.iter().find(|c| c.0 == s);
+        found.map(|c| c.1).ok_or_else(|| {
+            let names = LambdaSMode::CHOICES.map(|c| c.0);
+            format!("unknown mode `{s}` ({})", names.join(", "))
+        })
+    }
+}
 
 /// Accumulates arc lengths between adjacent zero crossings of κ(s) over many frames.
 #[derive(Debug, Clone, Default)]

@@ -77,7 +77,7 @@ impl Inputs {
     /// No file yet; `opts` gives the format and the readers' options.
     pub fn new(opts: &PcaOptions) -> Result<Inputs> {
         Ok(Inputs {
-            format: Format::parse(&opts.format)?,
+            format: opts.format,
             ro: read_options(opts),
             current: None,
             names: Vec::new(),

@@ -33,7 +33,7 @@ pub(crate) mod smoothing;
 pub(crate) mod synthetic;
 pub(crate) mod template;
 
-pub use curvature::{curvature, ZeroCrossings};
+pub use curvature::{curvature, LambdaSMode, ZeroCrossings};
 pub use observed_path::{observed_path, CycleSpan, ObservedPath, PHASES};
 pub use options::PcaOptions;
 pub use pca::{wrap, ModeFit, Pca};

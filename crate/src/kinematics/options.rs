@@ -2,16 +2,21 @@
 //! likelihood cut-off, frame rate, nodes, gaps, head end), how midlines are resampled and
 //! smoothed (N points, σ as a fraction of the body length), how λ_s is found, and what the
 //! report includes. Every stage of kinematics that takes them (loading, pooling, the report)
-//! reads them from here; lengths in file units.
+//! reads them from here, and [`PcaOptions::check`] checks their domains; lengths in file units.
 
-use crate::kinematics::midline::dlc;
+use crate::error::{require_non_negative, require_positive, require_range, Error, Result};
+use crate::kinematics::curvature::LambdaSMode;
+use crate::kinematics::midline::prep::Head;
+use crate::kinematics::midline::{dlc, Format};
 
 /// Options of the `pca` command (the CLI contract; fields are only ever added).
 #[derive(Debug, Clone, serde::Deserialize)]
 #[serde(default)]
 pub struct PcaOptions {
-    /// `auto`, `csv`, `wcon`, `dlc` or `json`.
-    pub format: String,
+    /// The text format, `None` (`auto`) to detect it; read from `auto`, `csv`, `wcon`, `dlc`
+    /// or `json` ([`Format::parse`]).
+    #[serde(deserialize_with = "Format::deserialize_choice")]
+    pub format: Option<Format>,
     /// N, points per resampled midline.
     pub points: usize,
     /// K, modes to report.
@@ -31,7 +36,7 @@ pub struct PcaOptions {
     /// How λ_s is found: `auto` (the user value if given, else zero crossings), `zero_crossings`
     /// (2 × mean arc length between adjacent zero crossings of κ, per trial, falling back to L/n
     /// for trials without crossings), `waves` (L/n, n from the sine fit of mode 1) or `user`.
-    pub lambda_s_mode: String,
+    pub lambda_s_mode: LambdaSMode,
     /// λ_s in file units, for `user`.
     pub lambda_s: Option<f64>,
     /// DeepLabCut points below this likelihood are missing (0 keeps all; default
@@ -45,7 +50,7 @@ pub struct PcaOptions {
     /// Fill runs of at most this many missing frames per point by interpolation in time (0 = off).
     pub fill_gaps: usize,
     /// Head end of the point lists: `first`, `last` or `auto` (the end leading the motion).
-    pub head: String,
+    pub head: Head,
     /// Add per-trial projections on the K modes.
     pub include_projections: bool,
     /// Add per-trial projections on 3 modes (3-D trajectory views).
@@ -65,7 +70,7 @@ pub struct PcaOptions {
 impl Default for PcaOptions {
     fn default() -> Self {
         PcaOptions {
-            format: "auto".into(),
+            format: None,
             points: 100,
             modes: 2,
             frame_col: None,
@@ -73,13 +78,13 @@ impl Default for PcaOptions {
             x_col: None,
             y_col: None,
             smooth: None,
-            lambda_s_mode: "auto".into(),
+            lambda_s_mode: LambdaSMode::Auto,
             lambda_s: None,
             min_likelihood: dlc::DEFAULT_MIN_LIKELIHOOD,
             fps: None,
             nodes: None,
             fill_gaps: 0,
-            head: "first".into(),
+            head: Head::First,
             include_projections: false,
             include_projections3: false,
             include_cycles: false,
@@ -88,5 +93,46 @@ impl Default for PcaOptions {
             density_grid: 40,
             include_covariance: false,
         }
+    }
+}
+
+impl PcaOptions {
+    /// Checks every option against its domain (the names of format, head and λ_s mode were
+    /// checked when read); a λ_s mode `user` needs a λ_s.
+    pub fn check(&self) -> Result<()> {
+        let o = self;
+        // 1000 points keep the N × N covariance at 8 MB and its eigen-decomposition fast; 50
+        // modes bound the sine fits (each is a scan over n).
+        require_range("points", o.points, 4, 1000)?;
+        require_range("modes", o.modes, 1, o.points.min(50))?;
+        require_range("density_grid", o.density_grid, 2, 1000)?;
+        if let Some(s) = o.smooth {
+            require_non_negative("smooth", s)?;
+            if s > 0.5 {
+                return Err(Error::param(
+                    "smooth",
+                    format!("must be ≤ 0.5 body lengths, got {s}"),
+                ));
+            }
+        }
+        if !(0.0..=1.0).contains(&o.min_likelihood) {
+            return Err(Error::param(
+                "min_likelihood",
+                format!("must be in [0, 1], got {}", o.min_likelihood),
+            ));
+        }
+        if let Some(l) = o.lambda_s {
+            require_positive("lambda_s", l)?;
+        }
+        if let Some(f) = o.fps {
+            require_positive("fps", f)?;
+        }
+        if o.lambda_s_mode == LambdaSMode::User && o.lambda_s.is_none() {
+            return Err(Error::param(
+                "lambda_s",
+                "lambda_s_mode `user` needs a lambda_s value",
+            ));
+        }
+        Ok(())
     }
 }

@@ -2,7 +2,7 @@
 //! and the pooled PCA. Layout: frame-major, N values per frame; κ in 1/(file unit).
 
 use crate::error::{Error, Result};
-use crate::kinematics::curvature::{Curvature, ZeroCrossings};
+use crate::kinematics::curvature::{Curvature, LambdaSMode, ZeroCrossings};
 use crate::kinematics::midline::{RawFrame, Trial};
 use crate::kinematics::options::PcaOptions;
 use crate::kinematics::pca::Pca;
@@ -256,25 +256,17 @@ pub fn pool_denoised(
     noise: Option<(f64, &[f64])>,
 ) -> Result<Pooled> {
     let med_len = |tc: &TrialCurvature| median(&mut tc.lengths.clone());
-    let mode = if opts.lambda_s_mode == "auto" {
-        if opts.lambda_s.is_some() {
-            "user"
-        } else {
-            "zero_crossings"
-        }
-    } else {
-        opts.lambda_s_mode.as_str()
-    };
+    let mode = opts.lambda_s_mode.resolve(opts.lambda_s.is_some());
     let mut lam: Vec<Option<f64>> = tcs
         .iter()
         .map(|tc| match mode {
             _ if tc.lengths.is_empty() => Some(0.0),
-            "user" => opts.lambda_s,
-            "zero_crossings" => tc.crossings.lambda_s(),
-            _ => None,
+            LambdaSMode::User => opts.lambda_s,
+            LambdaSMode::ZeroCrossings => tc.crossings.lambda_s(),
+            LambdaSMode::Waves | LambdaSMode::Auto => None,
         })
         .collect();
-    if mode == "user" {
+    if mode == LambdaSMode::User {
         check_user_lambda(tcs, opts.lambda_s.unwrap_or(f64::NAN))?;
     }
     let mut data: Vec<Vec<f64>> = tcs
@@ -327,10 +319,10 @@ pub fn pool_denoised(
     });
     let (pca, excluded) = Pca::fit_denoised(&parts(&data), n, keep, what, noise.as_deref())?;
     let source = match (mode, fallback) {
-        ("zero_crossings", true) => "zero_crossings+waves",
-        ("zero_crossings", false) => "zero_crossings",
-        ("user", _) => "user",
-        _ => "waves",
+        (LambdaSMode::ZeroCrossings, true) => "zero_crossings+waves",
+        (LambdaSMode::ZeroCrossings, false) => "zero_crossings",
+        (LambdaSMode::User, _) => "user",
+        (LambdaSMode::Waves | LambdaSMode::Auto, _) => "waves",
     };
     Ok(Pooled {
         data,

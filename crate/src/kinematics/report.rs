@@ -12,8 +12,8 @@
 
 pub use super::loading::{load_files, read_files, FileFacts, Inputs, Source};
 pub use super::pooling::{curvatures, pool, pool_denoised, Counts, Pooled, TrialCurvature};
-use crate::error::{require_non_negative, require_positive, require_range, Error, Result};
-use crate::kinematics::midline::prep::{self, Head};
+use crate::error::{Error, Result};
+use crate::kinematics::midline::prep;
 use crate::kinematics::midline::Trial;
 use crate::kinematics::options::PcaOptions;
 pub use crate::kinematics::pca::ModeFit;
@@ -121,56 +121,9 @@ pub struct PcaReport {
     pub sources: Vec<Source>,
 }
 
-fn check_options(o: &PcaOptions) -> Result<Head> {
-    // 1000 points keep the N × N covariance at 8 MB and its eigen-decomposition fast; 50
-    // modes bound the sine fits (each is a scan over n).
-    require_range("points", o.points, 4, 1000)?;
-    require_range("modes", o.modes, 1, o.points.min(50))?;
-    require_range("density_grid", o.density_grid, 2, 1000)?;
-    if let Some(s) = o.smooth {
-        require_non_negative("smooth", s)?;
-        if s > 0.5 {
-            return Err(Error::param(
-                "smooth",
-                format!("must be ≤ 0.5 body lengths, got {s}"),
-            ));
-        }
-    }
-    if !(0.0..=1.0).contains(&o.min_likelihood) {
-        return Err(Error::param(
-            "min_likelihood",
-            format!("must be in [0, 1], got {}", o.min_likelihood),
-        ));
-    }
-    if let Some(l) = o.lambda_s {
-        require_positive("lambda_s", l)?;
-    }
-    if let Some(f) = o.fps {
-        require_positive("fps", f)?;
-    }
-    match o.lambda_s_mode.as_str() {
-        "auto" | "zero_crossings" | "waves" => {}
-        "user" if o.lambda_s.is_some() => {}
-        "user" => {
-            return Err(Error::param(
-                "lambda_s",
-                "lambda_s_mode `user` needs a lambda_s value",
-            ))
-        }
-        m => {
-            return Err(Error::param(
-                "lambda_s_mode",
-                format!("unknown mode `{m}` (auto, zero_crossings, waves, user)"),
-            ))
-        }
-    }
-    Head::parse(&o.head)
-        .ok_or_else(|| Error::param("head", format!("`{}` is not first, last or auto", o.head)))
-}
-
 /// Runs the whole `pca` command on `(file name, file bytes or text)` pairs.
 pub fn analyze<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> Result<PcaReport> {
-    check_options(opts)?;
+    opts.check()?;
     if files.is_empty() {
         return Err(Error::param("files", "no input file"));
     }
@@ -179,7 +132,7 @@ pub fn analyze<B: AsRef<[u8]>>(files: &[(String, B)], opts: &PcaOptions) -> Resu
 
 /// Runs the `pca` command on files read by [`Inputs`] (every file ended).
 pub fn analyze_inputs(inputs: Inputs, opts: &PcaOptions) -> Result<PcaReport> {
-    check_options(opts)?;
+    opts.check()?;
     let (names, trials, facts) = inputs.finish()?;
     analyze_loaded(trials, &facts, opts, &names.join(", "))
 }
@@ -227,12 +180,12 @@ pub fn analyze_motion(
     opts: &PcaOptions,
     what: &str,
 ) -> Result<(PcaReport, Vec<TrialMotion>)> {
-    let head = check_options(opts)?;
+    opts.check()?;
     let n = opts.points;
     let mut gaps_filled = 0;
     let mut trials_reversed = 0;
     for t in &mut trials {
-        trials_reversed += usize::from(prep::orient(t, head));
+        trials_reversed += usize::from(prep::orient(t, opts.head));
         gaps_filled += prep::fill_gaps(t, opts.fill_gaps);
         if let Some(fps) = opts.fps {
             prep::set_times(t, fps);

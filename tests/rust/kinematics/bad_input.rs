@@ -1,7 +1,8 @@
 //! Bad input: every structural error of a midline file gets an error naming the file, the line or
 //! record, and the field; partial problems are skipped and counted.
 
-use geophase::kinematics::{analyze, PcaOptions, PcaReport};
+use geophase::kinematics::midline::{prep::Head, Format};
+use geophase::kinematics::{analyze, LambdaSMode, PcaOptions, PcaReport};
 use geophase::Error;
 
 fn csv_frames(frames: &[Vec<[f64; 2]>]) -> String {
@@ -197,12 +198,7 @@ fn bad_parameters() {
     })
     .contains("`modes`"));
     assert!(bad(PcaOptions {
-        format: "xls".into(),
-        ..Default::default()
-    })
-    .contains("`format`"));
-    assert!(bad(PcaOptions {
-        lambda_s_mode: "user".into(),
+        lambda_s_mode: LambdaSMode::User,
         ..Default::default()
     })
     .contains("`lambda_s`"));
@@ -212,13 +208,50 @@ fn bad_parameters() {
     })
     .contains("`fps`"));
     assert!(bad(PcaOptions {
-        head: "middle".into(),
-        ..Default::default()
-    })
-    .contains("`head`"));
-    assert!(bad(PcaOptions {
         smooth: Some(f64::NAN),
         ..Default::default()
     })
     .contains("`smooth`"));
+}
+
+/// The choices arrive by name from the CLI and the page (JSON through the bindings). A name
+/// outside them is refused with the message users have always seen (the bindings prefix it
+/// with ``invalid parameter `format`: ``); the names the CLI lists are the enums' own.
+#[test]
+fn option_names_read_into_enums_and_bad_names_are_refused() {
+    // As the bindings read them: a JSON value (no line and column in the message).
+    let read = |json: &str| serde_json::from_value::<PcaOptions>(json.parse().unwrap());
+    let o = read(r#"{"format": " CSV ", "head": "last", "lambda_s_mode": "waves"}"#).unwrap();
+    assert_eq!(
+        (o.format, o.head, o.lambda_s_mode),
+        (Some(Format::Csv), Head::Last, LambdaSMode::Waves)
+    );
+    let o = read(r#"{"format": "auto", "head": "auto", "lambda_s_mode": "user"}"#).unwrap();
+    assert_eq!(
+        (o.format, o.head, o.lambda_s_mode),
+        (None, Head::Auto, LambdaSMode::User)
+    );
+    let refused = |json: &str| read(json).unwrap_err().to_string();
+    assert_eq!(
+        refused(r#"{"format": "XLS"}"#),
+        "unknown format `xls` (expected auto, csv, wcon, dlc or json)"
+    );
+    assert_eq!(
+        refused(r#"{"head": "middle"}"#),
+        "`middle` is not first, last or auto"
+    );
+    assert_eq!(
+        refused(r#"{"lambda_s_mode": "often"}"#),
+        "unknown mode `often` (auto, zero_crossings, waves, user)"
+    );
+    let names = |c: &[&str]| c.join("|");
+    assert_eq!(
+        names(&Format::CHOICES.map(|c| c.0)),
+        "auto|csv|wcon|dlc|json"
+    );
+    assert_eq!(names(&Head::CHOICES.map(|c| c.0)), "first|last|auto");
+    assert_eq!(
+        names(&LambdaSMode::CHOICES.map(|c| c.0)),
+        "auto|zero_crossings|waves|user"
+    );
 }

@@ -3,7 +3,7 @@
 //! panics. Each case asserts the message it must show; the CLI and the page repeat a subset
 //! (tests/node/hostile.test.mjs, tests/e2e/hostile.test.mjs).
 
-use geophase::kinematics::{analyze, PcaOptions, PcaReport};
+use geophase::kinematics::{analyze, LambdaSMode, PcaOptions, PcaReport};
 use geophase::Error;
 
 /// A long CSV of `frames` serpenoid frames of `m` points (a real undulation, so a PCA fits).
@@ -155,7 +155,7 @@ fn overflowing_coordinates_are_bad_input_naming_the_field() {
 #[test]
 fn an_absurd_user_lambda_s_is_a_parameter_error() {
     let opts = PcaOptions {
-        lambda_s_mode: "user".into(),
+        lambda_s_mode: LambdaSMode::User,
         lambda_s: Some(1e300),
         ..Default::default()
     };

@@ -3,7 +3,7 @@
 //! gives errors, never panics.
 
 use geophase::kinematics::curvature;
-use geophase::kinematics::midline::{RawFrame, Trial};
+use geophase::kinematics::midline::{Format, RawFrame, Trial};
 use geophase::kinematics::resample;
 use geophase::kinematics::serpenoid;
 use geophase::kinematics::{analyze, analyze_trials, PcaOptions};
@@ -134,11 +134,11 @@ proptest! {
         "frame,point,x,y\n", "t,point,x,y,trial\n", "scorer,a,a\nbodyparts,b,b\ncoords,x,y\n", "{\"units\":", ""
     ])) {
         let text = format!("{head}{body}");
-        for format in ["auto", "csv", "wcon", "dlc", "json"] {
-            let opts = PcaOptions { format: format.into(), ..Default::default() };
+        for (name, format) in Format::CHOICES {
+            let opts = PcaOptions { format, ..Default::default() };
             // Garbage is refused as bad input (exit 2 in the CLI), never as an internal error.
             if let Err(e) = analyze(&[("g".into(), text.clone())], &opts) {
-                prop_assert!(e.is_input_error(), "{format}: internal error on garbage: {e}");
+                prop_assert!(e.is_input_error(), "{name}: internal error on garbage: {e}");
             }
         }
     }

@@ -1,7 +1,8 @@
 //! Synthetic serpenoids with known n, φ, amplitude, offset: sine fits, cycles, templates,
 //! and the options that shape the input (gaps, head, fps) and the output (flags).
 
-use geophase::kinematics::{analyze_trials, PcaOptions, PcaReport};
+use geophase::kinematics::midline::prep::Head;
+use geophase::kinematics::{analyze_trials, LambdaSMode, PcaOptions, PcaReport};
 use geophase::kinematics::{serpenoid, serpenoid_midlines, ExampleOptions};
 use std::f64::consts::PI;
 
@@ -162,7 +163,7 @@ fn tail_first_input_turns_counter_clockwise_unless_reoriented() {
     let rep = analyze_trials(
         trials,
         &PcaOptions {
-            head: "last".into(),
+            head: Head::Last,
             ..Default::default()
         },
         "reversed",
@@ -196,7 +197,7 @@ fn auto_head_follows_the_motion() {
     let rep = analyze_trials(
         trials,
         &PcaOptions {
-            head: "auto".into(),
+            head: Head::Auto,
             ..Default::default()
         },
         "auto",
@@ -281,7 +282,7 @@ fn lambda_s_modes() {
     let waves = run(
         ex(),
         PcaOptions {
-            lambda_s_mode: "waves".into(),
+            lambda_s_mode: LambdaSMode::Waves,
             ..Default::default()
         },
     );

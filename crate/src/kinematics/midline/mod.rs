@@ -89,19 +89,39 @@ pub struct ReadOptions {
 }
 
 impl Format {
-    /// Parses a `--format` value; `auto` gives `None` (detect from the content).
-    pub fn parse(name: &str) -> Result<Option<Format>> {
-        match name.trim().to_ascii_lowercase().as_str() {
-            "" | "auto" => Ok(None),
-            "csv" => Ok(Some(Format::Csv)),
-            "wcon" => Ok(Some(Format::Wcon)),
-            "dlc" => Ok(Some(Format::Dlc)),
-            "json" => Ok(Some(Format::Json)),
-            other => Err(Error::param(
-                "format",
-                format!("unknown format `{other}` (expected auto, csv, wcon, dlc or json)"),
-            )),
-        }
+    /// The `--format` choices with their names, in the order listed to users; `auto` (`None`)
+    /// detects the format from the content.
+    pub const CHOICES: [(&'static str, Option<Format>); 5] = [
+        ("auto", None),
+        ("csv", Some(Format::Csv)),
+        ("wcon", Some(Format::Wcon)),
+        ("dlc", Some(Format::Dlc)),
+        ("json", Some(Format::Json)),
+    ];
+
+    /// Parses a `--format` value (any case, blank = `auto`); `auto` gives `None`.
+    pub fn parse(name: &str) -> std::result::Result<Option<Format>, String> {
+        let name = name.trim().to_ascii_lowercase();
+        let name = if name.is_empty() { "auto" } else { &name };
+        Format::CHOICES
+            .iter()
+            .find(|c| c.0 == name)
+            .map(|c| c.1)
+            .ok_or_else(|| {
+                let names = Format::CHOICES.map(|c| c.0);
+                format!(
+                    "unknown format `{name}` (expected {})",
+                    crate::error::alternatives(&names)
+                )
+            })
+    }
+
+    /// Reads a `--format` value with [`Format::parse`] (for serde's `deserialize_with`).
+    pub fn deserialize_choice<'de, D: serde::Deserializer<'de>>(
+        d: D,
+    ) -> std::result::Result<Option<Format>, D::Error> {
+        let name = <String as serde::Deserialize>::deserialize(d)?;
+        Format::parse(&name).map_err(serde::de::Error::custom)
     }
 
     /// Guesses the format from the content: JSON with `"format": "geophase-midlines/1"` is
@@ -164,6 +184,26 @@ pub struct Loaded {
     pub nodes: Option<Vec<String>>,
 }
 
+impl Loaded {
+    /// What the text readers give: trials, their unit and the points dropped for a low
+    /// likelihood; they report no frame rate and no node names (`fps`, `nodes` are `None`).
+    pub(super) fn text(
+        trials: Vec<Trial>,
+        format: Format,
+        units: Option<String>,
+        dropped_low_likelihood: usize,
+    ) -> Loaded {
+        Loaded {
+            trials,
+            format,
+            units,
+            dropped_low_likelihood,
+            fps: None,
+            nodes: None,
+        }
+    }
+}
+
 fn read_text(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions) -> Result<Loaded> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let format = format.unwrap_or_else(|| Format::detect(file, text));
@@ -184,14 +224,7 @@ fn read_text(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions)
             })
         }
     };
-    Ok(Loaded {
-        trials,
-        format,
-        units,
-        dropped_low_likelihood: dropped,
-        fps: None,
-        nodes: None,
-    })
+    Ok(Loaded::text(trials, format, units, dropped))
 }
 
 /// Reads one file from its raw bytes: refuses what is not midline text with a message that

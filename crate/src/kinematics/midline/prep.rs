@@ -3,8 +3,9 @@
 
 use super::Trial;
 
-/// Which end of the point list is the head.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which end of the point list is the head; read from its name (`first`, `last`, `auto`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(try_from = "String")]
 pub enum Head {
     /// The first point (all readers' convention).
     First,
@@ -16,14 +17,26 @@ pub enum Head {
 }
 
 impl Head {
+    /// Every choice with its name, in the order listed to users.
+    pub const CHOICES: [(&'static str, Head); 3] = [
+        ("first", Head::First),
+        ("last", Head::Last),
+        ("auto", Head::Auto),
+    ];
+
     /// Parses `first`, `last` or `auto`.
     pub fn parse(s: &str) -> Option<Head> {
-        match s {
-            "first" => Some(Head::First),
-            "last" => Some(Head::Last),
-            "auto" => Some(Head::Auto),
-            _ => None,
-        }
+        Head::CHOICES.iter().find(|c| c.0 == s).map(|c| c.1)
+    }
+}
+
+impl TryFrom<String> for Head {
+    type Error = String;
+    fn try_from(s: String) -> Result<Head, String> {
+        Head::parse(&s).ok_or_else(|| {
+            let names = Head::CHOICES.map(|c| c.0);
+            format!("`{s}` is not {}", crate::error::alternatives(&names))
+        })
     }
 }
 

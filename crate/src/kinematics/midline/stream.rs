@@ -140,14 +140,7 @@ impl Reader {
                 (trials, Some("px".to_string()), dropped, Format::Dlc)
             }
         };
-        Ok(vec![Loaded {
-            trials,
-            format,
-            units,
-            dropped_low_likelihood: dropped,
-            fps: None,
-            nodes: None,
-        }])
+        Ok(vec![Loaded::text(trials, format, units, dropped)])
     }
 
     /// How to read the file, from its head: `None` while the head cannot tell yet.

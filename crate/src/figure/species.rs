@@ -1,23 +1,23 @@
 //! The figures of `reproduce` and the species view, from plain objects (the `svg_line` and
 //! `svg_map` exports): a [`LineFigure`] of lines (solid or dashed), shaded bands and animal
-//! crosses (mean ± sd in x and y) over shared axes, and a [`MapFigure`], a heatmap of an
-//! m × m row-major field over the square [lo, hi]² (i = w1 index, j = w2 index) with
+//! crosses (mean ± sd in x and y) over shared axes, and a [`MapFigure`] (in `map`), a heatmap
+//! of an m × m row-major field over the square [lo, hi]² (i = w1 index, j = w2 index) with
 //! serpenoid gaits (the core's circle) on top. Sizes in SVG px; `color` indexes
 //! [`super::palette::SERIES`].
 
 use super::axes::Axes;
-use super::chart::{curves, map, Map};
-use super::colorbar::Colorbar;
-use super::field::cell;
-use super::height::GaitSpec;
+use super::chart::curves;
 use super::legend::{Legend, Marks, Swatch};
-use super::palette::{diverging, magnitude, series, BLACK};
+use super::palette::series;
 use super::pen::Pen;
 use super::shade::{Shade, OPACITY};
-use super::{abs_max, bad_input, finite_extent, gait_path, svg, Figure, Placed};
+use super::{bad_input, finite_extent, svg, Figure, Placed};
 use crate::error::Result;
 use plotters::prelude::*;
 use serde::Deserialize;
+
+mod map;
+pub use map::MapFigure;
 
 /// One polyline.
 #[derive(Debug, Deserialize)]
@@ -61,25 +61,6 @@ pub struct LineFigure {
     pub shades: Vec<Shade>,
     #[serde(default)]
     pub crosses: Vec<Cross>,
-    #[serde(default = "width")]
-    pub width: u32,
-    #[serde(default = "height")]
-    pub height: u32,
-}
-
-/// A heatmap over shape space.
-#[derive(Debug, Deserialize)]
-pub struct MapFigure {
-    pub title: String,
-    pub m: usize,
-    pub lo: f64,
-    pub hi: f64,
-    pub values: Vec<f64>,
-    #[serde(default)]
-    pub gaits: Vec<GaitSpec>,
-    /// Colour range [0, vmax] instead of the symmetric [−vmax, vmax] (for residuals).
-    #[serde(default)]
-    pub sequential: bool,
     #[serde(default = "width")]
     pub width: u32,
     #[serde(default = "height")]
@@ -260,69 +241,6 @@ fn dashes(pts: &[(f64, f64)], on: f64, off: f64) -> Vec<Vec<(f64, f64)>> {
     out
 }
 
-impl MapFigure {
-    /// The SVG text.
-    pub fn svg(&self) -> Result<String> {
-        svg(self, self.width, self.height)
-    }
-}
-
-impl Figure for MapFigure {
-    fn draw<DB: DrawingBackend>(&self, pen: &Pen<DB>) -> Result<Placed> {
-        let m = self.m;
-        if m < 2
-            || self.values.len() != m * m
-            || self.hi.partial_cmp(&self.lo) != Some(std::cmp::Ordering::Greater)
-        {
-            return Err(bad_input("map values do not form an m×m grid over lo < hi"));
-        }
-        let gaits = self
-            .gaits
-            .iter()
-            .map(GaitSpec::circle)
-            .collect::<Result<Vec<_>>>()?;
-        let h = (self.hi - self.lo) / (m - 1) as f64;
-        let vmax = abs_max(&self.values);
-        let shade = |v: f64| {
-            if self.sequential {
-                magnitude(v, vmax)
-            } else {
-                diverging(v, vmax)
-            }
-        };
-        let chart = Map {
-            title: &self.title,
-            range: self.lo - h / 2.0..self.hi + h / 2.0,
-            bar: Colorbar {
-                lo: if self.sequential { 0.0 } else { -vmax },
-                hi: vmax,
-                unit: "",
-                color: &shade,
-            },
-            legend: &Legend::default(),
-        };
-        map(pen, &chart, |plane| {
-            let at = |i: usize| self.lo + h * i as f64;
-            for (k, &v) in self.values.iter().enumerate() {
-                let (a, b) = (at(k / m), at(k % m));
-                let r = cell(
-                    plane,
-                    (a - h / 2.0, b - h / 2.0),
-                    (a + h / 2.0, b + h / 2.0),
-                );
-                pen.rect(r, shade(v).filled())?;
-            }
-            for g in &gaits {
-                pen.path(
-                    gait_path(g).into_iter().map(|p| plane.at(p)),
-                    pen.stroke(BLACK, 2.0),
-                )?;
-            }
-            Ok(())
-        })
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::super::svg_placed;
@@ -401,42 +319,5 @@ mod tests {
                 vec![(20.0, 0.0), (25.0, 0.0)],
             ]
         );
-    }
-
-    #[wasm_bindgen_test(unsupported = test)]
-    fn a_map_draws_its_cells_and_round_gaits() {
-        let m = 9;
-        let f = MapFigure {
-            title: "map".into(),
-            m,
-            lo: -8.0,
-            hi: 8.0,
-            values: (0..m * m).map(|k| (k % m) as f64 - 4.0).collect(),
-            gaits: vec![GaitSpec {
-                amplitude: 6.0,
-                offset: 0.0,
-            }],
-            sequential: false,
-            width: 480,
-            height: 360,
-        };
-        let (out, placed) = svg_placed(&f, 480, 360).unwrap();
-        let gait = paths(&out)
-            .into_iter()
-            .find(|p| p.points.len() == 201)
-            .unwrap();
-        let xs: Vec<f64> = gait.points.iter().map(|p| p.0).collect();
-        let ys: Vec<f64> = gait.points.iter().map(|p| p.1).collect();
-        let span = |v: &[f64]| {
-            v.iter().fold(f64::MIN, |a, b| a.max(*b)) - v.iter().fold(f64::MAX, |a, b| a.min(*b))
-        };
-        // Diameter 12 of the 18-wide range, the same in pixels on both axes (± 2 %).
-        assert!((span(&xs) / span(&ys) - 1.0).abs() < 0.02);
-        assert!((span(&xs) / placed.width - 12.0 / 18.0).abs() < 0.02);
-        let bad = MapFigure {
-            values: vec![0.0; 3],
-            ..f
-        };
-        assert!(svg_placed(&bad, 480, 360).is_err());
     }
 }

@@ -6,7 +6,7 @@
 //! that the decoder can be swapped. Work-arounds for what it does not do:
 //! - it reads a dataset only as its stored type (`read_array::<f64>` refuses `float32`), so
 //!   numbers are decoded here from the raw bytes of any integer, float, bitfield or enum type
-//!   in either byte order ([`number`]);
+//!   in either byte order ([`number`], in `numbers`);
 //! - compound tables are read as raw rows and their fields decoded by offset ([`Table`]).
 //!
 //! Array layout: [`Array::data`] is row-major (C order) over [`Array::shape`], as stored.
@@ -17,6 +17,10 @@
 use crate::error::{Error, Result};
 use hdf5_reader::group::Group;
 use hdf5_reader::{Dataset, Datatype, Hdf5File, OpenOptions};
+
+mod numbers;
+use numbers::scalar_width;
+pub use numbers::{number, type_name};
 
 /// The HDF5 signature, the first 8 bytes of every file without a user block.
 pub const SIGNATURE: &[u8] = b"\x89HDF\r\n\x1a\n";
@@ -229,88 +233,6 @@ fn array_of(file: &str, path: &str, ds: &Dataset) -> Result<Array> {
     Ok(Array { shape, data })
 }
 
-/// Bytes of one value of a numeric type, `None` for other types.
-fn scalar_width(dt: &Datatype) -> Option<usize> {
-    match dt {
-        Datatype::FixedPoint { size, .. } | Datatype::Bitfield { size, .. }
-            if matches!(size, 1 | 2 | 4 | 8) =>
-        {
-            Some(*size as usize)
-        }
-        Datatype::FloatingPoint { size, .. } if matches!(size, 4 | 8) => Some(*size as usize),
-        Datatype::Enum { base, .. } => scalar_width(base),
-        _ => None,
-    }
-}
-
-/// A short name of a datatype for messages.
-pub fn type_name(dt: &Datatype) -> &'static str {
-    match dt {
-        Datatype::FixedPoint { .. } => "integer",
-        Datatype::FloatingPoint { .. } => "float",
-        Datatype::String { .. } => "string",
-        Datatype::Compound { .. } => "compound",
-        Datatype::Array { .. } => "array",
-        Datatype::Enum { .. } => "enum",
-        Datatype::VarLen { .. } => "variable-length",
-        Datatype::Opaque { .. } => "opaque",
-        Datatype::Reference { .. } => "reference",
-        Datatype::Bitfield { .. } => "bitfield",
-    }
-}
-
-/// One value of a numeric type from its bytes (in the type's byte order) as `f64`; `None`
-/// for other types or a wrong byte count. Integers beyond 2⁵³ round, which no frame index,
-/// count or coordinate reaches.
-pub fn number(dt: &Datatype, b: &[u8]) -> Option<f64> {
-    use hdf5_reader::ByteOrder::{BigEndian, LittleEndian};
-    let le = |order: &hdf5_reader::ByteOrder, b: &[u8]| -> Option<[u8; 8]> {
-        if b.len() > 8 {
-            return None;
-        }
-        let mut w = [0u8; 8];
-        match order {
-            LittleEndian => w[..b.len()].copy_from_slice(b),
-            BigEndian => b.iter().rev().enumerate().for_each(|(i, &x)| w[i] = x),
-        }
-        Some(w)
-    };
-    match dt {
-        Datatype::FloatingPoint {
-            size: 8,
-            byte_order,
-        } if b.len() == 8 => Some(f64::from_le_bytes(le(byte_order, b)?)),
-        Datatype::FloatingPoint {
-            size: 4,
-            byte_order,
-        } if b.len() == 4 => {
-            let w = le(byte_order, b)?;
-            Some(f32::from_le_bytes([w[0], w[1], w[2], w[3]]) as f64)
-        }
-        Datatype::FixedPoint {
-            size,
-            signed,
-            byte_order,
-        } if b.len() == *size as usize => {
-            let w = le(byte_order, b)?;
-            let u = u64::from_le_bytes(w);
-            let bits = 8 * b.len() as u32;
-            Some(if *signed && bits < 64 && u >> (bits - 1) & 1 == 1 {
-                (u as i64 - (1i64 << bits)) as f64
-            } else if *signed {
-                u as i64 as f64
-            } else {
-                u as f64
-            })
-        }
-        Datatype::Bitfield { size, byte_order } if b.len() == *size as usize => {
-            Some(u64::from_le_bytes(le(byte_order, b)?) as f64)
-        }
-        Datatype::Enum { base, .. } => number(base, b),
-        _ => None,
-    }
-}
-
 impl Table {
     fn field(&self, name: &str) -> Result<(usize, &Datatype)> {
         self.fields
@@ -412,35 +334,6 @@ impl Table {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hdf5_reader::ByteOrder;
-
-    #[test]
-    fn numbers_decode_in_both_byte_orders() {
-        let i16be = Datatype::FixedPoint {
-            size: 2,
-            signed: true,
-            byte_order: ByteOrder::BigEndian,
-        };
-        assert_eq!(number(&i16be, &[0xFF, 0xFE]), Some(-2.0));
-        let u32le = Datatype::FixedPoint {
-            size: 4,
-            signed: false,
-            byte_order: ByteOrder::LittleEndian,
-        };
-        assert_eq!(number(&u32le, &[1, 0, 0, 0x80]), Some(2147483649.0));
-        let f32be = Datatype::FloatingPoint {
-            size: 4,
-            byte_order: ByteOrder::BigEndian,
-        };
-        assert_eq!(number(&f32be, &1.5f32.to_be_bytes()), Some(1.5));
-        let i64le = Datatype::FixedPoint {
-            size: 8,
-            signed: true,
-            byte_order: ByteOrder::LittleEndian,
-        };
-        assert_eq!(number(&i64le, &(-1i64).to_le_bytes()), Some(-1.0));
-        assert_eq!(number(&i64le, &[0; 4]), None);
-    }
 
     #[test]
     fn garbage_is_refused_not_panicked_on() {

@@ -6,10 +6,10 @@ import { withPresetAmplitude } from './physics.mjs';
 const SHAPES = /^(circle|offset|ellipse):/;
 
 /** The binding's parameters: a shape as given, a FILE read into `gait_file`. */
-function gaitParams(p) {
+function gaitParams(g, p) {
   if (SHAPES.test(p.gait)) return p;
   const { gait, ...rest } = p;
-  return { ...rest, gait_file: readInput(gait) };
+  return { ...rest, gait_file: readInput(gait, g.reader_limits().whole) };
 }
 
 export const GEOMETRY = {
@@ -18,8 +18,8 @@ export const GEOMETRY = {
     about: 'integrals over any closed gait: area, orientation, curl (dA), total (DA), line (the Stokes cross-check), exp_map, rft (with --rft); a FILE has one "w1 w2" pair per line',
     flags: [...MODEL, 'gait', 'grid', 'range', 'rft', 'steps', 'force'],
     required: ['substrate|preset', 'gait'],
-    run: (g, p) => g.gait_integral(gaitParams(p)),
-    check: (g, p) => g.work('gait_integral', gaitParams(p)),
+    run: (g, p) => g.gait_integral(gaitParams(g, p)),
+    check: (g, p) => g.work('gait_integral', gaitParams(g, p)),
   },
   curve: {
     synopsis: 'curve --substrate S|--preset P [params] --kind amplitude|offset|sidewinding [--from a] [--to b] [--samples N] [--amplitude r] [--drag-ratios r1,r2] [--grid m] [--bracket] [--rft] [--steps K] [--frame mean|head|mpc] [--force]',

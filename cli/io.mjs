@@ -7,21 +7,16 @@ function cannotRead(name, e) {
   return new InputError(`${shown(name)}: cannot read file (${why})`);
 }
 
-function readOrExplain(name, encoding) {
-  try {
-    return fs.readFileSync(name, encoding);
-  } catch (e) {
-    throw cannotRead(name, e);
-  }
-}
-
 /** Bytes read from disk per chunk by readChunks. */
 export const CHUNK_BYTES = 1 << 20;
 
-/** Calls take(chunk) with the file's bytes, CHUNK_BYTES at a time (one buffer, reused: take
- *  must not keep the chunk), so that the file is never whole in memory; an InputError names
- *  the file when it cannot be read. */
-export function readChunks(name, take) {
+/** Calls start(size) once, with the file's size in bytes (undefined for a pipe, a device or
+ *  anything else that is not a regular file), then take(chunk) with the file's bytes,
+ *  CHUNK_BYTES at a time (one buffer, reused: take must not keep the chunk), until the file
+ *  ends or take returns false; so the file is never whole in memory and an endless stream
+ *  (`/dev/zero`) is read only as long as take wants it. An InputError names the file when
+ *  it cannot be read. */
+export function readChunks(name, take, start = () => {}) {
   let fd;
   try {
     fd = fs.openSync(name, 'r');
@@ -29,6 +24,8 @@ export function readChunks(name, take) {
     throw cannotRead(name, e);
   }
   try {
+    const stat = fs.fstatSync(fd);
+    start(stat.isFile() ? stat.size : undefined);
     const buf = new Uint8Array(CHUNK_BYTES);
     for (;;) {
       let n;
@@ -37,17 +34,28 @@ export function readChunks(name, take) {
       } catch (e) {
         throw cannotRead(name, e);
       }
-      if (n === 0) break;
-      take(buf.subarray(0, n));
+      if (n === 0 || take(buf.subarray(0, n)) === false) break;
     }
   } finally {
     fs.closeSync(fd);
   }
 }
 
-/** Reads a text file for the bindings: { name, text }, or an InputError naming the file. */
-export function readInput(name) {
-  return { name, text: readOrExplain(name, 'utf8') };
+/** Reads a small text file whole for the bindings (a gait polyline, a manifest): { name,
+ *  text }, or an InputError naming the file, also when it is larger than `limit` bytes
+ *  (the bindings' reader_limits().whole), which is checked before the bytes are kept. */
+export function readInput(name, limit) {
+  const parts = [];
+  let held = 0;
+  const over = () => new InputError(`${shown(name)}: more than ${limit} bytes, the most a file read whole may hold`);
+  readChunks(name, (chunk) => {
+    held += chunk.length;
+    if (held > limit) throw over();
+    parts.push(Buffer.from(chunk));
+  }, (size) => {
+    if (size > limit) throw over();
+  });
+  return { name, text: new TextDecoder().decode(Buffer.concat(parts)) };
 }
 
 /** Typed arrays -> arrays, Maps -> objects, recursively (so JSON.stringify sees plain data). */
@@ -82,8 +90,7 @@ export function nestFields(obj, m) {
 export function readerOf(g, opts, files) {
   const reader = new g.PcaReader(opts);
   for (const name of files) {
-    reader.begin(name);
-    readChunks(name, (chunk) => reader.push(chunk));
+    readChunks(name, (chunk) => reader.push(chunk), (size) => reader.begin(name, size));
     reader.end();
   }
   return reader;

@@ -3,7 +3,7 @@
 // calibrate (the substrate parameter at which direct RFT of the measured template moves the
 // body as far per cycle as the animal did).
 import fs from 'node:fs';
-import { readerOf } from './io.mjs';
+import { readerOf, readInput } from './io.mjs';
 import { MODEL } from './flags.mjs';
 import { withPresetAmplitude } from './physics.mjs';
 import { InputError, UsageError, shown } from './types.mjs';
@@ -27,14 +27,14 @@ function observeFiles(g, opts, files) {
 /** The file list: positional files, then the manifest's (one path per line, or a CSV/JSON
  *  lines manifest whose first field or `file` key is the path), then this shard's part
  *  (`i/N`: every N-th file from the i-th, 1-based, so shards concatenate into one table). */
-function fileList(p, positional) {
+function fileList(g, p, positional) {
   let files = [...positional];
   if (p.manifest !== undefined) {
     let text;
     try {
-      text = fs.readFileSync(p.manifest, 'utf8');
+      text = readInput(p.manifest, g.reader_limits().whole).text;
     } catch (e) {
-      throw new InputError(`--manifest ${shown(p.manifest)}: cannot read file (${e.code === 'ENOENT' ? 'no such file' : e.code ?? 'unreadable'})`);
+      throw e instanceof InputError ? new InputError(`--manifest ${e.message}`) : e;
     }
     for (const line of text.split(/\r?\n/)) {
       const t = line.trim();
@@ -100,7 +100,7 @@ export const LOCOMOTION = {
     flags: [...READ_FLAGS, ...ARCHIVE_FLAGS],
     required: [],
     run(g, p, positional) {
-      const files = fileList(p, positional);
+      const files = fileList(g, p, positional);
       const opts = without(p, ARCHIVE_FLAGS.map((f) => f.replace(/-/g, '_')));
       // A job of an array whose shard holds no file writes an empty table, not an error.
       if (files.length === 0 && p.per_file && p.shard !== undefined) return { jsonLines: [], refused: 0 };

@@ -24,6 +24,14 @@ pub enum Error {
     /// `what` says what it is, from its bytes.
     #[error("{file} is {what}, not a midline file")]
     NotMidline { file: String, what: String },
+    /// A file would make a reader hold more than its limit
+    /// ([`crate::kinematics::midline::limits`]): `what` says what is too large and the limit.
+    #[error("{file}{}: {what}", line.map(|l| format!(":{l}")).unwrap_or_default())]
+    TooLarge {
+        file: String,
+        line: Option<usize>,
+        what: String,
+    },
     /// A parameter is out of its domain (negative drag, zero grid, ...).
     #[error("invalid parameter `{name}`: {message}")]
     Parameter { name: String, message: String },

@@ -22,6 +22,9 @@ mod foreign;
 #[path = "kinematics/hostile.rs"]
 mod hostile;
 #[cfg(not(target_arch = "wasm32"))]
+#[path = "kinematics/limits.rs"]
+mod limits;
+#[cfg(not(target_arch = "wasm32"))]
 #[path = "kinematics/props.rs"]
 mod props;
 #[cfg(shared_data)]

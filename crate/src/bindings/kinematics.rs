@@ -77,9 +77,11 @@ pub fn pca(files: JsValue, options: JsValue) -> Result<JsValue, JsError> {
 
 /// `new PcaReader(options)`: the `pca` binding for files read in chunks, so that no file's
 /// text is ever whole in memory (the CLI reads files from disk this way, the page's workers
-/// read large `File`s with `file.stream()`). For each file: `begin(name)`, `push(chunk)` for
-/// each `Uint8Array` chunk (any size; cuts anywhere), `end()`; then `report()` gives what
-/// `pca` gives for the same files. Errors naming a file and line come from `end()`.
+/// read large `File`s with `file.stream()`). For each file: `begin(name, size)` (`size` in
+/// bytes when known), `push(chunk)` for each `Uint8Array` chunk (any size; cuts anywhere)
+/// while it returns true, `end()`; then `report()` gives what `pca` gives for the same files.
+/// Errors naming a file and line come from `end()`; `push` returns false once the file is
+/// refused (binary, or past a limit of `reader_limits()`), so that the caller stops reading.
 #[wasm_bindgen]
 pub struct PcaReader {
     inputs: Inputs,
@@ -98,13 +100,19 @@ impl PcaReader {
         })
     }
 
-    /// Starts file `name`.
-    pub fn begin(&mut self, name: &str) -> Result<(), JsError> {
-        self.inputs.begin(name).map_err(js_error)
+    /// Starts file `name`, of `size` bytes when the caller knows it.
+    pub fn begin(&mut self, name: &str, size: Option<f64>) -> Result<(), JsError> {
+        self.inputs.begin(name).map_err(js_error)?;
+        match size {
+            Some(s) if s.is_finite() && s >= 0.0 => self.inputs.expect(s as u64).map_err(js_error),
+            Some(s) => Err(js_error(Error::param("size", format!("a file size in bytes, got {s}")))),
+            None => Ok(()),
+        }
     }
 
-    /// The next chunk of the current file.
-    pub fn push(&mut self, chunk: &[u8]) -> Result<(), JsError> {
+    /// The next chunk of the current file: false once the file is refused (stop reading it
+    /// and call `end`, which throws the reason).
+    pub fn push(&mut self, chunk: &[u8]) -> Result<bool, JsError> {
         self.inputs.push(chunk).map_err(js_error)
     }
 
@@ -124,6 +132,15 @@ impl PcaReader {
     pub fn observe(self) -> Result<JsValue, JsError> {
         to_js(&observe_inputs(self.inputs, &self.opts).map_err(js_error)?)
     }
+}
+
+/// `reader_limits()` → `{whole, record, cells, points, samples, zip_ratio}`: what a file may
+/// make the readers hold (bytes of a file read whole, bytes of one CSV record, CSV cells of
+/// one file, midline points of all files, resampled frames × N, inflated / compressed size of
+/// a zip entry); [`crate::kinematics::midline::limits`] gives each one's reason.
+#[wasm_bindgen]
+pub fn reader_limits() -> Result<JsValue, JsError> {
+    to_js(&crate::kinematics::midline::limits::LIMITS)
 }
 
 /// `midline_kind(name, bytes)` → what the first bytes say the file is (`long CSV`, `WCON`,

@@ -28,7 +28,9 @@ pub use analysis::{connection_rows, plan, rft_net, sampled_rows, Analysis};
 pub use animation::animation;
 pub use assembly::{cold_probes, Assembly};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
-pub use kinematics::{example_csv, midline_kind, observed_path, pca, preset_example, PcaReader};
+pub use kinematics::{
+    example_csv, midline_kind, observed_path, pca, preset_example, reader_limits, PcaReader,
+};
 pub use physics::{connection, height, predict, presets, substrates};
 #[cfg(feature = "figures")]
 pub use plots::{

@@ -5,6 +5,7 @@
 //! need (each file's length unit, the DeepLabCut points dropped for low likelihood).
 
 use crate::error::{Error, Result};
+use crate::kinematics::midline::limits::{too_large, LIMITS};
 use crate::kinematics::midline::stream::Reader;
 use crate::kinematics::midline::{self, Format, ReadOptions, Trial};
 use crate::kinematics::options::PcaOptions;
@@ -71,6 +72,16 @@ pub struct Inputs {
     names: Vec<String>,
     trials: Vec<Trial>,
     facts: FileFacts,
+    /// N of the resampled midlines, and the points and frames read so far (for the limits).
+    resampled: usize,
+    held: Held,
+}
+
+/// What the trials read so far hold, against [`LIMITS`].
+#[derive(Default)]
+struct Held {
+    points: usize,
+    frames: usize,
 }
 
 impl Inputs {
@@ -83,7 +94,19 @@ impl Inputs {
             names: Vec::new(),
             trials: Vec::new(),
             facts: FileFacts::default(),
+            resampled: opts.points,
+            held: Held::default(),
         })
+    }
+
+    /// The current file will be `bytes` long: a file read whole and larger than the readers'
+    /// limit is refused before its bytes are read ([`Reader::expect`]).
+    pub fn expect(&mut self, bytes: u64) -> Result<()> {
+        self.current
+            .as_mut()
+            .ok_or_else(|| Error::param("files", "a size given before a file was begun"))?
+            .expect(bytes);
+        Ok(())
     }
 
     /// Every file read whole, as one chunk.
@@ -110,13 +133,15 @@ impl Inputs {
         Ok(())
     }
 
-    /// The next chunk of the current file.
-    pub fn push(&mut self, chunk: &[u8]) -> Result<()> {
-        self.current
+    /// The next chunk of the current file; false once the file is refused (the caller may
+    /// stop reading it and call `end`, which gives the refusal).
+    pub fn push(&mut self, chunk: &[u8]) -> Result<bool> {
+        let reader = self
+            .current
             .as_mut()
-            .ok_or_else(|| Error::param("files", "bytes pushed before a file was begun"))?
-            .push(chunk);
-        Ok(())
+            .ok_or_else(|| Error::param("files", "bytes pushed before a file was begun"))?;
+        reader.push(chunk);
+        Ok(reader.wants_more())
     }
 
     /// Ends the current file: its trials join those of the files before.
@@ -145,7 +170,38 @@ impl Inputs {
                 self.facts.units.push((t.file.clone(), u));
             }
             self.facts.dropped_low_likelihood += loaded.dropped_low_likelihood;
+            self.hold(&loaded.trials)?;
             self.trials.extend(loaded.trials);
+        }
+        Ok(())
+    }
+
+    /// Counts `trials` against the limits on points (all files) and on the resampled frames
+    /// × N ([`crate::kinematics::midline::limits`]).
+    fn hold(&mut self, trials: &[Trial]) -> Result<()> {
+        let frames: usize = trials.iter().map(|t| t.frames.len()).sum();
+        let points: usize = trials
+            .iter()
+            .flat_map(|t| &t.frames)
+            .map(|f| f.points.len())
+            .sum();
+        self.held.frames += frames;
+        self.held.points += points;
+        let file = trials.first().map_or("", |t| t.file.as_str());
+        if self.held.points > LIMITS.points {
+            let what = format!(
+                "the files hold {} midline points so far, more than {}, the most one analysis may hold",
+                self.held.points, LIMITS.points
+            );
+            return Err(too_large(file, None, what));
+        }
+        let samples = self.held.frames.saturating_mul(self.resampled);
+        if samples > LIMITS.samples {
+            let what = format!(
+                "{} frames × {} points (`points`) are {samples} resampled values, more than {}, the most one analysis may hold (lower `points`)",
+                self.held.frames, self.resampled, LIMITS.samples
+            );
+            return Err(too_large(file, None, what));
         }
         Ok(())
     }

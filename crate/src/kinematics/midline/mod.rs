@@ -23,6 +23,7 @@ pub mod dlc;
 mod duplicate_keys;
 pub mod hdf5;
 pub mod json;
+pub mod limits;
 pub mod prep;
 mod records;
 pub mod sniff;
@@ -216,6 +217,7 @@ pub(super) fn read_whole(
     bytes: &[u8],
     format: Option<Format>,
     opts: &ReadOptions,
+    limits: &limits::Limits,
     open_zip: bool,
 ) -> Result<Vec<Loaded>> {
     let not = |what: &str| Error::NotMidline {
@@ -229,9 +231,10 @@ pub(super) fn read_whole(
         sniff::Kind::Zip if !open_zip => Err(not("a zip archive inside a zip archive")),
         sniff::Kind::Zip => {
             let mut out = Vec::new();
-            for (name, data) in archive::entries(file, bytes)? {
-                out.extend(read_whole(&name, &data, format, opts, false)?);
-            }
+            archive::each_entry(file, bytes, limits, |name, data| {
+                out.extend(read_whole(&name, &data, format, opts, limits, false)?);
+                Ok(())
+            })?;
             Ok(out)
         }
         sniff::Kind::Text => {

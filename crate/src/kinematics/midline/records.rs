@@ -18,7 +18,11 @@
 //! field anything but the bytes between delimiters), and csv_core is between records before
 //! and after it, so its state is untouched. The first record stays with csv_core, which
 //! drops the byte order mark.
+//!
+//! A record longer than [`Limits::record`] bytes and a file of more than [`Limits::cells`]
+//! cells are refused ([`super::limits`]) before the buffers grow past them.
 
+use super::limits::{size, too_large, Limits, LIMITS};
 use crate::error::{Error, Result};
 
 /// A sink of CSV records.
@@ -90,6 +94,9 @@ pub(super) struct Records<S> {
     file: String,
     /// Whether quote-free lines bypass csv_core (off only to test that both agree).
     plain_lines: bool,
+    /// Cells read so far, and the limits on them and on one record.
+    cells: usize,
+    limits: Limits,
     /// The sink, fed every complete record.
     pub(super) sink: S,
 }
@@ -111,8 +118,16 @@ impl<S: Rows> Records<S> {
             fields: None,
             file: file.to_string(),
             plain_lines: true,
+            cells: 0,
+            limits: LIMITS,
             sink,
         }
+    }
+
+    /// The same reader under `limits` instead of [`LIMITS`].
+    pub(super) fn limited(mut self, limits: &Limits) -> Self {
+        self.limits = *limits;
+        self
     }
 
     /// Reads the records that `chunk` completes.
@@ -157,6 +172,7 @@ impl<S: Rows> Records<S> {
                             gap: 1,
                         };
                         Self::check_width(&self.file, &mut self.fields, line, &record)?;
+                        self.cells = Self::count_cells(&self.file, self.cells, &self.limits, line, &record)?;
                         self.sink.row(line, &record)?;
                         input = &input[len + 1..];
                         continue;
@@ -173,6 +189,15 @@ impl<S: Rows> Records<S> {
             input = &input[nin..];
             self.out += nout;
             rec.len += nend;
+            if self.out.max(rec.len) > self.limits.record {
+                // Refused before the buffers grow past the limit (a field is at least a byte).
+                let line = self.start.unwrap_or(self.line);
+                let what = format!(
+                    "a CSV record longer than {}, the most one record may hold",
+                    size(self.limits.record as u64)
+                );
+                return Err(too_large(&self.file, Some(line), what));
+            }
             match res {
                 R::InputEmpty | R::End => return Ok(()),
                 R::OutputFull => rec.data.resize(2 * rec.data.len(), 0),
@@ -185,6 +210,8 @@ impl<S: Rows> Records<S> {
                         gap: 0,
                     };
                     Self::check_width(&self.file, &mut self.fields, line, &record)?;
+                    self.cells =
+                        Self::count_cells(&self.file, self.cells, &self.limits, line, &record)?;
                     let result = self.sink.row(line, &record);
                     (self.out, rec.len) = (0, 0);
                     result?;
@@ -195,10 +222,11 @@ impl<S: Rows> Records<S> {
 
     /// Finds the end of the line at the start of `input`, cutting it at its commas into
     /// `self.cuts`, when it ends within `input` and holds no quote: returns the position of
-    /// its line end (`None`: leave the line to csv_core).
+    /// its line end (`None`: leave the line to csv_core). A line longer than
+    /// [`Limits::record`] is left to csv_core too, which refuses it.
     fn plain(&mut self, input: &[u8]) -> Option<usize> {
         self.cuts.clear();
-        for (i, &b) in input.iter().enumerate() {
+        for (i, &b) in input.iter().enumerate().take(self.limits.record) {
             match b {
                 b',' => self.cuts.push(i),
                 b'\n' | b'\r' => {
@@ -219,6 +247,25 @@ impl<S: Rows> Records<S> {
             self.line += usize::from(b == b'\r' || (b == b'\n' && !self.after_cr));
             self.after_cr = b == b'\r';
         }
+    }
+
+    /// The cells read after `record` (on `line`), refused past [`Limits::cells`].
+    fn count_cells(
+        file: &str,
+        cells: usize,
+        limits: &Limits,
+        line: usize,
+        record: &Record,
+    ) -> Result<usize> {
+        let cells = cells + record.len();
+        if cells > limits.cells {
+            let what = format!(
+                "more than {} CSV cells, the most one file may hold (split the recording into shorter files)",
+                limits.cells
+            );
+            return Err(too_large(file, Some(line), what));
+        }
+        Ok(cells)
     }
 
     /// Refuses a record whose field count differs from the first record's.
@@ -282,6 +329,41 @@ mod tests {
             r.push(chunk).map_err(|e| e.to_string())?;
         }
         r.finish().map(|c| c.0).map_err(|e| e.to_string())
+    }
+
+    /// `text` read in chunks of `size` bytes under `limits`; the error as its text.
+    fn limited(text: &[u8], size: usize, limits: Limits) -> std::result::Result<usize, String> {
+        let mut r = Records::new("t.csv", Collect::default()).limited(&limits);
+        for chunk in text.chunks(size) {
+            r.push(chunk).map_err(|e| e.to_string())?;
+        }
+        r.finish().map(|c| c.0.len()).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn a_record_past_the_limit_is_refused_on_its_line_in_any_chunking() {
+        // A 64-byte record limit: line 3 holds 100 bytes, on the plain path (a chunk holding
+        // it whole) and through csv_core (chunks that cut it, or a quote in it).
+        let limits = Limits { record: 64, ..LIMITS };
+        let long = "9".repeat(100);
+        for text in [format!("a,b\n1,2\n{long},3\n4,5\n"), format!("a,b\n1,2\n\"{long}\",3\n")] {
+            for size in [1, 7, 64, 1000] {
+                let e = limited(text.as_bytes(), size, limits).unwrap_err();
+                assert_eq!(e, "t.csv:3: a CSV record longer than 64 bytes, the most one record may hold", "chunks of {size}");
+            }
+        }
+        // Records below the limit read as before.
+        assert_eq!(limited(b"a,b\n1,2\n", 3, limits), Ok(2));
+    }
+
+    #[test]
+    fn cells_past_the_limit_are_refused_at_the_record_that_crosses_it() {
+        // Ten cells allowed: the header (2) and rows 2..=5 make 10, row 6 makes 12.
+        let limits = Limits { cells: 10, ..LIMITS };
+        let text = b"a,b\n1,2\n3,4\n5,6\n7,8\n9,10\n";
+        assert_eq!(limited(&text[..text.len() - 5], 4, limits), Ok(5));
+        let e = limited(text, 4, limits).unwrap_err();
+        assert!(e.starts_with("t.csv:6: more than 10 CSV cells"), "{e}");
     }
 
     #[test]

@@ -11,9 +11,18 @@
 //! Errors keep the whole-file precedence: what the file is (empty, an image, binary) first,
 //! then text that is not UTF-8 anywhere in the file, then the first parse error. So a parse
 //! error is held until the end while the remaining chunks are still checked for UTF-8.
+//!
+//! Memory is bounded by [`Limits`]: a file that its head shows to be no midline file (an
+//! image, binary data) and a file past a limit (read whole and larger than
+//! [`Limits::whole`], or a CSV record or cell count past its limit) are refused at once:
+//! the reader keeps nothing more and [`Reader::wants_more`] turns false, so that the caller
+//! stops reading (an endless stream such as `/dev/zero` ends there). These refusals come
+//! before any other error. A size given in advance ([`Reader::expect`]) refuses a file read
+//! whole before its bytes are read, and sizes its buffer exactly.
 
 use super::csv::LongCsv;
 use super::dlc::Dlc;
+use super::limits::{size, too_large, Limits, LIMITS};
 use super::records::Records;
 use super::sniff::{self, Kind};
 use super::{read_whole, Format, Loaded, ReadOptions};
@@ -30,6 +39,8 @@ enum Mode {
     Csv(Box<Records<LongCsv>>),
     /// Parsing DeepLabCut CSV as it arrives.
     Dlc(Box<Records<Dlc>>),
+    /// Refused: the error, and nothing else kept.
+    Refused(Box<Error>),
 }
 
 /// The chunked reader of one file.
@@ -48,6 +59,9 @@ pub struct Reader {
     /// Bytes pushed so far, and the count at which memory is next reserved.
     pushed: usize,
     next_reserve: usize,
+    limits: Limits,
+    /// The file's size, when the caller knows it.
+    size: Option<u64>,
 }
 
 impl Reader {
@@ -64,11 +78,36 @@ impl Reader {
             error: None,
             pushed: 0,
             next_reserve: RESERVE_FROM,
+            limits: LIMITS,
+            size: None,
         }
+    }
+
+    /// The same reader under `limits` instead of [`LIMITS`].
+    pub fn limited(mut self, limits: &Limits) -> Self {
+        self.limits = *limits;
+        self
+    }
+
+    /// The file will be `bytes` long (from the file system or the page's `File`): a file read
+    /// whole is refused before its bytes are read when it is larger than [`Limits::whole`].
+    pub fn expect(&mut self, bytes: u64) {
+        self.size = Some(bytes);
+        if matches!(self.mode, Mode::Whole) {
+            self.gather(&[]);
+        }
+    }
+
+    /// False once the file is refused: the rest of its bytes would change nothing.
+    pub fn wants_more(&self) -> bool {
+        !matches!(self.mode, Mode::Refused(_))
     }
 
     /// Takes the next chunk of the file's bytes.
     pub fn push(&mut self, chunk: &[u8]) {
+        if !self.wants_more() {
+            return;
+        }
         self.pushed += chunk.len();
         if self.pushed >= self.next_reserve {
             // The frames read from these bytes take about as many bytes again: ask the
@@ -95,10 +134,23 @@ impl Reader {
                 }
                 let head = if direct { chunk } else { &self.bytes };
                 self.next_look = head.len() + LOOK;
-                match self.decide(head) {
-                    None | Some(Mode::Whole) if direct => self.bytes.extend_from_slice(chunk),
+                // White space past the look limit leaves the file to be read whole.
+                let decided = match self.decide(head) {
+                    None if head.len() >= LOOK_LIMIT => Some(Mode::Whole),
+                    d => d,
+                };
+                match decided {
+                    Some(Mode::Whole) => {
+                        self.mode = Mode::Whole;
+                        if direct {
+                            self.gather(chunk);
+                        } else {
+                            self.gather(&[]);
+                        }
+                    }
+                    None if direct => self.bytes.extend_from_slice(chunk),
                     None | Some(Mode::Head) => {}
-                    Some(Mode::Whole) => self.mode = Mode::Whole,
+                    Some(Mode::Refused(e)) => self.refuse(*e),
                     Some(mode) => {
                         self.mode = mode;
                         if direct {
@@ -110,13 +162,47 @@ impl Reader {
                     }
                 }
             }
-            Mode::Whole => self.bytes.extend_from_slice(chunk),
+            Mode::Whole => self.gather(chunk),
             Mode::Csv(_) | Mode::Dlc(_) => self.parse(chunk),
+            Mode::Refused(_) => {}
         }
+    }
+
+    /// Keeps `chunk` of a file read whole, or refuses the file once it is (or will be, by
+    /// its expected size) larger than [`Limits::whole`].
+    fn gather(&mut self, chunk: &[u8]) {
+        let held = self.bytes.len() + chunk.len();
+        let total = self.size.map_or(held as u64, |s| s.max(held as u64));
+        if total > self.limits.whole as u64 {
+            let limit = size(self.limits.whole as u64);
+            let what = format!(
+                "{}more than {limit}, the most a file read whole (WCON, JSON, zip archives, HDF5) \
+                 may hold (long CSV and DeepLabCut CSV are read as a stream)",
+                self.size.map_or(String::new(), |s| format!("{}, ", size(s)))
+            );
+            return self.refuse(too_large(&self.file, None, what));
+        }
+        if let Some(s) = self.size {
+            // Known size: one allocation of exactly the file (no doubling on growth).
+            let want = (s as usize).saturating_sub(self.bytes.len());
+            if self.bytes.capacity() - self.bytes.len() < want {
+                self.bytes.reserve_exact(want);
+            }
+        }
+        self.bytes.extend_from_slice(chunk);
+    }
+
+    /// Refuses the file with `e`, keeping nothing of it.
+    fn refuse(&mut self, e: Error) {
+        self.bytes = Vec::new();
+        self.mode = Mode::Refused(Box::new(e));
     }
 
     /// The file's trials, as [`super::read_bytes`] reads them.
     pub fn finish(self) -> Result<Vec<Loaded>> {
+        if let Mode::Refused(e) = &self.mode {
+            return Err(e.as_ref().clone());
+        }
         // Modes Head and Whole check nothing as bytes arrive: these two are for Csv and Dlc.
         if self.utf8.error.is_some() || self.utf8.pending.is_some() {
             return Err(self.utf8.fail(&self.file));
@@ -129,7 +215,7 @@ impl Reader {
                 return super::read_hdf5(&self.file, self.bytes, &self.opts).map(|l| vec![l]);
             }
             Mode::Head | Mode::Whole => {
-                return read_whole(&self.file, &self.bytes, self.format, &self.opts, true)
+                return read_whole(&self.file, &self.bytes, self.format, &self.opts, &self.limits, true)
             }
             Mode::Csv(r) => {
                 let (trials, units) = r.finish()?.finish()?;
@@ -139,6 +225,7 @@ impl Reader {
                 let (trials, dropped) = r.finish()?.finish()?;
                 (trials, Some("px".to_string()), dropped, Format::Dlc)
             }
+            Mode::Refused(e) => return Err(*e),
         };
         Ok(vec![Loaded {
             trials,
@@ -158,7 +245,14 @@ impl Reader {
         }
         let text = match sniff::kind(head) {
             Kind::Empty => return None,
-            Kind::Foreign(_) | Kind::Zip | Kind::Hdf5 => return Some(Mode::Whole),
+            // The head is at least the probe, so it tells what the whole file would.
+            Kind::Foreign(what) => {
+                return Some(Mode::Refused(Box::new(Error::NotMidline {
+                    file: self.file.clone(),
+                    what: what.to_string(),
+                })))
+            }
+            Kind::Zip | Kind::Hdf5 => return Some(Mode::Whole),
             Kind::Text => {
                 let probe = &body[..body.len().min(LOOK_LIMIT)];
                 match std::str::from_utf8(probe) {
@@ -179,14 +273,14 @@ impl Reader {
                 .format
                 .unwrap_or_else(|| Format::detect(&self.file, text))
             {
-                Format::Csv => Mode::Csv(Box::new(Records::new(
-                    &self.file,
-                    LongCsv::new(&self.file, &self.opts),
-                ))),
-                Format::Dlc => Mode::Dlc(Box::new(Records::new(
-                    &self.file,
-                    Dlc::new(&self.file, self.opts.min_likelihood),
-                ))),
+                Format::Csv => Mode::Csv(Box::new(
+                    Records::new(&self.file, LongCsv::new(&self.file, &self.opts))
+                        .limited(&self.limits),
+                )),
+                Format::Dlc => Mode::Dlc(Box::new(
+                    Records::new(&self.file, Dlc::new(&self.file, self.opts.min_likelihood))
+                        .limited(&self.limits),
+                )),
                 Format::Wcon | Format::Json | Format::Hdf5(_) => Mode::Whole,
             },
         )
@@ -209,9 +303,12 @@ impl Reader {
         let result = match &mut self.mode {
             Mode::Csv(r) => r.push(chunk),
             Mode::Dlc(r) => r.push(chunk),
-            Mode::Head | Mode::Whole => Ok(()),
+            Mode::Head | Mode::Whole | Mode::Refused(_) => Ok(()),
         };
-        self.error = result.err();
+        match result {
+            Err(e @ Error::TooLarge { .. }) => self.refuse(e),
+            r => self.error = r.err(),
+        }
     }
 }
 

@@ -105,7 +105,10 @@ impl PcaReader {
         self.inputs.begin(name).map_err(js_error)?;
         match size {
             Some(s) if s.is_finite() && s >= 0.0 => self.inputs.expect(s as u64).map_err(js_error),
-            Some(s) => Err(js_error(Error::param("size", format!("a file size in bytes, got {s}")))),
+            Some(s) => Err(js_error(Error::param(
+                "size",
+                format!("a file size in bytes, got {s}"),
+            ))),
             None => Ok(()),
         }
     }

@@ -34,7 +34,11 @@ fn long_csv(frames: usize) -> String {
     let mut t = String::from("frame,point,x,y\n");
     for f in 0..frames {
         for j in 0..12 {
-            t.push_str(&format!("{f},{j},{:.3},{:.3}\n", j as f64 * 0.1, (j + f) as f64 * 0.01));
+            t.push_str(&format!(
+                "{f},{j},{:.3},{:.3}\n",
+                j as f64 * 0.1,
+                (j + f) as f64 * 0.01
+            ));
         }
     }
     t
@@ -61,10 +65,18 @@ fn an_image_cut_in_small_chunks_is_refused_once_the_probe_is_in() {
 #[test]
 fn a_file_read_whole_past_the_limit_is_refused_when_it_crosses_it_or_when_its_size_is_known() {
     // A geophase JSON (read whole) of about 21 kB under a 16 kB limit.
-    let frames: Vec<String> = (0..300).map(|f| format!("{{\"frame\":{f},\"points\":[[0,0],[1,1],[2,2]]}}")).collect();
-    let json = format!("{{\"format\":\"geophase-midlines\",\"frames\":[{}]}}", frames.join(","));
+    let frames: Vec<String> = (0..300)
+        .map(|f| format!("{{\"frame\":{f},\"points\":[[0,0],[1,1],[2,2]]}}"))
+        .collect();
+    let json = format!(
+        "{{\"format\":\"geophase-midlines\",\"frames\":[{}]}}",
+        frames.join(",")
+    );
     assert!(json.len() > 20_000);
-    let limits = Limits { whole: 16_000, ..LIMITS };
+    let limits = Limits {
+        whole: 16_000,
+        ..LIMITS
+    };
     let mut r = reader("m.json", limits);
     let taken = feed_all(&mut r, json.as_bytes(), 1000);
     assert_eq!(taken, 17, "refused with the chunk that crosses 16 kB");
@@ -76,7 +88,10 @@ fn a_file_read_whole_past_the_limit_is_refused_when_it_crosses_it_or_when_its_si
     assert_eq!(feed_all(&mut r, json.as_bytes(), 1000), 9);
     let e = error(r);
     let shown = format!("{:.1} kiB", json.len() as f64 / 1024.0);
-    assert!(e.starts_with(&format!("m.json: {shown}, more than 15.6 kiB, the most")), "{e}");
+    assert!(
+        e.starts_with(&format!("m.json: {shown}, more than 15.6 kiB, the most")),
+        "{e}"
+    );
 }
 
 /// Pushes `bytes` in chunks of `size` while the reader wants them: the chunks taken.
@@ -95,23 +110,44 @@ fn feed_all(r: &mut Reader, bytes: &[u8], size: usize) -> usize {
 #[test]
 fn streamed_csv_has_no_byte_limit_but_a_cell_limit() {
     let csv = long_csv(100); // 1200 rows of 4 cells, about 20 kB
-    let small_whole = Limits { whole: 4_000, ..LIMITS };
+    let small_whole = Limits {
+        whole: 4_000,
+        ..LIMITS
+    };
     let mut r = reader("m.csv", small_whole);
-    assert_eq!(feed_all(&mut r, csv.as_bytes(), 1000), csv.len().div_ceil(1000));
+    assert_eq!(
+        feed_all(&mut r, csv.as_bytes(), 1000),
+        csv.len().div_ceil(1000)
+    );
     let trials = r.finish().unwrap();
     assert_eq!(trials[0].trials[0].frames.len(), 100);
     // 2000 cells: the header (4) and 499 rows (1996) fit; row 500, on line 501, crosses.
-    let mut r = reader("m.csv", Limits { cells: 2000, ..LIMITS });
+    let mut r = reader(
+        "m.csv",
+        Limits {
+            cells: 2000,
+            ..LIMITS
+        },
+    );
     feed_all(&mut r, csv.as_bytes(), 1000);
     assert!(!r.wants_more());
     let e = error(r);
-    assert!(e.starts_with("m.csv:501: more than 2000 CSV cells, the most one file may hold"), "{e}");
+    assert!(
+        e.starts_with("m.csv:501: more than 2000 CSV cells, the most one file may hold"),
+        "{e}"
+    );
 }
 
 #[test]
 fn an_endless_run_of_white_space_is_read_whole_and_refused_at_the_limit() {
     // Past the 1 MiB the head is looked at, the file is read whole, so the whole limit ends it.
-    let mut r = reader("blank", Limits { whole: 3 << 20, ..LIMITS });
+    let mut r = reader(
+        "blank",
+        Limits {
+            whole: 3 << 20,
+            ..LIMITS
+        },
+    );
     let taken = feed(&mut r, &[b' '; 1 << 16], 1000);
     assert_eq!(taken, 49, "3 MiB = 48 chunks of 64 kiB; the 49th crosses");
     assert!(error(r).starts_with("blank: more than 3 MiB, the most a file read whole"));
@@ -119,13 +155,22 @@ fn an_endless_run_of_white_space_is_read_whole_and_refused_at_the_limit() {
 
 #[test]
 fn a_record_past_its_limit_ends_the_stream() {
-    let mut r = reader("wide.csv", Limits { record: 1000, ..LIMITS });
+    let mut r = reader(
+        "wide.csv",
+        Limits {
+            record: 1000,
+            ..LIMITS
+        },
+    );
     r.push(b"frame,point,x,y\n0,0,");
     // The format is known once the head holds the probe (8192 bytes, 32 chunks); the record
     // is past 1000 bytes by then, and the reader takes no more.
     let taken = feed(&mut r, &[b'7'; 256], 1000);
     assert_eq!(taken, 32);
-    assert_eq!(error(r), "wide.csv:2: a CSV record longer than 1000 bytes, the most one record may hold");
+    assert_eq!(
+        error(r),
+        "wide.csv:2: a CSV record longer than 1000 bytes, the most one record may hold"
+    );
 }
 
 /// `segments` × 16 MiB of `unit` repeated, as one deflated entry `big.csv` (made by Python's
@@ -155,7 +200,11 @@ sys.stdout.buffer.write(local + data + central + end)
         .args(["-c", script, &hex, &segments.to_string()])
         .output()
         .expect("python3 makes the test archive");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     out.stdout
 }
 
@@ -171,7 +220,10 @@ fn a_2_gib_zip_entry_is_refused_from_its_first_bytes_or_its_ratio_before_it_is_i
     // until 1 MiB, where it is over 250 times its compressed size (deflate reaches ~1000 : 1).
     let zeros = repeated_zip(b"\0", 128);
     assert!(zeros.len() < 3 << 20, "2 GiB deflate to about 2 MB");
-    assert_eq!(read_zip(&zeros, LIMITS), "z.zip is binary data, not a midline file");
+    assert_eq!(
+        read_zip(&zeros, LIMITS),
+        "z.zip is binary data, not a midline file"
+    );
     let rows = repeated_zip(b"0,0,0,0\n", 128);
     assert_eq!(
         read_zip(&rows, LIMITS),
@@ -184,8 +236,24 @@ fn zip_entries_are_capped_together() {
     // With a ratio that lets 16 MiB of one row through, the total cap (2 MiB) speaks; with both
     // out of the way the entry is read (and refused as CSV without a header it understands).
     let rows = repeated_zip(b"0,0,0,0\n", 1);
-    let e = read_zip(&rows, Limits { zip_ratio: 1 << 20, whole: 2 << 20, ..LIMITS });
-    assert_eq!(e, "z.zip: zip entry `big.csv` inflates past 2 MiB, the most an archive may hold uncompressed");
-    let e = read_zip(&rows, Limits { zip_ratio: 1 << 20, ..LIMITS });
+    let e = read_zip(
+        &rows,
+        Limits {
+            zip_ratio: 1 << 20,
+            whole: 2 << 20,
+            ..LIMITS
+        },
+    );
+    assert_eq!(
+        e,
+        "z.zip: zip entry `big.csv` inflates past 2 MiB, the most an archive may hold uncompressed"
+    );
+    let e = read_zip(
+        &rows,
+        Limits {
+            zip_ratio: 1 << 20,
+            ..LIMITS
+        },
+    );
     assert!(!e.contains("inflates"), "{e}");
 }

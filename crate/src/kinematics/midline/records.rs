@@ -172,7 +172,8 @@ impl<S: Rows> Records<S> {
                             gap: 1,
                         };
                         Self::check_width(&self.file, &mut self.fields, line, &record)?;
-                        self.cells = Self::count_cells(&self.file, self.cells, &self.limits, line, &record)?;
+                        self.cells =
+                            Self::count_cells(&self.file, self.cells, &self.limits, line, &record)?;
                         self.sink.row(line, &record)?;
                         input = &input[len + 1..];
                         continue;
@@ -344,12 +345,21 @@ mod tests {
     fn a_record_past_the_limit_is_refused_on_its_line_in_any_chunking() {
         // A 64-byte record limit: line 3 holds 100 bytes, on the plain path (a chunk holding
         // it whole) and through csv_core (chunks that cut it, or a quote in it).
-        let limits = Limits { record: 64, ..LIMITS };
+        let limits = Limits {
+            record: 64,
+            ..LIMITS
+        };
         let long = "9".repeat(100);
-        for text in [format!("a,b\n1,2\n{long},3\n4,5\n"), format!("a,b\n1,2\n\"{long}\",3\n")] {
+        for text in [
+            format!("a,b\n1,2\n{long},3\n4,5\n"),
+            format!("a,b\n1,2\n\"{long}\",3\n"),
+        ] {
             for size in [1, 7, 64, 1000] {
                 let e = limited(text.as_bytes(), size, limits).unwrap_err();
-                assert_eq!(e, "t.csv:3: a CSV record longer than 64 bytes, the most one record may hold", "chunks of {size}");
+                assert_eq!(
+                    e, "t.csv:3: a CSV record longer than 64 bytes, the most one record may hold",
+                    "chunks of {size}"
+                );
             }
         }
         // Records below the limit read as before.
@@ -359,7 +369,10 @@ mod tests {
     #[test]
     fn cells_past_the_limit_are_refused_at_the_record_that_crosses_it() {
         // Ten cells allowed: the header (2) and rows 2..=5 make 10, row 6 makes 12.
-        let limits = Limits { cells: 10, ..LIMITS };
+        let limits = Limits {
+            cells: 10,
+            ..LIMITS
+        };
         let text = b"a,b\n1,2\n3,4\n5,6\n7,8\n9,10\n";
         assert_eq!(limited(&text[..text.len() - 5], 4, limits), Ok(5));
         let e = limited(text, 4, limits).unwrap_err();

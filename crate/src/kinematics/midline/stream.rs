@@ -178,7 +178,8 @@ impl Reader {
             let what = format!(
                 "{}more than {limit}, the most a file read whole (WCON, JSON, zip archives, HDF5) \
                  may hold (long CSV and DeepLabCut CSV are read as a stream)",
-                self.size.map_or(String::new(), |s| format!("{}, ", size(s)))
+                self.size
+                    .map_or(String::new(), |s| format!("{}, ", size(s)))
             );
             return self.refuse(too_large(&self.file, None, what));
         }
@@ -215,7 +216,14 @@ impl Reader {
                 return super::read_hdf5(&self.file, self.bytes, &self.opts).map(|l| vec![l]);
             }
             Mode::Head | Mode::Whole => {
-                return read_whole(&self.file, &self.bytes, self.format, &self.opts, &self.limits, true)
+                return read_whole(
+                    &self.file,
+                    &self.bytes,
+                    self.format,
+                    &self.opts,
+                    &self.limits,
+                    true,
+                )
             }
             Mode::Csv(r) => {
                 let (trials, units) = r.finish()?.finish()?;

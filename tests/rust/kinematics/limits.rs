@@ -65,7 +65,7 @@ fn an_image_cut_in_small_chunks_is_refused_once_the_probe_is_in() {
 #[test]
 fn a_file_read_whole_past_the_limit_is_refused_when_it_crosses_it_or_when_its_size_is_known() {
     // A geophase JSON (read whole) of about 21 kB under a 16 kB limit.
-    let frames: Vec<String> = (0..300)
+    let frames: Vec<String> = (0..500)
         .map(|f| format!("{{\"frame\":{f},\"points\":[[0,0],[1,1],[2,2]]}}"))
         .collect();
     let json = format!(
@@ -215,45 +215,44 @@ fn read_zip(zip: &[u8], limits: Limits) -> String {
 }
 
 #[test]
-fn a_2_gib_zip_entry_is_refused_from_its_first_bytes_or_its_ratio_before_it_is_inflated() {
-    // 2 GiB of zeros: binary from its first 8 kiB. 2 GiB of one CSV row: text, so it inflates
-    // until 1 MiB, where it is over 250 times its compressed size (deflate reaches ~1000 : 1).
-    let zeros = repeated_zip(b"\0", 128);
-    assert!(zeros.len() < 3 << 20, "2 GiB deflate to about 2 MB");
-    assert_eq!(
-        read_zip(&zeros, LIMITS),
-        "z.zip is binary data, not a midline file"
-    );
-    let rows = repeated_zip(b"0,0,0,0\n", 128);
-    assert_eq!(
-        read_zip(&rows, LIMITS),
-        "z.zip: zip entry `big.csv` inflates to more than 250 times its compressed size (a zip bomb?)"
-    );
+fn a_2_gib_zip_entry_is_refused_from_its_header_before_it_is_inflated() {
+    // 2 GiB of zeros, and 2 GiB of one CSV row, deflate to about 2 MB each (~1000 : 1):
+    // the central directory's sizes say so, over the 250 : 1 allowed.
+    for unit in [&b"\0"[..], b"0,0,0,0\n"] {
+        let zip = repeated_zip(unit, 128);
+        assert!(zip.len() < 3 << 20, "2 GiB deflate to about 2 MB");
+        assert_eq!(
+            read_zip(&zip, LIMITS),
+            "z.zip: zip entry `big.csv` would inflate to 2 GiB, more than 250 times its compressed size (a zip bomb?)"
+        );
+    }
 }
 
 #[test]
-fn zip_entries_are_capped_together() {
+fn zip_entries_are_capped_together_and_named_binary_from_their_first_bytes() {
     // With a ratio that lets 16 MiB of one row through, the total cap (2 MiB) speaks; with both
     // out of the way the entry is read (and refused as CSV without a header it understands).
     let rows = repeated_zip(b"0,0,0,0\n", 1);
+    let open = Limits {
+        zip_ratio: 1 << 20,
+        ..LIMITS
+    };
     let e = read_zip(
         &rows,
         Limits {
-            zip_ratio: 1 << 20,
             whole: 2 << 20,
-            ..LIMITS
+            ..open
         },
     );
     assert_eq!(
         e,
         "z.zip: zip entry `big.csv` inflates past 2 MiB, the most an archive may hold uncompressed"
     );
-    let e = read_zip(
-        &rows,
-        Limits {
-            zip_ratio: 1 << 20,
-            ..LIMITS
-        },
-    );
+    let e = read_zip(&rows, open);
     assert!(!e.contains("inflates"), "{e}");
+    // 16 MiB of zeros: binary from its first 8 kiB (its first 64 kiB step), not inflated further.
+    assert_eq!(
+        read_zip(&repeated_zip(b"\0", 1), open),
+        "z.zip is binary data, not a midline file"
+    );
 }

@@ -8,8 +8,8 @@
 //! to the caller, each checked as it inflates (a header can lie), so that a zip bomb is refused
 //! before it takes memory ([`super::limits`]): its first [`sniff::PROBE`] bytes must not be
 //! binary, all entries together may inflate to at most [`Limits::whole`] bytes, and past
-//! [`ZIP_RATIO_FROM`] bytes an entry may not inflate more than [`Limits::zip_ratio`] times its
-//! compressed size.
+//! [`ZIP_RATIO_FROM`] bytes an entry may not declare or inflate to more than
+//! [`Limits::zip_ratio`] times its compressed size, nor inflate past the size it declares.
 
 use super::limits::{size, too_large, Limits, ZIP_RATIO_FROM};
 use super::sniff::{self, Kind};
@@ -65,6 +65,21 @@ pub fn each_entry(
             .by_index(i)
             .map_err(|e| bad(file, format!("zip entry {}: {e}", i + 1)))?;
         let compressed = entry.compressed_size().max(1);
+        let declared = entry.size();
+        let bomb = |what: String| {
+            too_large(
+                file,
+                None,
+                format!("zip entry `{name}` {what} (a zip bomb?)"),
+            )
+        };
+        if declared > ZIP_RATIO_FROM && declared > limits.zip_ratio * compressed {
+            return Err(bomb(format!(
+                "would inflate to {}, more than {} times its compressed size",
+                size(declared),
+                limits.zip_ratio
+            )));
+        }
         // The declared size only sizes the first allocation, up to 16 MiB: it may lie.
         let mut data = Vec::with_capacity(entry.size().min(1 << 24) as usize);
         let mut step = vec![0u8; STEP];
@@ -86,12 +101,17 @@ pub fn each_entry(
             let had = data.len();
             data.extend_from_slice(&step[..n]);
             let len = data.len() as u64;
+            if len > declared {
+                return Err(bomb(format!(
+                    "inflates past the {} its header declares",
+                    size(declared)
+                )));
+            }
             if len > ZIP_RATIO_FROM && len > limits.zip_ratio * compressed {
-                let what = format!(
-                    "zip entry `{name}` inflates to more than {} times its compressed size (a zip bomb?)",
+                return Err(bomb(format!(
+                    "inflates to more than {} times its compressed size",
                     limits.zip_ratio
-                );
-                return Err(too_large(file, None, what));
+                )));
             }
             // Binary entries are named from their first bytes, before the rest is inflated.
             if had < sniff::PROBE && data.len() >= sniff::PROBE {

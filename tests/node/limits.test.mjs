@@ -44,9 +44,9 @@ test('an endless gait stream ends at the limit, not in an out-of-memory abort', 
   assert.match(fails(2, 'gait-integral', '--gait', '/dev/zero'), /^\/dev\/zero: more than \d+ bytes, the most a file read whole may hold$/);
 });
 
-test('a zip bomb is refused while it inflates', () => {
+test('a zip bomb is refused before it inflates', () => {
   // 256 MiB of one CSV row deflate to ~250 kB (see tests/rust/kinematics/limits.rs for the
-  // 2 GiB case); past 1 MiB the entry is over 250 times its compressed size.
+  // 2 GiB case): the archive's directory says the entry is over 250 times its compressed size.
   const script = `
 import sys, zipfile
 with zipfile.ZipFile(sys.argv[1], 'w', zipfile.ZIP_DEFLATED) as z:
@@ -59,5 +59,5 @@ with zipfile.ZipFile(sys.argv[1], 'w', zipfile.ZIP_DEFLATED) as z:
   const r = spawnSync('python3', ['-c', script, file], { encoding: 'utf8' });
   assert.equal(r.status, 0, r.stderr);
   assert.ok(fs.statSync(file).size < 2 ** 20);
-  assert.equal(fails(2, 'pca', file), `${file}: zip entry \`rows.csv\` inflates to more than 250 times its compressed size (a zip bomb?)`);
+  assert.equal(fails(2, 'pca', file), `${file}: zip entry \`rows.csv\` would inflate to 256 MiB, more than 250 times its compressed size (a zip bomb?)`);
 });

@@ -43,11 +43,12 @@ export function readChunks(name, take, start = () => {}) {
 
 /** Reads a small text file whole for the bindings (a gait polyline, a manifest): { name,
  *  text }, or an InputError naming the file, also when it is larger than `limit` bytes
- *  (the bindings' reader_limits().whole), which is checked before the bytes are kept. */
+ *  (the bindings' reader_limits().whole, a whole number of MiB), checked before the bytes
+ *  are kept. */
 export function readInput(name, limit) {
   const parts = [];
   let held = 0;
-  const over = () => new InputError(`${shown(name)}: more than ${limit} bytes, the most a file read whole may hold`);
+  const over = () => new InputError(`${shown(name)}: more than ${limit / 2 ** 20} MiB, the most a file read whole may hold`);
   readChunks(name, (chunk) => {
     held += chunk.length;
     if (held > limit) throw over();

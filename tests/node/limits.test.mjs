@@ -20,7 +20,7 @@ test('the limits come from the bindings, as the README says', () => {
 });
 
 test('pca /dev/zero ends after its first chunk: binary data', () => {
-  assert.equal(fails(2, 'pca', '/dev/zero'), '/dev/zero is binary data, not a midline file');
+  assert.equal(fails(2, 'pca', '/dev/zero'), 'geophase: /dev/zero is binary data, not a midline file');
 });
 
 test('a file read whole over the limit is refused from its size, before its bytes are read', () => {
@@ -30,18 +30,18 @@ test('a file read whole over the limit is refused from its size, before its byte
   const head = '{"units":{"t":"s","x":"mm","y":"mm"},"data":[' + ' '.repeat(9000);
   fs.writeFileSync(file, head);
   fs.truncateSync(file, 600 * 2 ** 20);
-  assert.equal(fails(2, 'pca', file), `${file}: 600 MiB, more than 512 MiB, the most a file read whole (WCON, JSON, zip archives, HDF5) may hold (long CSV and DeepLabCut CSV are read as a stream)`);
+  assert.equal(fails(2, 'pca', file), `geophase: ${file}: 600 MiB, more than 512 MiB, the most a file read whole (WCON, JSON, zip archives, HDF5) may hold (long CSV and DeepLabCut CSV are read as a stream)`);
 });
 
 test('a gait file over the limit is refused before it is read', () => {
   const file = path.join(tmp, 'gait.txt');
   fs.writeFileSync(file, '0 1\n1 0\n');
   fs.truncateSync(file, 513 * 2 ** 20);
-  assert.equal(fails(2, 'gait-integral', '--gait', file), `${file}: more than ${512 * 2 ** 20} bytes, the most a file read whole may hold`);
+  assert.equal(fails(2, 'gait-integral', '--substrate', 'viscous', '--gait', file), `geophase: ${file}: more than 512 MiB, the most a file read whole may hold`);
 });
 
 test('an endless gait stream ends at the limit, not in an out-of-memory abort', { skip: !fs.existsSync('/dev/zero') }, () => {
-  assert.match(fails(2, 'gait-integral', '--gait', '/dev/zero'), /^\/dev\/zero: more than \d+ bytes, the most a file read whole may hold$/);
+  assert.equal(fails(2, 'gait-integral', '--substrate', 'viscous', '--gait', '/dev/zero'), 'geophase: /dev/zero: more than 512 MiB, the most a file read whole may hold');
 });
 
 test('a zip bomb is refused before it inflates', () => {
@@ -59,5 +59,5 @@ with zipfile.ZipFile(sys.argv[1], 'w', zipfile.ZIP_DEFLATED) as z:
   const r = spawnSync('python3', ['-c', script, file], { encoding: 'utf8' });
   assert.equal(r.status, 0, r.stderr);
   assert.ok(fs.statSync(file).size < 2 ** 20);
-  assert.equal(fails(2, 'pca', file), `${file}: zip entry \`rows.csv\` would inflate to 256 MiB, more than 250 times its compressed size (a zip bomb?)`);
+  assert.equal(fails(2, 'pca', file), `geophase: ${file}: zip entry \`rows.csv\` would inflate to 256 MiB, more than 250 times its compressed size (a zip bomb?)`);
 });

@@ -63,7 +63,7 @@ pub const ZIP_RATIO_FROM: u64 = 1 << 20;
 pub fn size(bytes: u64) -> String {
     const UNITS: [(u64, &str); 3] = [(1 << 30, "GiB"), (1 << 20, "MiB"), (1 << 10, "kiB")];
     match UNITS.iter().find(|(u, _)| bytes >= *u) {
-        Some((u, name)) if bytes % u == 0 => format!("{} {name}", bytes / u),
+        Some((u, name)) if bytes.is_multiple_of(*u) => format!("{} {name}", bytes / u),
         Some((u, name)) => format!("{:.1} {name}", bytes as f64 / *u as f64),
         None => format!("{bytes} bytes"),
     }

@@ -7,7 +7,7 @@
 
 use geophase::kinematics::midline::limits::{Limits, LIMITS};
 use geophase::kinematics::midline::stream::Reader;
-use geophase::kinematics::midline::{read_bytes, ReadOptions};
+use geophase::kinematics::midline::ReadOptions;
 use std::process::Command;
 
 /// A reader of `name` under `limits`.

@@ -2,7 +2,7 @@
 //! (marching squares with linear interpolation, the `contour` crate), so that it is smooth at
 //! any grid size; nodes whose value is not finite (failed solves) are drawn as grey cells; an
 //! optional vector field (e.g. a row (A_c,w1, A_c,w2) of the local connection) as a quiver.
-//! Layout: `values[i * m + j]` at (axis[i], axis[j]), i = w1 index, as in the bindings.
+//! Layout: `values[i * m + j]` at (`axis[i]`, `axis[j]`), i = w1 index, as in the bindings.
 
 use super::axes::Plane;
 use super::palette::{diverging, BLACK, MASKED};

@@ -10,7 +10,7 @@
 //! in node and in the browser. Gaits are drawn by sampling the core's [`Gait`] paths.
 //!
 //! Units: layout in CSS px (the pen scales to backend pixels); data in the units each figure
-//! names. Bulk fields are row-major `values[i * m + j]` at (axis[i], axis[j]), i = w1 index.
+//! names. Bulk fields are row-major `values[i * m + j]` at (`axis[i]`, `axis[j]`), i = w1 index.
 
 pub mod axes;
 pub mod chart;

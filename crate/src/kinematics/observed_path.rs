@@ -23,7 +23,7 @@ pub const PHASES: usize = 64;
 /// Where a cycle lies in its trial's projection.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct CycleSpan {
-    /// Trial name (a [`Projection::trial`]).
+    /// Trial name (a `Projection::trial`).
     pub trial: String,
     /// Fractional frame number where the cycle starts.
     pub start_frame: f64,

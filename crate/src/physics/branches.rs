@@ -159,7 +159,7 @@ pub(crate) fn probes_of_row(
 }
 
 /// The cold solves at `nodes` (row-major indices of converged nodes), for the flood of
-/// [`Flood`]: what a worker computes for [`Flood::pending`].
+/// `Flood`: what a worker computes for `Flood::pending`.
 pub fn cold_probes(
     swimmer: &Swimmer,
     axis: &[f64],

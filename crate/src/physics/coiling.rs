@@ -77,7 +77,7 @@ fn circle_coils(basis: &ShapeBasis, r: f64) -> Result<bool> {
 }
 
 /// The smallest amplitude κ_mλ_s of a centred circular gait with a self-crossing shape, to
-/// [`BISECTION_TOLERANCE`] (`None` when none below [`LARGEST_AMPLITUDE`] does: a body too
+/// `BISECTION_TOLERANCE` (`None` when none below `LARGEST_AMPLITUDE` does: a body too
 /// short to coil).
 pub fn coiling_amplitude(basis: &ShapeBasis) -> Result<Option<f64>> {
     let (mut lo, mut hi) = (0.0, FIRST_AMPLITUDE);

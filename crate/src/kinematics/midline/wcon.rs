@@ -44,7 +44,7 @@ fn position(text: &str, line: usize, column: usize) -> (usize, usize) {
     (lines_before(bytes, at), at - line_start + 1)
 }
 
-/// A key repeated within one object is refused too ([`super::duplicate_keys`]): `serde_json`
+/// A key repeated within one object is refused too (`duplicate_keys`): `serde_json`
 /// would keep the last.
 pub fn parse_json(file: &str, text: &str) -> Result<Value> {
     let value = serde_json::from_str(text).map_err(|e| {

@@ -2,7 +2,7 @@
 # Fuzz every midline reader, the gait forms and the physics entry points with cargo-fuzz
 # (libFuzzer), seeded with the real files in ../shared/data, a few gait forms and the
 # regression corpus in fuzz/regressions/.
-#   bash scripts/fuzz.sh [RUNS] [TARGET...]     default: 1000000 runs of csv wcon dlc json auto gait physics hdf5
+#   bash scripts/fuzz.sh [RUNS] [TARGET...]     default: 1000000 runs of csv wcon dlc json auto limits gait physics hdf5
 # Needs: rustup toolchain install nightly --profile minimal; cargo install cargo-fuzz.
 # Crashes land in fuzz/artifacts/<target>/; copy each (small) one to fuzz/regressions/ with a
 # descriptive name once fixed, so that `cargo test --test kinematics` replays it forever.
@@ -13,7 +13,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT/fuzz"
 RUNS="${1:-1000000}"
 shift || true
-TARGETS="${*:-csv wcon dlc json auto gait physics hdf5}"
+TARGETS="${*:-csv wcon dlc json auto limits gait physics hdf5}"
 DATA="$ROOT/../shared/data"
 for t in $TARGETS; do
   corpus="corpus/$t"
@@ -24,6 +24,13 @@ for t in $TARGETS; do
     wcon) find "$DATA" -name '*.wcon' -exec cp {} "$corpus/" \; ;;
     json) find "$DATA" -name '*.json' -exec cp {} "$corpus/" \; ;;
     auto) find "$DATA" -name '*.csv' -o -name '*.wcon' -o -name '*.json' | xargs -I{} cp {} "$corpus/" ;;
+    # limits: 3 control bytes first (chunks of 65 bytes; text cycled past the 8 kiB head, a zip
+    # of a CSV head not), then the file.
+    limits) for f in $(find "$DATA" -name '*.csv' -o -name '*.wcon' -o -name '*.json'); do
+              { printf '\000\100\001'; head -c 4000 "$f"; } > "$corpus/$(basename "$f")"
+            done
+            python3 -c "import sys, zipfile, io; b = io.BytesIO(); z = zipfile.ZipFile(b, 'w', zipfile.ZIP_DEFLATED); z.writestr('a.csv', open(sys.argv[1], 'rb').read()[:3000]); z.close(); sys.stdout.buffer.write(bytes([0, 64, 0]) + b.getvalue())" \
+              "$(find "$DATA" -name '*.csv' ! -path '*dlc*' | head -1)" > "$corpus/seed.zip" ;;
     gait) printf '%s' 'circle:6' > "$corpus/circle"; printf '%s' 'offset:3.5,1' > "$corpus/offset"
           printf '%s' 'ellipse:3,1.5,0.7' > "$corpus/ellipse"
           printf '%s' '{"kind":"polyline","points":[[-3,-3],[3,-3],[3,3],[-3,3]]}' > "$corpus/polyline"

@@ -1,5 +1,6 @@
 // CLI commands of the geometry bindings: gait-integral, curve, optimize.
 import { readInput } from './io.mjs';
+import { InputError } from './types.mjs';
 import { MODEL } from './flags.mjs';
 import { withPresetAmplitude } from './physics.mjs';
 
@@ -9,7 +10,11 @@ const SHAPES = /^(circle|offset|ellipse):/;
 function gaitParams(g, p) {
   if (SHAPES.test(p.gait)) return p;
   const { gait, ...rest } = p;
-  return { ...rest, gait_file: readInput(gait, g.reader_limits().whole) };
+  try {
+    return { ...rest, gait_file: readInput(gait, g.reader_limits().whole) };
+  } catch (e) {
+    throw e instanceof InputError ? new InputError(`--gait ${e.message}`) : e;
+  }
 }
 
 export const GEOMETRY = {

@@ -44,12 +44,14 @@ export function readChunks(name, take, start = () => {}) {
 /** Reads a small text file whole for the bindings (a gait polyline, a manifest): { name,
  *  text }, or an InputError naming the file, also when it is larger than `limit` bytes
  *  (the bindings' reader_limits().whole, a whole number of MiB), checked before the bytes
- *  are kept. */
+ *  are kept, or when its first bytes are binary (so an endless `/dev/zero` ends at once). */
 export function readInput(name, limit) {
   const parts = [];
   let held = 0;
   const over = () => new InputError(`${shown(name)}: more than ${limit / 2 ** 20} MiB, the most a file read whole may hold`);
   readChunks(name, (chunk) => {
+    // NUL bytes in the first 8 kiB are binary, as the midline readers' probe says.
+    if (held === 0 && chunk.subarray(0, 8192).includes(0)) throw new InputError(`${shown(name)} is binary data, not a text file`);
     held += chunk.length;
     if (held > limit) throw over();
     parts.push(Buffer.from(chunk));

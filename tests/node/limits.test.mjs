@@ -4,7 +4,7 @@
 // (reader_limits), the one source the README's table describes.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -37,11 +37,20 @@ test('a gait file over the limit is refused before it is read', () => {
   const file = path.join(tmp, 'gait.txt');
   fs.writeFileSync(file, '0 1\n1 0\n');
   fs.truncateSync(file, 513 * 2 ** 20);
-  assert.equal(fails(2, 'gait-integral', '--substrate', 'viscous', '--gait', file), `geophase: ${file}: more than 512 MiB, the most a file read whole may hold`);
+  assert.equal(fails(2, 'gait-integral', '--substrate', 'viscous', '--gait', file), `geophase: --gait ${file}: more than 512 MiB, the most a file read whole may hold`);
 });
 
-test('an endless gait stream ends at the limit, not in an out-of-memory abort', { skip: !fs.existsSync('/dev/zero') }, () => {
-  assert.equal(fails(2, 'gait-integral', '--substrate', 'viscous', '--gait', '/dev/zero'), 'geophase: /dev/zero: more than 512 MiB, the most a file read whole may hold');
+test('an endless gait stream ends at once when binary, else at the limit', () => {
+  assert.equal(fails(2, 'gait-integral', '--substrate', 'viscous', '--gait', '/dev/zero'), 'geophase: --gait /dev/zero is binary data, not a text file');
+  // An endless text stream (a FIFO fed by `yes`) is read up to the limit, then refused.
+  const fifo = path.join(tmp, 'endless');
+  if (spawnSync('mkfifo', [fifo]).status !== 0) return;
+  const writer = spawn('sh', ['-c', `yes '0 1' > '${fifo}'`], { stdio: 'ignore' });
+  try {
+    assert.equal(fails(2, 'gait-integral', '--substrate', 'viscous', '--gait', fifo), `geophase: --gait ${fifo}: more than 512 MiB, the most a file read whole may hold`);
+  } finally {
+    writer.kill();
+  }
 });
 
 test('a zip bomb is refused before it inflates', () => {

@@ -188,8 +188,12 @@ mod tests {
                     .unwrap();
                 let data = ctx.get_image_data(0.0, 0.0, 500.0, 400.0).unwrap().data();
                 let mut dark = 0;
-                for y in (p.top as usize + 3)..(p.top + p.height) as usize - 3 {
-                    for x in (p.left as usize + 3)..(p.left + p.width) as usize - 3 {
+                // One grid cell in from the frame: the filled contours of this flat field are
+                // chamfered at the grid's corner cells, where their anti-aliased edges darken
+                // a few pixels (the circle is more than a cell from every edge).
+                let cell = (p.width / f.field.axis.len() as f64).ceil() as usize;
+                for y in (p.top as usize + cell)..(p.top + p.height) as usize - cell {
+                    for x in (p.left as usize + cell)..(p.left + p.width) as usize - cell {
                         let i = 4 * (y * 500 + x);
                         if data[i] < 60 && data[i + 1] < 60 && data[i + 2] < 60 {
                             dark += 1;

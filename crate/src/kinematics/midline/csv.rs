@@ -229,7 +229,17 @@ pub fn read_with_units(
     text: &str,
     opts: &ReadOptions,
 ) -> Result<(Vec<Trial>, Option<String>)> {
-    let mut records = Records::new(file, LongCsv::new(file, opts));
+    read_limited(file, text, opts, &super::limits::LIMITS)
+}
+
+/// [`read_with_units`] under `limits` (those of the chunked reader that hands it the text).
+pub(super) fn read_limited(
+    file: &str,
+    text: &str,
+    opts: &ReadOptions,
+    limits: &super::limits::Limits,
+) -> Result<(Vec<Trial>, Option<String>)> {
+    let mut records = Records::new(file, LongCsv::new(file, opts)).limited(limits);
     records.push(text.as_bytes())?;
     records.finish()?.finish()
 }

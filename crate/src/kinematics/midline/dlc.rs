@@ -52,7 +52,17 @@ pub fn read(file: &str, text: &str, min_likelihood: f64) -> Result<Vec<Trial>> {
 /// [`read`], plus the number of points set missing because their likelihood was below
 /// `min_likelihood`: the chunked reader (`Dlc`) fed the whole text as one chunk.
 pub fn read_counted(file: &str, text: &str, min_likelihood: f64) -> Result<(Vec<Trial>, usize)> {
-    let mut records = Records::new(file, Dlc::new(file, min_likelihood));
+    read_limited(file, text, min_likelihood, &super::limits::LIMITS)
+}
+
+/// [`read_counted`] under `limits` (those of the chunked reader that hands it the text).
+pub(super) fn read_limited(
+    file: &str,
+    text: &str,
+    min_likelihood: f64,
+    limits: &super::limits::Limits,
+) -> Result<(Vec<Trial>, usize)> {
+    let mut records = Records::new(file, Dlc::new(file, min_likelihood)).limited(limits);
     records.push(text.as_bytes())?;
     records.finish()?.finish()
 }

@@ -164,7 +164,7 @@ pub fn read(
     format: Option<Format>,
     opts: &ReadOptions,
 ) -> Result<Vec<Trial>> {
-    read_text(file, text, format, opts).map(|l| l.trials)
+    read_text(file, text, format, opts, &limits::LIMITS).map(|l| l.trials)
 }
 
 /// One file's trials and what the reader learnt about the file on the way.
@@ -205,15 +205,22 @@ impl Loaded {
     }
 }
 
-fn read_text(file: &str, text: &str, format: Option<Format>, opts: &ReadOptions) -> Result<Loaded> {
+/// Reads `text` as `format` (detected when `None`), CSV under `limits`.
+fn read_text(
+    file: &str,
+    text: &str,
+    format: Option<Format>,
+    opts: &ReadOptions,
+    limits: &limits::Limits,
+) -> Result<Loaded> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let format = format.unwrap_or_else(|| Format::detect(file, text));
     let mut dropped = 0;
     let (trials, units) = match format {
-        Format::Csv => csv::read_with_units(file, text, opts)?,
+        Format::Csv => csv::read_limited(file, text, opts, limits)?,
         Format::Wcon => (wcon::read(file, text)?, Some("mm".to_string())),
         Format::Dlc => {
-            let (t, d) = dlc::read_counted(file, text, opts.min_likelihood)?;
+            let (t, d) = dlc::read_limited(file, text, opts.min_likelihood, limits)?;
             dropped = d;
             (t, Some("px".to_string()))
         }
@@ -279,7 +286,7 @@ pub(super) fn read_whole(
                     message: format!("not UTF-8 text (byte 0x{byte:02X}); save the file as UTF-8"),
                 }
             })?;
-            Ok(vec![read_text(file, text, format, opts)?])
+            Ok(vec![read_text(file, text, format, opts, limits)?])
         }
     }
 }

@@ -1,6 +1,5 @@
 // CLI commands of the geometry bindings: gait-integral, curve, optimize.
 import { readInput } from './io.mjs';
-import { InputError } from './types.mjs';
 import { MODEL } from './flags.mjs';
 import { withPresetAmplitude } from './physics.mjs';
 
@@ -10,11 +9,7 @@ const SHAPES = /^(circle|offset|ellipse):/;
 function gaitParams(g, p) {
   if (SHAPES.test(p.gait)) return p;
   const { gait, ...rest } = p;
-  try {
-    return { ...rest, gait_file: readInput(gait, g.reader_limits().whole) };
-  } catch (e) {
-    throw e instanceof InputError ? new InputError(`--gait ${e.message}`) : e;
-  }
+  return { ...rest, gait_file: readInput('gait', gait, g.reader_limits().whole) };
 }
 
 export const GEOMETRY = {

@@ -41,11 +41,20 @@ export function readChunks(name, take, start = () => {}) {
   }
 }
 
-/** Reads a small text file whole for the bindings (a gait polyline, a manifest): { name,
- *  text }, or an InputError naming the file, also when it is larger than `limit` bytes
- *  (the bindings' reader_limits().whole, a whole number of MiB), checked before the bytes
- *  are kept, or when its first bytes are binary (so an endless `/dev/zero` ends at once). */
-export function readInput(name, limit) {
+/** Reads the small text file given to --`flag` whole for the bindings (a gait polyline, a
+ *  manifest): { name, text }, or an InputError naming the flag and the file, also when it
+ *  is larger than `limit` bytes (the bindings' reader_limits().whole, a whole number of
+ *  MiB), checked before the bytes are kept, or when its first bytes are binary (so an
+ *  endless `/dev/zero` ends at once). */
+export function readInput(flag, name, limit) {
+  try {
+    return { name, text: readCapped(name, limit) };
+  } catch (e) {
+    throw e instanceof InputError ? new InputError(`--${flag} ${e.message}`) : e;
+  }
+}
+
+function readCapped(name, limit) {
   const parts = [];
   let held = 0;
   const over = () => new InputError(`${shown(name)}: more than ${limit / 2 ** 20} MiB, the most a file read whole may hold`);
@@ -58,7 +67,7 @@ export function readInput(name, limit) {
   }, (size) => {
     if (size > limit) throw over();
   });
-  return { name, text: new TextDecoder().decode(Buffer.concat(parts)) };
+  return new TextDecoder().decode(Buffer.concat(parts));
 }
 
 /** Typed arrays -> arrays, Maps -> objects, recursively (so JSON.stringify sees plain data). */

@@ -30,12 +30,7 @@ function observeFiles(g, opts, files) {
 function fileList(g, p, positional) {
   let files = [...positional];
   if (p.manifest !== undefined) {
-    let text;
-    try {
-      text = readInput(p.manifest, g.reader_limits().whole).text;
-    } catch (e) {
-      throw e instanceof InputError ? new InputError(`--manifest ${e.message}`) : e;
-    }
+    const { text } = readInput('manifest', p.manifest, g.reader_limits().whole);
     for (const line of text.split(/\r?\n/)) {
       const t = line.trim();
       if (t === '' || t.startsWith('#') || /^file([,\t]|$)/.test(t)) continue;

@@ -7,8 +7,11 @@
 //! - λ_s outside [`LAMBDA_RANGE`] body lengths;
 //! - a shape amplitude κ_m λ_s above [`MAX_AMPLITUDE`];
 //! - files whose length units disagree (pooled κλ_s is unit-free, but body lengths and λ_s
-//!   in the report are not).
+//!   in the report are not);
+//! - missing points filled from their neighbours along the body (a note of how many, since
+//!   each such point follows a chord rather than the body).
 
+use crate::kinematics::midline::prep::Bridged;
 use crate::kinematics::pca::ModeFit;
 use std::f64::consts::PI;
 
@@ -38,6 +41,8 @@ pub struct Facts<'a> {
     pub amplitude: f64,
     /// (file, length unit) of every file that names its unit.
     pub units: &'a [(String, String)],
+    /// Missing points filled from their neighbours along the body.
+    pub bridged: Bridged,
 }
 
 /// The warnings for `facts`, in a fixed order; empty when nothing looks wrong.
@@ -70,6 +75,15 @@ pub fn warnings(facts: &Facts) -> Vec<String> {
         if !seen.iter().any(|s| s.1.eq_ignore_ascii_case(&u.1)) {
             seen.push(u);
         }
+    }
+    let Bridged { points, frames } = facts.bridged;
+    if points > 0 {
+        out.push(format!(
+            "{points} missing point{} in {frames} frame{} filled with the midpoint of {} neighbours along the body (a point between two present ones; longer gaps and missing ends leave a frame out)",
+            if points == 1 { "" } else { "s" },
+            if frames == 1 { "" } else { "s" },
+            if points == 1 { "its" } else { "their" },
+        ));
     }
     if seen.len() > 1 {
         let list: Vec<String> = seen.iter().map(|(f, u)| format!("{f} in {u}")).collect();

@@ -68,6 +68,9 @@ pub struct PcaReport {
     pub gaps_filled: usize,
     /// DeepLabCut points set missing for a likelihood below `min_likelihood`.
     pub points_dropped_low_likelihood: usize,
+    /// Single missing interior points filled from their neighbours along the body
+    /// ([`prep::bridge`]), after `fill_gaps`.
+    pub points_bridged: usize,
     /// Trials (animals) with at least one used frame.
     pub trials: usize,
     /// Trials whose point order was reversed to put the head first.
@@ -183,10 +186,14 @@ pub fn analyze_motion(
     opts.check()?;
     let n = opts.points;
     let mut gaps_filled = 0;
+    let mut bridged = prep::Bridged::default();
     let mut trials_reversed = 0;
     for t in &mut trials {
         trials_reversed += usize::from(prep::orient(t, opts.head));
         gaps_filled += prep::fill_gaps(t, opts.fill_gaps);
+        let b = prep::bridge(t);
+        bridged.points += b.points;
+        bridged.frames += b.frames;
         if let Some(fps) = opts.fps {
             prep::set_times(t, fps);
         }
@@ -301,6 +308,7 @@ pub fn analyze_motion(
         body_length,
         amplitude,
         units: &facts.units,
+        bridged,
     });
     Ok((
         PcaReport {
@@ -311,6 +319,7 @@ pub fn analyze_motion(
             frames_degenerate: counts.degenerate,
             gaps_filled,
             points_dropped_low_likelihood: facts.dropped_low_likelihood,
+            points_bridged: bridged.points,
             trials: tcs.iter().filter(|t| !t.lengths.is_empty()).count(),
             trials_reversed,
             points: n,

@@ -83,9 +83,20 @@ fn malformed_csv() {
 #[test]
 fn nan_is_missing_inf_is_an_error() {
     let good = csv_frames(&[wave(0, 8), wave(1, 8), wave(2, 8)]);
+    // Point 3 of frame 0 is interior with both neighbours present: bridged, not dropped. Its
+    // end point missing instead drops the frame.
     let with_nan = good.replacen("0,3,3,", "0,3,NaN,", 1);
     let rep = run("nan.csv", &with_nan).unwrap();
-    assert_eq!((rep.frames_missing, rep.frames_used), (1, 2));
+    assert_eq!(
+        (rep.frames_missing, rep.frames_used, rep.points_bridged),
+        (0, 3, 1)
+    );
+    let end_nan = good.replacen("0,7,7,", "0,7,NaN,", 1);
+    let rep = run("nan.csv", &end_nan).unwrap();
+    assert_eq!(
+        (rep.frames_missing, rep.frames_used, rep.points_bridged),
+        (1, 2, 0)
+    );
     let e = err("inf.csv", &good.replacen("0,3,3,", "0,3,inf,", 1));
     assert!(
         e.starts_with("inf.csv:5:") && e.contains("field `x`") && e.contains("infinite"),
@@ -150,21 +161,61 @@ fn json_formats() {
         r#"{"units": {"t": "s", "x": "furlong", "y": "mm"}, "data": []}"#,
     );
     assert!(
-        e.contains("field `x`") && e.contains("unknown unit `furlong`"),
+        e.contains("unit.wcon: units.x: unknown unit `furlong`"),
         "{e}"
     );
     let rec = r#"{"units": {"t": "s", "x": "mm", "y": "mm"}, "data": [{"id": "1", "t": [0, 1], "x": [[1, 2, 3, 4], [1, 2, 3, 4]], "y": [[1, 2, 3]]}]}"#;
     let e = err("len.wcon", rec);
-    assert!(
-        e.contains("data record 1, field `y`") && e.contains("`t` has 2"),
-        "{e}"
-    );
+    assert!(e.contains("data[0].y: has 1 entry but `t` has 2"), "{e}");
     let rec = r#"{"units": {"t": "s", "x": "mm", "y": "mm"}, "data": [{"id": "1", "t": [0], "x": [[1, 2, "a", 4]], "y": [[1, 2, 3, 4]]}]}"#;
     let e = err("str.wcon", rec);
-    assert!(e.contains("data record 1, field `x`: time 0"), "{e}");
+    assert!(
+        e.contains("data[0].x[0][2]: \"a\" is not a number or null"),
+        "{e}"
+    );
     let own = r#"{"format": "geophase-midlines/1", "trials": [{"frames": [[[0, 0], [1, 0], [2, "x"], [3, 0]]]}]}"#;
     let e = err("own.json", own);
     assert!(e.contains("trial 1 (trial 1): frame 0, point 2"), "{e}");
+}
+
+/// WCON refusals name the value by its JSON path, once, with what was there.
+#[test]
+fn wcon_messages_name_the_value_by_its_path() {
+    let wcon =
+        |data: &str| format!(r#"{{"units": {{"t": "s", "x": "mm", "y": "mm"}}, "data": {data}}}"#);
+    let cases = [
+        (
+            r#"{"id": "1", "t": 0, "x": [0, 1, 2, "3"], "y": [0, 1, 0, 1]}"#,
+            r#"data.x[3]: "3" is not a number or null"#,
+        ),
+        (
+            r#"[{"id": "1", "t": [0, 1], "x": [[0, 1, 2, 3], [0, 1, 2, 3]], "y": [[0, 1, 0, 1], [0, 1, 0, 1]], "head": ["L", "Q"]}]"#,
+            r#"data[0].head[1]: "Q" is not "L", "R" or "?""#,
+        ),
+        (
+            r#"[{"id": "1", "t": 0, "x": [0, 1, 2, 3], "y": [0, 1, 0, 1]}, {"id": "1", "t": 1, "x": [0, 1, 2, 3], "y": [0, 1, 0, 1], "ox": 2}]"#,
+            "data[1].oy: missing, but `ox` is given: origins come in pairs",
+        ),
+        (
+            r#"[{"id": true, "t": 0, "x": [0, 1, 2, 3], "y": [0, 1, 0, 1]}]"#,
+            "data[0].id: true is not a string or a number",
+        ),
+        (r#"[7]"#, "data[0]: 7 is not an object"),
+        (
+            r#"[{"id": "1", "t": [0, "s"], "x": [[0, 1, 2, 3], [0, 1, 2, 3]], "y": [[0, 1, 0, 1], [0, 1, 0, 1]]}]"#,
+            r#"data[0].t[1]: "s" is not a number or null"#,
+        ),
+    ];
+    for (data, want) in cases {
+        let e = err("w.wcon", &wcon(data));
+        assert!(e.contains(want), "{e}\nwanted: {want}");
+        let field = want.split(':').next().unwrap_or_default();
+        assert_eq!(
+            e.matches("field").count(),
+            0,
+            "no second field name: {e} ({field})"
+        );
+    }
 }
 
 #[test]

@@ -178,3 +178,60 @@ fn mm_and_px_files_together_are_warned_about() {
         rep.warnings
     );
 }
+
+/// A DeepLabCut network output of a travelling wave (9 body parts, 30 frames) whose middle
+/// part is rated 0.3 in every third frame and whose tail tip is rated 0.3 in frame 1.
+fn network_output() -> Vec<u8> {
+    let (parts, frames) = (9, 30);
+    let mut text = String::from("scorer");
+    for _ in 0..parts * 3 {
+        text.push_str(",net");
+    }
+    text.push_str("\nbodyparts");
+    for j in 0..parts {
+        text.push_str(&format!(",p{j},p{j},p{j}"));
+    }
+    text.push_str("\ncoords");
+    for _ in 0..parts {
+        text.push_str(",x,y,likelihood");
+    }
+    for k in 0..frames {
+        text.push_str(&format!("\n{k}"));
+        for j in 0..parts {
+            let s = j as f64 / (parts - 1) as f64;
+            let y = 0.1 * (2.0 * std::f64::consts::PI * (s - k as f64 / 10.0)).sin();
+            let low = (j == parts / 2 && k % 3 == 0) || (j == parts - 1 && k == 1);
+            let l = if low { 0.3 } else { 0.95 };
+            text.push_str(&format!(",{:.6},{y:.6},{l}", 100.0 * s));
+        }
+    }
+    text.into_bytes()
+}
+
+#[test]
+fn a_low_rated_interior_point_is_bridged_and_a_low_rated_end_drops_its_frame() {
+    let files = [("net.csv".to_string(), network_output())];
+    let r = analyze(&files, &PcaOptions::default()).unwrap();
+    // Frames 0, 3, …, 27 lose the middle part (10 points, bridged); frame 1 its tail tip.
+    assert_eq!(r.points_dropped_low_likelihood, 11);
+    assert_eq!(r.points_bridged, 10);
+    assert_eq!((r.frames_used, r.frames_missing), (29, 1));
+    assert!(
+        r.warnings
+            .iter()
+            .any(|w| w.starts_with("10 missing points in 10 frames filled")),
+        "{:?}",
+        r.warnings
+    );
+    // A likelihood threshold of 0 keeps every point: nothing to bridge, no warning.
+    let all = analyze(
+        &files,
+        &PcaOptions {
+            min_likelihood: 0.0,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((all.points_bridged, all.frames_used), (0, 30));
+    assert!(all.warnings.iter().all(|w| !w.contains("filled")));
+}

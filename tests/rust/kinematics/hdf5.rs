@@ -311,6 +311,14 @@ fn nodes_pick_and_order_body_parts() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("has no node `tail`"), "{e}");
+    // The DeepLabCut CSV twin names the same body parts, so `nodes` picks the same points.
+    let mut twin = load("dlc_format_examples/CollectedData_Pranav.csv");
+    assert_eq!(
+        twin.nodes,
+        load("hdf5_examples/dlc_CollectedData_Pranav.h5").nodes
+    );
+    geophase::kinematics::midline::select_nodes(&mut twin, opts.nodes.as_ref().unwrap()).unwrap();
+    assert_eq!(points(&twin.trials[0]), points(&l.trials[0]));
     let mut csv = load("wormpose_sample_skeletons/skeletons_long.csv");
     assert!(geophase::kinematics::midline::select_nodes(&mut csv, &["a".into()]).is_err());
 }

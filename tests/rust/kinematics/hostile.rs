@@ -147,7 +147,7 @@ fn overflowing_coordinates_are_bad_input_naming_the_field() {
     let wcon = br#"{"units": {"t": "s", "x": "mm", "y": "mm"}, "data": [{"id": "w", "t": [0], "x": [[0, 1, 2, 3]], "y": [[0, 1e200, 0, 1]]}]}"#;
     let e = refused("big.wcon", wcon);
     assert!(
-        e.contains("field `y`: time 0: field `y`: 1e200 is beyond ±1e100"),
+        e.contains("big.wcon: data[0].y[0][1]: 1e200 is beyond ±1e100"),
         "{e}"
     );
 }

@@ -140,20 +140,36 @@ fn dlc_examples_load() {
     )
     .unwrap();
     assert_eq!((rep.frames_total, rep.frames_used), (12, 12));
-    // Every frame has a body part below 0.55, so nothing is left: a clear error, no panic.
-    let err = analyze(
+    // Every frame has a body part below 0.55. A frame stays usable when both end parts are
+    // kept and of its two interior parts at most one is missing (that one is bridged from its
+    // neighbours, prep::bridge); counted here from the text's likelihood columns.
+    let kept: Vec<Vec<bool>> = file[0]
+        .1
+        .lines()
+        .skip(3)
+        .map(|l| {
+            l.split(',')
+                .skip(3)
+                .step_by(3)
+                .map(|c| c.parse::<f64>().unwrap() >= 0.55)
+                .collect()
+        })
+        .collect();
+    let usable = kept.iter().filter(|k| k[0] && k[3] && (k[1] || k[2]));
+    let bridged = usable.clone().filter(|k| !(k[1] && k[2])).count();
+    let rep = analyze(
         &file,
         &PcaOptions {
             min_likelihood: 0.55,
             ..Default::default()
         },
     )
-    .unwrap_err();
-    assert!(
-        err.to_string()
-            .contains("found 0 usable of 12: 12 have a missing point"),
-        "{err}"
+    .unwrap();
+    assert_eq!(
+        (rep.frames_used, rep.points_bridged),
+        (usable.count(), bridged)
     );
+    assert!(rep.frames_used < 12 && rep.points_bridged > 0);
     // The labelled mouse file analyses too (4 points per frame: the minimum).
     let rep = analyze(
         &[data(&format!("{dir}CollectedData_Pranav.csv"))],
@@ -188,7 +204,7 @@ fn geophase_json_round_trip() {
         })
         .collect();
     let mut doc = serde_json::json!({ "format": "geophase-midlines/1", "units": "mm", "fps": 30, "trials": body });
-    // One missing frame and one missing point.
+    // One missing frame and one missing interior point (bridged from its neighbours).
     doc["trials"][0]["frames"][3] = serde_json::Value::Null;
     doc["trials"][1]["frames"][5][7] = serde_json::Value::Null;
     let text = doc.to_string();
@@ -199,9 +215,10 @@ fn geophase_json_round_trip() {
             rep.frames_total,
             rep.frames_missing,
             rep.frames_used,
-            rep.trials
+            rep.trials,
+            rep.points_bridged
         ),
-        (60, 2, 58, 2)
+        (60, 1, 59, 2, 1)
     );
 }
 

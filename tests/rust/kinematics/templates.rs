@@ -218,21 +218,33 @@ fn short_gaps_are_filled_long_ones_skipped() {
     })
     .unwrap();
     let frames = &mut trials[0].frames;
+    // A 2-frame gap of an interior point, and a 6-frame gap of the tail tip (an end point,
+    // which no neighbour along the body can bridge).
+    let tail = frames[0].points.len() - 1;
     frames[10].points[5] = None;
     frames[11].points[5] = None;
-    (20..26).for_each(|k| frames[k].points[9] = None);
+    (20..26).for_each(|k| frames[k].points[tail] = None);
     let opts = PcaOptions {
         fill_gaps: 2,
         ..Default::default()
     };
     let rep = analyze_trials(trials.clone(), &opts, "gaps").unwrap();
-    // The 2-frame gap is filled (2 values); the 6-frame one stays missing.
+    // The 2-frame gap is filled in time (2 values); the 6-frame one stays missing.
     assert_eq!(
-        (rep.gaps_filled, rep.frames_missing, rep.frames_used),
-        (2, 6, 114)
+        (
+            rep.gaps_filled,
+            rep.frames_missing,
+            rep.frames_used,
+            rep.points_bridged
+        ),
+        (2, 6, 114, 0)
     );
+    // Without filling in time, the interior gap is bridged along the body instead.
     let rep = analyze_trials(trials, &PcaOptions::default(), "gaps").unwrap();
-    assert_eq!((rep.gaps_filled, rep.frames_missing), (0, 8));
+    assert_eq!(
+        (rep.gaps_filled, rep.frames_missing, rep.points_bridged),
+        (0, 6, 2)
+    );
 }
 
 #[test]

@@ -13,7 +13,7 @@
 
 use super::records::{Record, Records, Rows};
 use super::sniff::snippet;
-use super::{coordinate, is_missing, RawFrame, Trial};
+use super::{coordinate_value, is_missing, Format, Loaded, RawFrame, Trial};
 use crate::error::{Error, Result};
 
 fn perr(file: &str, line: usize, message: String) -> Error {
@@ -53,6 +53,7 @@ pub fn read(file: &str, text: &str, min_likelihood: f64) -> Result<Vec<Trial>> {
 /// `min_likelihood`: the chunked reader (`Dlc`) fed the whole text as one chunk.
 pub fn read_counted(file: &str, text: &str, min_likelihood: f64) -> Result<(Vec<Trial>, usize)> {
     read_limited(file, text, min_likelihood, &super::limits::LIMITS)
+        .map(|l| (l.trials, l.dropped_low_likelihood))
 }
 
 /// [`read_counted`] under `limits` (those of the chunked reader that hands it the text).
@@ -61,7 +62,7 @@ pub(super) fn read_limited(
     text: &str,
     min_likelihood: f64,
     limits: &super::limits::Limits,
-) -> Result<(Vec<Trial>, usize)> {
+) -> Result<Loaded> {
     let mut records = Records::new(file, Dlc::new(file, min_likelihood)).limited(limits);
     records.push(text.as_bytes())?;
     records.finish()?.finish()
@@ -109,8 +110,9 @@ impl Dlc {
         }
     }
 
-    /// The trials and the points dropped for low likelihood.
-    pub(super) fn finish(mut self) -> Result<(Vec<Trial>, usize)> {
+    /// The file as read: its trials, the points dropped for low likelihood, and the body
+    /// parts as node names (for `nodes`).
+    pub(super) fn finish(mut self) -> Result<Loaded> {
         if self.layout.is_none() {
             self.layout = Some(layout(&self.file, &self.head)?);
         }
@@ -127,7 +129,18 @@ impl Dlc {
                 message: all_nan(read),
             });
         }
-        Ok((self.trials, self.dropped))
+        let nodes = self.layout.as_ref().and_then(|lay| {
+            shared_nodes(
+                lay.inds
+                    .iter()
+                    .map(|(_, parts)| parts.iter().map(|p| p.0.as_str())),
+            )
+        });
+        Ok(Loaded {
+            dropped_low_likelihood: self.dropped,
+            nodes,
+            ..Loaded::text(self.trials, Format::Dlc, Some("px".to_string()))
+        })
     }
 }
 
@@ -178,11 +191,9 @@ impl Rows for Dlc {
                     format!("field `{bp}.{what}`: `{}` is not a number", snippet(s)),
                 )
             })?;
-            // The field name is formatted only for a message.
-            coordinate("", v)
-                .or_else(|_| coordinate(&format!("{bp}.{what}"), v))
+            coordinate_value(v)
                 .map(Some)
-                .map_err(|m| perr(file, line, m))
+                .map_err(|m| perr(file, line, format!("field `{bp}.{what}`: {m}")))
         };
         for ((_, parts), trial) in lay.inds.iter().zip(self.trials.iter_mut()) {
             let mut points = Vec::with_capacity(parts.len());
@@ -221,6 +232,19 @@ impl Rows for Dlc {
         }
         Ok(())
     }
+}
+
+/// The body part names of every individual, in column order, when all individuals have the
+/// same list; `None` when they differ (then no one list of node names fits every trial).
+pub(super) fn shared_nodes<'a, P>(individuals: impl IntoIterator<Item = P>) -> Option<Vec<String>>
+where
+    P: IntoIterator<Item = &'a str>,
+{
+    let mut lists = individuals
+        .into_iter()
+        .map(|p| p.into_iter().map(str::to_string).collect::<Vec<_>>());
+    let first = lists.next()?;
+    lists.all(|l| l == first).then_some(first)
 }
 
 /// Why a file whose `count` likelihoods are all NaN (or empty) is refused: its points are

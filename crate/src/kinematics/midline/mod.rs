@@ -186,19 +186,14 @@ pub struct Loaded {
 }
 
 impl Loaded {
-    /// What the text readers give: trials, their unit and the points dropped for a low
-    /// likelihood; they report no frame rate and no node names (`fps`, `nodes` are `None`).
-    pub(super) fn text(
-        trials: Vec<Trial>,
-        format: Format,
-        units: Option<String>,
-        dropped_low_likelihood: usize,
-    ) -> Loaded {
+    /// What the text readers give: trials and their unit; no point dropped for a low
+    /// likelihood, no frame rate and no node names (the DeepLabCut reader adds its own).
+    pub(super) fn text(trials: Vec<Trial>, format: Format, units: Option<String>) -> Loaded {
         Loaded {
             trials,
             format,
             units,
-            dropped_low_likelihood,
+            dropped_low_likelihood: 0,
             fps: None,
             nodes: None,
         }
@@ -215,15 +210,10 @@ fn read_text(
 ) -> Result<Loaded> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let format = format.unwrap_or_else(|| Format::detect(file, text));
-    let mut dropped = 0;
     let (trials, units) = match format {
         Format::Csv => csv::read_limited(file, text, opts, limits)?,
         Format::Wcon => (wcon::read(file, text)?, Some("mm".to_string())),
-        Format::Dlc => {
-            let (t, d) = dlc::read_limited(file, text, opts.min_likelihood, limits)?;
-            dropped = d;
-            (t, Some("px".to_string()))
-        }
+        Format::Dlc => return dlc::read_limited(file, text, opts.min_likelihood, limits),
         Format::Json => json::read_with_units(file, text)?,
         Format::Hdf5(_) => {
             return Err(Error::NotMidline {
@@ -232,7 +222,7 @@ fn read_text(
             })
         }
     };
-    Ok(Loaded::text(trials, format, units, dropped))
+    Ok(Loaded::text(trials, format, units))
 }
 
 /// Reads one file from its raw bytes: refuses what is not midline text with a message that
@@ -390,10 +380,18 @@ pub const MAX_COORDINATE: f64 = 1e100;
 
 /// Checks a coordinate read from a file; the message names the field and says why.
 pub(crate) fn coordinate(field: &str, v: f64) -> std::result::Result<f64, String> {
+    coordinate_value(v).map_err(|why| format!("field `{field}`: {why}"))
+}
+
+/// [`coordinate`] without the field: why `v` is refused, for readers that name the place
+/// their own way.
+pub(crate) fn coordinate_value(v: f64) -> std::result::Result<f64, String> {
     if !v.is_finite() {
-        Err(format!("field `{field}`: infinite value"))
+        Err("infinite value".to_string())
     } else if v.abs() > MAX_COORDINATE {
-        Err(format!("field `{field}`: {v:e} is beyond ±{MAX_COORDINATE:e} (a corrupt value or a unit mistake)"))
+        Err(format!(
+            "{v:e} is beyond ±{MAX_COORDINATE:e} (a corrupt value or a unit mistake)"
+        ))
     } else {
         Ok(v)
     }

@@ -1,5 +1,5 @@
-//! Preprocessing of raw midlines before resampling: head-to-tail order, gap filling and
-//! times. Layout as in [`super`]: `trial.frames[k].points[j]`, point j from the head.
+//! Preprocessing of raw midlines before resampling: head-to-tail order, gap filling in time,
+//! bridging of single missing points along the body, and times. Layout as in [`super`]: `trial.frames[k].points[j]`, point j from the head.
 
 use super::Trial;
 
@@ -135,9 +135,122 @@ pub fn fill_gaps(trial: &mut Trial, max_gap: usize) -> usize {
     filled
 }
 
+/// Points filled by [`bridge`], and the frames that had one.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Bridged {
+    /// Points filled.
+    pub points: usize,
+    /// Frames with at least one filled point.
+    pub frames: usize,
+}
+
+/// Fills each missing interior point whose two neighbours along the body are present with
+/// their midpoint, so that a frame with one low-likelihood body part still enters the PCA.
+/// A frame is bridged whole or not at all: only frames whose every gap is such a point, so
+/// the count is of points in frames that become complete.
+///
+/// Only single points: resampling follows the chord between present points, and a chord of
+/// length h departs from a body of curvature κ by its sagitta κh²/8. One missing point
+/// doubles h (4× the sagitta of the frame's own spacing); a run of k missing points gives
+/// (k + 1)², so longer runs, and missing end points (which would shorten the body), leave the
+/// frame out as before. `fill_gaps` (in time) runs first and sees the real points only.
+pub fn bridge(trial: &mut Trial) -> Bridged {
+    let mut out = Bridged::default();
+    for f in &mut trial.frames {
+        let p = &mut f.points;
+        let m = p.len();
+        let isolated = |j: usize| j > 0 && j + 1 < m && p[j - 1].is_some() && p[j + 1].is_some();
+        let gaps: Vec<usize> = (0..m).filter(|&j| p[j].is_none()).collect();
+        if gaps.is_empty() || !gaps.iter().all(|&j| isolated(j)) {
+            continue;
+        }
+        for &j in &gaps {
+            if let (Some(a), Some(b)) = (p[j - 1], p[j + 1]) {
+                p[j] = Some([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
+            }
+        }
+        out.points += gaps.len();
+        out.frames += 1;
+    }
+    out
+}
+
 /// Sets t = frame / fps on frames that have no time.
 pub fn set_times(trial: &mut Trial, fps: f64) {
     for f in trial.frames.iter_mut().filter(|f| f.t.is_none()) {
         f.t = Some(f.frame / fps);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::midline::RawFrame;
+
+    fn trial(frames: Vec<Vec<Option<[f64; 2]>>>) -> Trial {
+        Trial {
+            file: "t".into(),
+            name: "t".into(),
+            frames: frames
+                .into_iter()
+                .enumerate()
+                .map(|(k, points)| RawFrame {
+                    frame: k as f64,
+                    t: None,
+                    line: k + 1,
+                    points,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn a_single_interior_gap_is_the_midpoint_of_its_neighbours() {
+        let mut t = trial(vec![vec![
+            Some([0.0, 0.0]),
+            None,
+            Some([2.0, 4.0]),
+            Some([3.0, 4.0]),
+        ]]);
+        assert_eq!(
+            bridge(&mut t),
+            Bridged {
+                points: 1,
+                frames: 1
+            }
+        );
+        assert_eq!(t.frames[0].points[1], Some([1.0, 2.0]));
+    }
+
+    #[test]
+    fn runs_and_missing_ends_stay_missing() {
+        let p = Some([1.0, 1.0]);
+        let run = vec![p, None, None, p, p];
+        let ends = vec![None, p, p, p, None];
+        // A single gap beside a missing end stays too: the frame would not become complete.
+        let both = vec![p, None, p, p, None];
+        let mut t = trial(vec![run.clone(), ends.clone(), both.clone()]);
+        assert_eq!(bridge(&mut t), Bridged::default());
+        assert_eq!(t.frames[0].points, run);
+        assert_eq!(t.frames[1].points, ends);
+        assert_eq!(t.frames[2].points, both);
+    }
+
+    #[test]
+    fn two_separate_gaps_in_one_frame_count_once_as_a_frame() {
+        let p = Some([1.0, 1.0]);
+        let q = Some([3.0, 1.0]);
+        let mut t = trial(vec![vec![p, None, q, None, p], vec![]]);
+        assert_eq!(
+            bridge(&mut t),
+            Bridged {
+                points: 2,
+                frames: 1
+            }
+        );
+        assert_eq!(
+            t.frames[0].points,
+            vec![p, Some([2.0, 1.0]), q, Some([2.0, 1.0]), p]
+        );
     }
 }

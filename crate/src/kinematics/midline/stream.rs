@@ -211,31 +211,25 @@ impl Reader {
         if let Some(e) = self.error {
             return Err(e);
         }
-        let (trials, units, dropped, format) = match self.mode {
+        match self.mode {
             Mode::Head | Mode::Whole if sniff::kind(&self.bytes) == Kind::Hdf5 => {
-                return super::read_hdf5(&self.file, self.bytes, &self.opts).map(|l| vec![l]);
+                super::read_hdf5(&self.file, self.bytes, &self.opts).map(|l| vec![l])
             }
-            Mode::Head | Mode::Whole => {
-                return read_whole(
-                    &self.file,
-                    &self.bytes,
-                    self.format,
-                    &self.opts,
-                    &self.limits,
-                    true,
-                )
-            }
+            Mode::Head | Mode::Whole => read_whole(
+                &self.file,
+                &self.bytes,
+                self.format,
+                &self.opts,
+                &self.limits,
+                true,
+            ),
             Mode::Csv(r) => {
                 let (trials, units) = r.finish()?.finish()?;
-                (trials, units, 0, Format::Csv)
+                Ok(vec![Loaded::text(trials, Format::Csv, units)])
             }
-            Mode::Dlc(r) => {
-                let (trials, dropped) = r.finish()?.finish()?;
-                (trials, Some("px".to_string()), dropped, Format::Dlc)
-            }
-            Mode::Refused(e) => return Err(*e),
-        };
-        Ok(vec![Loaded::text(trials, format, units, dropped)])
+            Mode::Dlc(r) => Ok(vec![r.finish()?.finish()?]),
+            Mode::Refused(e) => Err(*e),
+        }
     }
 
     /// How to read the file, from its head: `None` while the head cannot tell yet.

@@ -7,12 +7,13 @@
 //! `null` = missing; `head` `"L"` (first point is the head, the default), `"R"` (last point
 //! is the head: reversed) or `"?"`, constant or arrayed. Units of `t`, `x`, `y`, `ox`, `oy`
 //! convert to seconds and millimetres ([`super::units`]), so the report's lengths are in mm.
-//! Errors name the file, the data record (1-based) and the field.
+//! Errors name the file and the value as a JSON path, 0-based as in every JSON tool
+//! (`data[2].x[5][17]`: record 2, time 5, point 17; `data.x[5]` when `data` is one record).
 
 use super::duplicate_keys::{first_duplicate, lines_before};
 use super::sniff::snippet;
 use super::units::{self, Unit};
-use super::{coordinate, RawFrame, Trial};
+use super::{coordinate_value, RawFrame, Trial};
 use crate::error::{Error, Result};
 use serde_json::Value;
 
@@ -83,12 +84,15 @@ fn unit(
         return if key.starts_with('o') {
             Ok(1.0)
         } else {
-            Err(err(file, format!("`units` has no entry for `{key}`")))
+            Err(err(
+                file,
+                format!("`units` has no entry for `{key}` (WCON gives the units of t, x and y)"),
+            ))
         };
     };
     let s = v
         .as_str()
-        .ok_or_else(|| err(file, format!("units, field `{key}`: not a string")))?;
+        .ok_or_else(|| err(file, format!("units.{key}: {} is not a string", shown(v))))?;
     match units::parse(s) {
         Some(Unit {
             factor,
@@ -98,27 +102,32 @@ fn unit(
         Some(_) => Err(err(
             file,
             format!(
-                "units, field `{key}`: `{}` is not a {}",
+                "units.{key}: `{}` is not a unit of {}",
                 snippet(s),
                 if time == 1 { "time" } else { "length" }
             ),
         )),
         None => Err(err(
             file,
-            format!("units, field `{key}`: unknown unit `{}`", snippet(s)),
+            format!("units.{key}: unknown unit `{}`", snippet(s)),
         )),
     }
 }
 
-fn num(v: &Value) -> std::result::Result<Option<f64>, &'static str> {
+/// A JSON value as the user wrote it, cut to a snippet: for messages.
+fn shown(v: &Value) -> String {
+    snippet(&v.to_string())
+}
+
+fn num(v: &Value) -> std::result::Result<Option<f64>, String> {
     match v {
         Value::Null => Ok(None),
         Value::Number(n) => n
             .as_f64()
             .filter(|x| x.is_finite())
             .map(Some)
-            .ok_or("not a finite number"),
-        _ => Err("not a number or null"),
+            .ok_or_else(|| format!("{} is not a finite number", shown(v))),
+        _ => Err(format!("{} is not a number or null", shown(v))),
     }
 }
 
@@ -129,17 +138,52 @@ fn per_time(v: &Value, n: usize, arrayed: bool) -> std::result::Result<Vec<&Valu
             if a.len() == n {
                 Ok(a.iter().collect())
             } else {
-                Err(format!("has {} entries but `t` has {n}", a.len()))
+                let entries = if a.len() == 1 { "entry" } else { "entries" };
+                Err(format!("has {} {entries} but `t` has {n}", a.len()))
             }
         }
         other => Ok(vec![other; n]),
     }
 }
 
-fn coords(v: &Value) -> std::result::Result<Vec<Option<f64>>, &'static str> {
+/// The coordinates of one time: an array (one per point) or one value; the error names the
+/// point when there is an array.
+fn coords(v: &Value) -> std::result::Result<Vec<Option<f64>>, (Option<usize>, String)> {
     match v {
-        Value::Array(a) => a.iter().map(num).collect(),
-        other => num(other).map(|x| vec![x]),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .map(|(j, v)| num(v).map_err(|m| (Some(j), m)))
+            .collect(),
+        other => num(other).map(|x| vec![x]).map_err(|m| (None, m)),
+    }
+}
+
+/// JSON paths of one data record's values: `data[r].field[i][j]`, without `[r]` when `data`
+/// is one record and without `[i]` when its `t` is one value.
+struct Place {
+    record: String,
+    arrayed: bool,
+}
+
+impl Place {
+    fn field(&self, name: &str) -> String {
+        format!("{}.{name}", self.record)
+    }
+
+    fn time(&self, name: &str, i: usize) -> String {
+        if self.arrayed {
+            format!("{}.{name}[{i}]", self.record)
+        } else {
+            self.field(name)
+        }
+    }
+
+    fn point(&self, name: &str, i: usize, j: Option<usize>) -> String {
+        match j {
+            Some(j) => format!("{}[{j}]", self.time(name, i)),
+            None => self.time(name, i),
+        }
     }
 }
 
@@ -168,41 +212,73 @@ pub fn read(file: &str, text: &str) -> Result<Vec<Trial>> {
     );
     let mut ids: Vec<String> = Vec::new();
     let mut trials: Vec<Vec<RawFrame>> = Vec::new();
-    for (ri, rec) in records.iter().enumerate() {
-        let r = ri + 1;
-        let at =
-            |field: &str, m: String| err(file, format!("data record {r}, field `{field}`: {m}"));
-        let rec = rec
-            .as_object()
-            .ok_or_else(|| err(file, format!("data record {r} is not an object")))?;
+    let one = !data.is_array();
+    for (r, rec) in records.iter().enumerate() {
+        let mut place = Place {
+            record: if one {
+                "data".to_string()
+            } else {
+                format!("data[{r}]")
+            },
+            arrayed: false,
+        };
+        let at = |path: String, m: String| err(file, format!("{path}: {m}"));
+        let rec = rec.as_object().ok_or_else(|| {
+            at(
+                place.record.clone(),
+                format!(
+                    "{} is not an object (a record holds id, t, x and y)",
+                    shown(rec)
+                ),
+            )
+        })?;
         let id = match rec.get("id") {
             Some(Value::String(s)) => s.clone(),
             Some(Value::Number(n)) => n.to_string(),
-            _ => return Err(at("id", "missing or not a string".into())),
+            Some(v) => {
+                let why = format!("{} is not a string or a number", shown(v));
+                return Err(at(place.field("id"), why));
+            }
+            None => {
+                return Err(at(
+                    place.field("id"),
+                    "missing (every record names its worm)".into(),
+                ))
+            }
         };
-        let tv = rec.get("t").ok_or_else(|| at("t", "missing".into()))?;
-        let arrayed = tv.is_array();
+        let tv = rec
+            .get("t")
+            .ok_or_else(|| at(place.field("t"), "missing".into()))?;
+        place.arrayed = tv.is_array();
         let ts: Vec<Option<f64>> = match tv {
-            Value::Array(a) => a.iter().map(num).collect::<std::result::Result<_, _>>(),
-            one => num(one).map(|x| vec![x]),
-        }
-        .map_err(|m| at("t", m.into()))?;
+            Value::Array(a) => a
+                .iter()
+                .enumerate()
+                .map(|(i, v)| num(v).map_err(|m| at(place.time("t", i), m)))
+                .collect::<Result<_>>()?,
+            one => vec![num(one).map_err(|m| at(place.field("t"), m))?],
+        };
         if ts.is_empty() {
-            return Err(at("t", "empty".into()));
+            return Err(at(place.field("t"), "empty".into()));
         }
         let n = ts.len();
         let field = |name: &str| -> Result<Option<Vec<&Value>>> {
             rec.get(name)
-                .map(|v| per_time(v, n, arrayed).map_err(|m| at(name, m)))
+                .map(|v| per_time(v, n, place.arrayed).map_err(|m| at(place.field(name), m)))
                 .transpose()
         };
-        let xs = field("x")?.ok_or_else(|| at("x", "missing".into()))?;
-        let ys = field("y")?.ok_or_else(|| at("y", "missing".into()))?;
+        let xs = field("x")?.ok_or_else(|| at(place.field("x"), "missing".into()))?;
+        let ys = field("y")?.ok_or_else(|| at(place.field("y"), "missing".into()))?;
         let (ox, oy) = (field("ox")?, field("oy")?);
         if ox.is_some() != oy.is_some() {
+            let (has, lacks) = if ox.is_some() {
+                ("ox", "oy")
+            } else {
+                ("oy", "ox")
+            };
             return Err(at(
-                if ox.is_some() { "oy" } else { "ox" },
-                "origins must come in pairs".into(),
+                place.field(lacks),
+                format!("missing, but `{has}` is given: origins come in pairs"),
             ));
         }
         let heads = field("head")?;
@@ -215,50 +291,53 @@ pub fn read(file: &str, text: &str) -> Result<Vec<Trial>> {
             }
         };
         for i in 0..n {
-            let x = coords(xs[i]).map_err(|m| at("x", format!("time {i}: {m}")))?;
-            let y = coords(ys[i]).map_err(|m| at("y", format!("time {i}: {m}")))?;
+            let read =
+                |name: &str, v: &Value| coords(v).map_err(|(j, m)| at(place.point(name, i, j), m));
+            let (x, y) = (read("x", xs[i])?, read("y", ys[i])?);
             if x.len() != y.len() {
                 return Err(at(
-                    "y",
-                    format!("time {i}: {} values, but `x` has {}", y.len(), x.len()),
+                    place.time("y", i),
+                    format!("{} values, but `x` has {}", y.len(), x.len()),
                 ));
             }
             let o = |f: &Option<Vec<&Value>>, name: &str| -> Result<Option<f64>> {
                 match f {
                     None => Ok(Some(0.0)),
-                    Some(v) => num(v[i]).map_err(|m| at(name, format!("time {i}: {m}"))),
+                    Some(v) => num(v[i]).map_err(|m| at(place.time(name, i), m)),
                 }
             };
             let (dx, dy) = (o(&ox, "ox")?, o(&oy, "oy")?);
             let mut points: Vec<Option<[f64; 2]>> = x
                 .iter()
                 .zip(&y)
-                .map(|(x, y)| match (x, y, dx, dy) {
+                .enumerate()
+                .map(|(j, (x, y))| match (x, y, dx, dy) {
                     (Some(x), Some(y), Some(dx), Some(dy)) => {
-                        let p = [x * fx + dx * fox, y * fy + dy * foy];
                         let check = |name: &str, v: f64| {
-                            coordinate(name, v).map_err(|m| at(name, format!("time {i}: {m}")))
+                            coordinate_value(v).map_err(|m| at(place.point(name, i, Some(j)), m))
                         };
-                        Ok(Some([check("x", p[0])?, check("y", p[1])?]))
+                        Ok(Some([
+                            check("x", x * fx + dx * fox)?,
+                            check("y", y * fy + dy * foy)?,
+                        ]))
                     }
                     _ => Ok(None),
                 })
                 .collect::<Result<_>>()?;
-            match heads.as_ref().map(|h| h[i].as_str()) {
-                Some(Some("R")) => points.reverse(),
-                Some(Some("L" | "?")) | None => {}
-                _ => {
-                    return Err(at(
-                        "head",
-                        format!("time {i}: expected \"L\", \"R\" or \"?\""),
-                    ))
+            match heads.as_ref().map(|h| h[i]) {
+                Some(Value::String(h)) if h == "R" => points.reverse(),
+                Some(Value::String(h)) if h == "L" || h == "?" => {}
+                None => {}
+                Some(v) => {
+                    let why = format!("{} is not \"L\", \"R\" or \"?\"", shown(v));
+                    return Err(at(place.time("head", i), why));
                 }
             }
             let t = ts[i].map(|t| t * ft);
             trials[ti].push(RawFrame {
                 frame: t.unwrap_or(f64::NAN),
                 t,
-                line: r,
+                line: r + 1,
                 points,
             });
         }

@@ -16,7 +16,7 @@ use super::file::H5;
 use super::pickle::{self, Value};
 use super::{frame, point, trial, Pose};
 use crate::error::Result;
-use crate::kinematics::midline::dlc::{all_nan, out_of_range, UNIQUE_INDIVIDUAL};
+use crate::kinematics::midline::dlc::{all_nan, out_of_range, shared_nodes, UNIQUE_INDIVIDUAL};
 
 /// The table of a DeepLabCut file: `/df_with_missing/table`, or the `table` of another top
 /// group written by pandas with column labels (`values_block_0_kind`).
@@ -229,18 +229,11 @@ pub fn read(h5: &H5, min_likelihood: f64) -> Result<Pose> {
     if likelihoods.0 > 0 && likelihoods.1 == likelihoods.0 {
         return Err(h5.fail(&path, all_nan(likelihoods.0)));
     }
-    let names: Vec<String> = inds
-        .first()
-        .map(|(_, p)| p.iter().map(|p| p.0.clone()).collect())
-        .unwrap_or_default();
-    let same = inds
-        .iter()
-        .all(|(_, p)| p.iter().map(|p| &p.0).eq(names.iter()));
     Ok(Pose {
         trials,
         units: Some("px".into()),
         fps: None,
-        nodes: same.then_some(names),
+        nodes: shared_nodes(inds.iter().map(|(_, p)| p.iter().map(|p| p.0.as_str()))),
         dropped_low_likelihood: dropped,
     })
 }

@@ -9,6 +9,7 @@
 import { idOf, tooltip } from './catalogue.js';
 import { helpButton } from './help.js';
 import { $ } from './dom.js';
+import { readNodes } from './panels/nodes.js';
 
 const BASE_ID = 'base-substrate';
 const SIDEWINDING = 'sidewinding';
@@ -147,9 +148,11 @@ export function createControls({ catalogue, onModel, onGait, onOptions, onPreset
     return num('grid', 'grid');
   }
 
-  /** The `pca` reading options of the data panel: format and DeepLabCut's min likelihood. */
+  /** The `pca` reading options of the data panel: format, DeepLabCut's min likelihood and
+   *  the picked nodes (panels/nodes.js; absent for the file's own points). */
   function readReading() {
-    return { format: $('format').value, min_likelihood: num('min-likelihood', 'min likelihood') };
+    const nodes = readNodes();
+    return { format: $('format').value, min_likelihood: num('min-likelihood', 'min likelihood'), ...(nodes ? { nodes } : {}) };
   }
 
   /** Options of predict and the sweep that do not change the height function. */

@@ -27,6 +27,7 @@ import { createBudget } from './budget.js';
 import { newest } from './protocol.js';
 import { createControls } from './controls.js';
 import { initDataPanel, setSource, showWarnings } from './panels/data.js';
+import { clearNodes, initNodes, showNodes } from './panels/nodes.js';
 import { showPcaNumbers, drawModes } from './panels/modes.js';
 import { showTemplate, initTemplate } from './panels/template.js';
 import { initSpecies } from './panels/species.js';
@@ -100,6 +101,7 @@ function start(module, status) {
       state.pca = pca;
       showPcaNumbers(pca);
       showWarnings(pca);
+      showNodes(pca);
       showTemplate(pca);
       $('gait-mode').querySelector('[value=observed]').disabled = !observedPath(pca);
       draw('modes plot', () => drawModes(gp, pca));
@@ -118,6 +120,7 @@ function start(module, status) {
     clearError('files'); // a new load supersedes the refusal of the previous one
     const previous = state.files;
     state.files = files;
+    clearNodes(); // a pick of the previous files' nodes means nothing for these
     if (await runPca()) {
       setSource(name);
       views.onSource(files, name);
@@ -143,6 +146,7 @@ function start(module, status) {
     onFormat: () => runPca(),
     onError: (e) => reportError('files', e),
   });
+  initNodes({ onApply: () => runPca() });
   initTemplate({ onUse: (t) => gait.onTemplate(t) });
   initDecomposition({ run: runFor('decomposition'), params: () => ({ ...readModel(), ...readGait(), ...readOptions(), grid: readGrid() }), onError: (e) => reportError('decomposition', e) });
   initSpecies({ gp, run: runFor('species panel'), presets: () => state.presets, onError: (e) => reportError('species', e) });

@@ -11,7 +11,7 @@ import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, startServer } from './browser.mjs';
+import { launchChromium, settled, startServer } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const DATA = path.join(ROOT, '..', 'shared', 'data');
@@ -32,19 +32,13 @@ function cli(...args) {
   return JSON.parse(r.stdout);
 }
 
-async function settle() {
-  await page.waitForFunction(() => {
-    const b = document.body.dataset;
-    return Number(b.started) > 0 && b.done === b.started && b.state !== 'busy';
-  }, null, { timeout: SETTLE_MS, polling: 100 });
-  return { state: await page.evaluate(() => document.body.dataset.state), errors: await page.$eval('#errors', (el) => el.textContent) };
-}
+const settle = () => settled(page, SETTLE_MS);
 
+/** Runs `fn` and waits until the jobs it started have ended. */
 async function act(fn) {
   const started = await page.evaluate(() => Number(document.body.dataset.started));
   await fn();
-  await page.waitForFunction((n) => Number(document.body.dataset.started) > n, started, { timeout: SETTLE_MS });
-  return settle();
+  return settled(page, SETTLE_MS, started + 1);
 }
 
 /** The list the page shows (name and checked, in order), and what the PCA on screen used. */

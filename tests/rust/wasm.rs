@@ -180,6 +180,7 @@ mod bindings {
             None,
             JsValue::UNDEFINED,
             JsValue::UNDEFINED,
+            JsValue::UNDEFINED,
         )
         .unwrap();
         let ctx: web_sys::CanvasRenderingContext2d = canvas
@@ -201,6 +202,7 @@ mod bindings {
             arr.into(),
             JsValue::UNDEFINED,
             None,
+            JsValue::UNDEFINED,
             JsValue::UNDEFINED,
             JsValue::UNDEFINED,
         )

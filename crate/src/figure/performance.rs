@@ -1,11 +1,13 @@
 //! Displacement per cycle against κ_mλ_s (Fig. 3 of Rieser, Chong et al. 2024): geometric
-//! prediction (line), direct RFT (markers), for a preset the animal's mean ± sd, the gait
-//! being edited, and optionally uncertainty bands behind them ([`Shade`]), in BL per cycle.
+//! prediction (line), direct RFT (markers), for a preset the animal's mean ± sd, for loaded
+//! midlines the displacement observed in them (mean ± sd over cycles, at their measured
+//! κ_mλ_s), the gait being edited, and optionally uncertainty bands behind them ([`Shade`]),
+//! in BL per cycle.
 
 use super::axes::Axes;
 use super::chart::curves;
 use super::legend::{Legend, Marks, Swatch};
-use super::palette::{series, BLACK, BLUE, GREEN, RED};
+use super::palette::{series, BLACK, BLUE, GREEN, PURPLE, RED};
 use super::pen::Pen;
 use super::shade::{Shade, OPACITY};
 use super::{finite_extent, finite_runs, nullable, Figure, Placed};
@@ -38,6 +40,8 @@ pub struct CurrentGait {
     pub value: f64,
 }
 
+/// A measured displacement per cycle, mean ± sd, at the κ_mλ_s it was measured at: a preset's
+/// animal (Tables S1/S2) or what loaded midlines show.
 #[derive(Deserialize)]
 pub struct Animal {
     pub amplitude: f64,
@@ -49,6 +53,8 @@ pub struct Animal {
 pub struct Performance {
     pub points: Vec<PredictionPoint>,
     pub animal: Option<Animal>,
+    /// Observed in the loaded midlines (a filled purple dot with its sd).
+    pub observed: Option<Animal>,
     pub gait: Option<CurrentGait>,
     pub y_label: String,
     /// Shaded behind the curves, in order.
@@ -56,6 +62,8 @@ pub struct Performance {
 }
 
 const MARKER: f64 = 4.0;
+/// Radius of the observed dot: larger than the RFT markers, so that one on the curve shows.
+const OBSERVED: f64 = 6.0;
 
 impl Figure for Performance {
     fn draw<DB: DrawingBackend>(&self, pen: &Pen<DB>) -> Result<Placed> {
@@ -64,13 +72,18 @@ impl Figure for Performance {
         }
         let pts = &self.points;
         let animal = self.animal.as_ref();
+        let observed = self
+            .observed
+            .as_ref()
+            .filter(|o| o.amplitude.is_finite() && o.displacement.is_finite());
         let xmax = pts
             .iter()
             .map(|p| p.amplitude)
             .chain(animal.map(|a| a.amplitude))
+            .chain(observed.map(|a| a.amplitude))
             .fold(0.0f64, f64::max)
             * 1.05;
-        let measured = animal.into_iter().flat_map(|a| {
+        let measured = animal.into_iter().chain(observed).flat_map(|a| {
             [
                 a.displacement - a.displacement_sd,
                 a.displacement + a.displacement_sd,
@@ -112,6 +125,9 @@ impl Figure for Performance {
         if animal.is_some() {
             legend.push("animal (mean ± sd)", Swatch::Cross(BLUE));
         }
+        if observed.is_some() {
+            legend.push("observed (mean ± sd)", Swatch::Dot(PURPLE));
+        }
         if gait.is_some() {
             legend.push("current gait", Swatch::Triangle(GREEN));
         }
@@ -130,6 +146,11 @@ impl Figure for Performance {
                 let (x, y, sd) = (a.amplitude, a.displacement, a.displacement_sd);
                 m.line(plane, [(x, y - sd), (x, y + sd)]);
                 m.point(plane, (x, y), 6.0);
+            }
+            if let Some(o) = observed {
+                let (x, y, sd) = (o.amplitude, o.displacement, o.displacement_sd);
+                m.line(plane, [(x, y - sd), (x, y + sd)]);
+                m.point(plane, (x, y), OBSERVED);
             }
             match gait_at {
                 Some((Some(a), v)) => m.point(plane, (a, v), 7.0),
@@ -159,6 +180,12 @@ impl Figure for Performance {
                 pen.path([(px - 6.0, py - 6.0), (px + 6.0, py + 6.0)], style)?;
                 pen.path([(px - 6.0, py + 6.0), (px + 6.0, py - 6.0)], style)?;
             }
+            if let Some(o) = observed {
+                let (x, y, sd) = (o.amplitude, o.displacement, o.displacement_sd);
+                let bar = [(x, y - sd), (x, y + sd)].map(|p| plane.at(p));
+                pen.path(bar, pen.stroke(PURPLE, 2.0))?;
+                pen.circle(plane.at((x, y)), OBSERVED, PURPLE.filled())?;
+            }
             match gait_at {
                 Some((Some(a), v)) => {
                     let (px, py) = plane.at((a, v));
@@ -181,7 +208,7 @@ impl Figure for Performance {
 #[cfg(test)]
 mod tests {
     use super::super::svg_placed;
-    use super::super::testing::{count, polygons};
+    use super::super::testing::{circles, count, polygons};
     use super::*;
     use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -198,6 +225,7 @@ mod tests {
         Performance {
             points,
             animal: None,
+            observed: None,
             gait: None,
             y_label: "Δx".into(),
             bands,
@@ -271,5 +299,41 @@ mod tests {
         // The curve alone ends at 0.05; the band's top 0.5 plus 10 % of the span pad.
         assert!((area.y[1] - 0.55).abs() < 1e-12, "{area:?}");
         assert_eq!(area.x, [0.0, 5.25]);
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_observed_dot_sits_at_its_value_and_the_axes_take_in_its_sd() {
+        let mut p = curve(Vec::new());
+        // Beyond the curve's last amplitude (5) and above its top (0.05): the axes must grow.
+        p.observed = Some(Animal {
+            amplitude: 7.0,
+            displacement: 0.2,
+            displacement_sd: 0.1,
+        });
+        let (svg, area) = svg_placed(&p, 500, 350).unwrap();
+        assert!((area.x[1] - 7.0 * 1.05).abs() < 1e-12, "{area:?}");
+        // Top: 0.2 + 0.1, plus 10 % of the span from 0 (the axes always hold 0).
+        assert!((area.y[1] - (0.3 + 0.03)).abs() < 1e-12, "{area:?}");
+        let px = area.left + (7.0 - area.x[0]) / (area.x[1] - area.x[0]) * area.width;
+        let py = area.top + (area.y[1] - 0.2) / (area.y[1] - area.y[0]) * area.height;
+        let dot = circles(&svg)
+            .into_iter()
+            .find(|&(_, r)| r == OBSERVED)
+            .expect("the observed dot");
+        assert!(
+            (dot.0 .0 - px).abs() < 1.0 && (dot.0 .1 - py).abs() < 1.0,
+            "{dot:?} vs ({px}, {py})"
+        );
+        assert!(svg.contains("observed (mean ± sd)"), "legend entry");
+        p.observed = Some(Animal {
+            amplitude: f64::NAN,
+            displacement: 0.2,
+            displacement_sd: 0.0,
+        });
+        let (svg, _) = svg_placed(&p, 500, 350).unwrap();
+        assert!(
+            !svg.contains("observed"),
+            "no dot without a measured amplitude"
+        );
     }
 }

@@ -13,7 +13,8 @@
 //! 6. `options`: the options of the `pca` command ([`PcaOptions`]), read by loading, pooling
 //!    and the report; `report`: the whole `pca` command, files → [`PcaReport`];
 //! 7. [`observe`]: the motion through the world per gait cycle (displacement, rotation, slip);
-//!    `observed_path`: the cycles' average path in (w₁, w₂), mean ± sd per phase.
+//!    `observed_path`: the cycles' average path in (w₁, w₂), mean ± sd per phase;
+//!    [`reynolds`]: the observed swimmer's Reynolds number in water, and whether RFT applies.
 //!
 //! `synthetic` makes serpenoid midlines (the built-in example, and ground truth for tests).
 //! Layout: frame-major arrays, N values per frame; lengths in file units, κλ_s dimensionless.
@@ -29,6 +30,7 @@ pub(crate) mod plausibility;
 mod pooling;
 pub(crate) mod report;
 pub(crate) mod resample;
+pub mod reynolds;
 pub(crate) mod smoothing;
 pub(crate) mod synthetic;
 pub(crate) mod template;

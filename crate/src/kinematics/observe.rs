@@ -346,6 +346,8 @@ pub struct ObserveReport {
     pub trials_used: usize,
     /// Median body length, file units.
     pub body_length: f64,
+    /// The files' length unit (`null` when they name none or differ).
+    pub length_unit: Option<String>,
     /// λ_s / L.
     pub wave_length: f64,
     /// The gait template of the PCA (`null` without a full cycle).
@@ -357,7 +359,9 @@ pub struct ObserveReport {
     /// The observed motion.
     #[serde(flatten)]
     pub motion: Motion,
-    /// The PCA's plausibility warnings.
+    /// Re in water (`crate::kinematics::reynolds`): files with a length unit and times only.
+    pub reynolds: Option<crate::kinematics::reynolds::Reynolds>,
+    /// The PCA's plausibility warnings, then the Reynolds number's note.
     pub warnings: Vec<String>,
 }
 
@@ -394,15 +398,28 @@ fn report(pca: crate::kinematics::PcaReport, motions: &[TrialMotion]) -> Observe
         offset: t.x_c.mean,
         cycles: t.cycles,
     });
+    let motion = observe(motions);
+    let unit = pca.sources.first().and_then(|s| s.units.clone());
+    let unit = unit.filter(|u| pca.sources.iter().all(|s| s.units.as_ref() == Some(u)));
+    let reynolds = match (&unit, &motion.observed.speed) {
+        (Some(u), Some(v)) if motion.time_unit == "s" => {
+            crate::kinematics::reynolds::reynolds(v.mean, pca.body_length, u)
+        }
+        _ => None,
+    };
+    let mut warnings = pca.warnings;
+    warnings.extend(reynolds.as_ref().and_then(|r| r.note.clone()));
     ObserveReport {
         frames_used: pca.frames_used,
         trials_used: pca.trials,
         body_length: pca.body_length,
+        length_unit: unit,
         wave_length: pca.lambda_s / pca.body_length,
         template,
         two_modes: pca.variance_fraction.iter().take(2).sum(),
         smoothing: pca.smoothing,
-        motion: observe(motions),
-        warnings: pca.warnings,
+        motion,
+        reynolds,
+        warnings,
     }
 }

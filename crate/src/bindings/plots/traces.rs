@@ -29,7 +29,7 @@ pub fn plot_curve(target: JsValue, curve: JsValue) -> Result<JsValue, JsError> {
     render(target, &read::<CurveFigure>(curve, "curve result")?)
 }
 
-/// `plot_performance(target, predictions, animal, y_label, bands, gait)`: displacement per
+/// `plot_performance(target, predictions, animal, y_label, bands, gait, observed)`: displacement per
 /// cycle against κ_mλ_s for `[{amplitude, geometric: {dx}, rft: {dx} | null}]` (null: RFT
 /// still computing); `animal = {amplitude, displacement, displacement_sd}` (a preset) adds the
 /// measured mean ± sd; `y_label` (optional) names the plotted quantity when it is not Δx
@@ -37,7 +37,9 @@ pub fn plot_curve(target: JsValue, curve: JsValue) -> Result<JsValue, JsError> {
 /// behind the curves (`color`: 0 grey, 1 red, as the curves; a NaN in `lo` or `hi`, a withheld
 /// value, breaks the band); `gait` (optional) `{amplitude | null, value}` marks the gait being
 /// edited (a triangle at its amplitude, or a line at its value for a gait that is not a
-/// circle). On a canvas it returns the `CurveArea` (SVG: the SVG text).
+/// circle); `observed` (optional) `{amplitude, displacement, displacement_sd}` is what loaded
+/// midlines show (the `observe` report's displacement per cycle at the template's κ_mλ_s),
+/// drawn as a purple dot with its sd. On a canvas it returns the `CurveArea` (SVG: the SVG text).
 #[wasm_bindgen]
 pub fn plot_performance(
     target: JsValue,
@@ -46,6 +48,7 @@ pub fn plot_performance(
     y_label: Option<String>,
     bands: JsValue,
     gait: JsValue,
+    observed: JsValue,
 ) -> Result<JsValue, JsError> {
     let points: Vec<PredictionPoint> = read(predictions, "predictions")?;
     if points.is_empty() {
@@ -54,6 +57,7 @@ pub fn plot_performance(
     let figure = Performance {
         points,
         animal: read_optional(animal, "animal")?,
+        observed: read_optional(observed, "observed")?,
         gait: read_optional(gait, "gait")?,
         y_label: y_label.unwrap_or_else(|| "Δx (BL / cycle)".into()),
         bands: read_optional(bands, "bands")?.unwrap_or_default(),

@@ -14,6 +14,7 @@ export function createState() {
     performanceFrame: 0, // requestAnimationFrame id of a pending performance redraw
     shownSweep: null, // the sweep on screen, as the performance panel reads it
     gaitMark: null, // the current gait on the performance plot: {amplitude (circles) | null, geometric}
+    observed: null, // the loaded files' observed displacement on the performance plot: {amplitude, displacement, displacement_sd}
   };
 }
 

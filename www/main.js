@@ -32,6 +32,7 @@ import { showTemplate, initTemplate } from './panels/template.js';
 import { initSpecies } from './panels/species.js';
 import { initDecomposition } from './panels/decomposition.js';
 import { createBand } from './panels/band.js';
+import { createObservation } from './panels/observation.js';
 import { createViews, PANELS } from './view.js';
 import { createVisibility } from './visibility.js';
 import { createState, drawing } from './app.js';
@@ -104,6 +105,7 @@ function start(module, status) {
       $('gait-mode').querySelector('[value=observed]').disabled = !observedPath(pca);
       draw('modes plot', () => drawModes(gp, pca));
       views.onPca(files);
+      observation.run(state.files, controls.readReading(), state.files?.map((f) => f.name).join(', '));
       end();
       return true;
     } catch (e) {
@@ -132,6 +134,7 @@ function start(module, status) {
   });
   const shown = createAnalysisView({ gp, pool, analyses, handles, state, work, views, band, controls, status, budget });
   const gait = createGait({ handles, state, shown, views, controls, status });
+  const observation = createObservation({ pool, work, state, status, onObserved: () => shown.redrawPerformance() });
 
   state.files = views.start.files;
   setSource(views.start.source);

@@ -6,6 +6,16 @@
 
 /** The PCA report of `files` with the `pca` options `opts`. */
 export async function pcaOf(gp, files, opts) {
+  return (await readerOf(gp, files, opts)).report();
+}
+
+/** The `observe` report of `files` (the CLI's `observe` with the same reading options). */
+export async function observeOf(gp, files, opts) {
+  return (await readerOf(gp, files, opts)).observe();
+}
+
+/** A PcaReader that has read every file of `files`. */
+async function readerOf(gp, files, opts) {
   const reader = new gp.PcaReader(opts ?? {});
   try {
     for (const f of files) {
@@ -39,5 +49,5 @@ export async function pcaOf(gp, files, opts) {
     reader.free();
     throw e;
   }
-  return reader.report();
+  return reader;
 }

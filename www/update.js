@@ -53,7 +53,7 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
     state.performanceFrame = requestAnimationFrame(() => {
       state.performanceFrame = 0;
       const s = state.shownSweep;
-      if (s) draw('performance plot', () => drawPerformance(gp, s, animalOf(state.preset), gaitMarkOf(s), band.shades()));
+      if (s) draw('performance plot', () => drawPerformance(gp, s, animalOf(state.preset), gaitMarkOf(s), band.shades(), state.observed));
     });
   }
 

@@ -3,7 +3,7 @@
 // (pool.js: bands of the connection grid, direct RFT), one for the data and science panels
 // and one for the view panels (main.js). Protocol, errors and cancellation: protocol.js.
 import init, * as gp from './pkg/geophase.js';
-import { pcaOf } from './midlines.js';
+import { pcaOf, observeOf } from './midlines.js';
 import { serve } from './protocol.js';
 
 /** Every method the page calls, by name (payload → value). */
@@ -11,6 +11,8 @@ const methods = {
   example_csv: (opts) => gp.example_csv(opts ?? {}),
   /** The PCA report of midline files: `{files: [{name, file | bytes | text}], opts}`. */
   pca: ({ files, opts }) => pcaOf(gp, files, opts),
+  /** What the animal did in the files (the `observe` report): `{files, opts}` as for `pca`. */
+  observe: ({ files, opts }) => observeOf(gp, files, opts),
   height: (p) => gp.height(p),
   decompose: (p) => gp.decompose(p),
   curve: (p) => gp.curve(p),

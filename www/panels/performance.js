@@ -125,15 +125,18 @@ function plotted(sweep) {
 }
 
 /** The sweep's curve, the animal (a preset), `gait` = {amplitude | null, value}, the gait
- *  being edited (a triangle at its amplitude, a line for other gaits), and the uncertainty
- *  `bands` (panels/band.js `shades`, or undefined). */
-export function drawPerformance(gp, sweep, animal, gait, bands) {
-  setText('performance-label', sweep.measure === 'bl'
+ *  being edited (a triangle at its amplitude, a line for other gaits), the uncertainty
+ *  `bands` (panels/band.js `shades`, or undefined) and what the loaded files showed
+ *  (`observed` {amplitude, displacement, displacement_sd}, panels/observation.js, or null). */
+export function drawPerformance(gp, sweep, animal, gait, bands, observed) {
+  setText('performance-label', (sweep.measure === 'bl'
     ? 'Sidewinding: the curve shows Δ = √(Δx² + Δy²) per cycle.'
-    : 'Δx per cycle against the gait amplitude, for centred circles (offset 0); the triangle marks the current gait, off the curve when its offset is not 0.');
+    : 'Δx per cycle against the gait amplitude, for centred circles (offset 0); the triangle marks the current gait, off the curve when its offset is not 0.')
+    + (observed ? ' The purple dot is what the loaded files show: their displacement √(dx² + dy²) per cycle, mean ± sd over cycles, at their measured κmλs (the table\'s observed dx is its forward part).' : ''));
   fitCanvas(canvas());
-  const area = gp.plot_performance(canvas(), plotted(sweep), animal, yLabel(sweep), bands, gait);
+  const area = gp.plot_performance(canvas(), plotted(sweep), animal, yLabel(sweep), bands, gait, observed ?? undefined);
   canvas().dataset.gait = JSON.stringify(gait ?? null);
+  canvas().dataset.observed = JSON.stringify(observed ?? null);
   // Where the values landed, and how many bands are drawn (tests read both).
   canvas().dataset.area = JSON.stringify(area);
   canvas().dataset.bands = String(bands?.length ?? 0);

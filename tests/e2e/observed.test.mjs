@@ -103,7 +103,8 @@ test('the WormPose skeletons: the observed row is the CLI\'s observe, and the po
   assert.match(details, / px, 12 cycles/);
   assert.doesNotMatch(details, /Re in water/);
   assert.equal(await page.$eval('#observed-warning', (el) => el.hidden), true);
-  const d = want.displacement_per_cycle;
+  // The amplitude curve shows Δx per cycle, so the dot is the forward part.
+  const d = want.forward_per_cycle;
   await page.waitForFunction(() => document.getElementById('performance-canvas').dataset.observed !== 'null', null, { timeout: SETTLE_MS, polling: 100 });
   const drawn = await observedPixels();
   assert.deepEqual(drawn.o, { amplitude: want.template.amplitude, displacement: d.mean, displacement_sd: d.sd });

@@ -3,7 +3,8 @@
 // dθ and displacement |Δ| per cycle, mean ± sd over the cycles, at the measured template's
 // κ_mλ_s), a line with the frequency, slip, speed and body length in the file's units, the
 // note of a body-frame file instead of numbers, and the Reynolds number's note when RFT does
-// not apply. The observed point on the amplitude curve is `state.observed` (update.js draws it).
+// not apply. The observed point on the amplitude curve is `state.observed` (update.js draws it):
+// its forward and whole displacement per cycle, of which the curve plots the one it shows.
 //
 // createObservation(deps) is called once by main.js; deps: pool (pool.js; observe runs in a
 // pool worker, reading the files again there), work (protocol.js `newest`: the cancel
@@ -78,8 +79,7 @@ export function createObservation({ pool, work, state, status, onObserved }) {
     warning.hidden = !note;
     warning.textContent = note ? `RFT does not apply: ${note}.` : '';
     row.dataset.state = numbers ? 'measured' : r.frame;
-    const d = r.displacement_per_cycle;
-    setPoint(numbers && t ? { amplitude: t.amplitude, displacement: d.mean, displacement_sd: d.sd } : null);
+    setPoint(numbers && t ? { amplitude: t.amplitude, forward: r.forward_per_cycle, displacement: r.displacement_per_cycle } : null);
   }
 
   /** Observe `files` (null: the built-in example, which is not a recording: no row) with the

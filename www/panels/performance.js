@@ -124,19 +124,28 @@ function plotted(sweep) {
   }));
 }
 
+/** The observed point in the curve's measure: Δx per cycle (the forward part) for the
+ *  amplitude curve, Δ = √(Δx² + Δy²) for sidewinding; null without an observation. */
+function observedPoint(sweep, observed) {
+  if (!observed) return null;
+  const s = sweep.measure === 'bl' ? observed.displacement : observed.forward;
+  return { amplitude: observed.amplitude, displacement: s.mean, displacement_sd: s.sd };
+}
+
 /** The sweep's curve, the animal (a preset), `gait` = {amplitude | null, value}, the gait
  *  being edited (a triangle at its amplitude, a line for other gaits), the uncertainty
  *  `bands` (panels/band.js `shades`, or undefined) and what the loaded files showed
- *  (`observed` {amplitude, displacement, displacement_sd}, panels/observation.js, or null). */
+ *  (`observed` {amplitude, forward, displacement}, panels/observation.js, or null). */
 export function drawPerformance(gp, sweep, animal, gait, bands, observed) {
   setText('performance-label', (sweep.measure === 'bl'
     ? 'Sidewinding: the curve shows Δ = √(Δx² + Δy²) per cycle.'
     : 'Δx per cycle against the gait amplitude, for centred circles (offset 0); the triangle marks the current gait, off the curve when its offset is not 0.')
-    + (observed ? ' The purple dot is what the loaded files show: their displacement √(dx² + dy²) per cycle, mean ± sd over cycles, at their measured κmλs (the table\'s observed dx is its forward part).' : ''));
+    + (observed ? ` The purple dot is what the loaded files show: their ${sweep.measure === 'bl' ? 'displacement √(dx² + dy²)' : 'forward displacement dx'} per cycle, mean ± sd over cycles, at their measured κmλs.` : ''));
+  const point = observedPoint(sweep, observed);
   fitCanvas(canvas());
-  const area = gp.plot_performance(canvas(), plotted(sweep), animal, yLabel(sweep), bands, gait, observed ?? undefined);
+  const area = gp.plot_performance(canvas(), plotted(sweep), animal, yLabel(sweep), bands, gait, point ?? undefined);
   canvas().dataset.gait = JSON.stringify(gait ?? null);
-  canvas().dataset.observed = JSON.stringify(observed ?? null);
+  canvas().dataset.observed = JSON.stringify(point ?? null);
   // Where the values landed, and how many bands are drawn (tests read both).
   canvas().dataset.area = JSON.stringify(area);
   canvas().dataset.bands = String(bands?.length ?? 0);

@@ -111,6 +111,8 @@ export const LOCOMOTION = {
     positional: 'FILE',
     flags: [...MODEL, ...READ_FLAGS, 'fit', 'fit-range', 'amplitude', 'offset', 'observed', 'observed-sd'],
     required: ['substrate|preset', 'fit'],
+    // The bindings' search range is --fit-range.
+    aliases: { range: 'fit-range' },
     run(g, p, files) {
       const model = without(p, [...OWN_KEYS, ...READ_FLAGS.map((f) => f.replace(/-/g, '_'))]);
       let template = { amplitude: p.amplitude, offset: p.offset ?? 0, waves: p.waves };
@@ -132,6 +134,14 @@ export const LOCOMOTION = {
         offset: template.offset, observed: observed.mean, observed_sd: observed.sd });
       return measured ? { ...out, template, observed_motion: { forward_per_cycle: measured.forward_per_cycle, displacement_per_cycle: measured.displacement_per_cycle } } : out;
     },
-    check: (g, p) => g.work('predict', { ...without(p, [...OWN_KEYS, ...READ_FLAGS.map((f) => f.replace(/-/g, '_'))]), amplitude: p.amplitude ?? 1 }),
+    check(g, p, files) {
+      const model = without(p, [...OWN_KEYS, ...READ_FLAGS.map((f) => f.replace(/-/g, '_'))]);
+      // With files the template and the observation are measured; here they stand in.
+      const measured = files.length > 0 ? { amplitude: 1, offset: 0, observed: 0 } : {};
+      const range = p.fit_range === undefined ? undefined : [p.fit_range[0], p.fit_range[p.fit_range.length - 1]];
+      g.work('calibrate', { ...model, fit: p.fit, range, amplitude: p.amplitude ?? 1, offset: p.offset ?? 0,
+        observed: p.observed ?? 0, observed_sd: p.observed_sd ?? 0, ...measured });
+      return g.work('predict', { ...model, amplitude: p.amplitude ?? 1 });
+    },
   },
 };

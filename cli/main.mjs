@@ -5,7 +5,7 @@
 // The parser is table driven: FLAGS describes every flag once, SUBSTRATES lists each
 // substrate with its own parameter flags, COMMANDS lists each command with its flags.
 // Adding a substrate or a flag is adding a row; existing rows never change.
-import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS, catalogueHelp, inUserWords } from './flags.mjs';
+import { FLAGS, SUBSTRATES, SUBSTRATE_FLAGS, catalogueHelp, checkLawRanges, inUserWords } from './flags.mjs';
 import { load } from './bindings.mjs';
 import { idOf } from '../www/catalogue.js';
 import { GEOMETRY } from './geometry.mjs';
@@ -113,6 +113,7 @@ export function parse(cmd, name, argv) {
     for (const f of SUBSTRATE_FLAGS) {
       if (given.has(f) && !own.has(f)) throw new UsageError(`--${f} is not a parameter of substrate ${opts.substrate}`);
     }
+    checkLawRanges(opts, given);
   }
   return { opts, positional };
 }
@@ -149,10 +150,16 @@ export async function main(all, io) {
   try {
     return await solveAndPrint(g, cmd, opts, positional, threads, io);
   } catch (e) {
-    // Only the bindings' refusals (plain Errors) are reworded; a bug keeps its message.
-    if (e instanceof Error && e.constructor === Error) e.message = inUserWords(e.message, cmd.flags);
-    throw e;
+    throw inWordsOf(cmd, e);
   }
+}
+
+/** `e` with a refusal of the bindings (a plain Error) in the words of `cmd`'s flags
+ *  (inUserWords, with the command's `aliases` of binding keys it spells otherwise); a bug
+ *  keeps its message. */
+export function inWordsOf(cmd, e) {
+  if (e instanceof Error && e.constructor === Error) e.message = inUserWords(e.message, cmd.flags, cmd.aliases);
+  return e;
 }
 
 async function solveAndPrint(g, cmd, opts, positional, threads, io) {

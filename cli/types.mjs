@@ -29,6 +29,8 @@ export const T = {
   whole: number((v) => whole(v, 0), `an integer in 0..${Number.MAX_SAFE_INTEGER}`),
   /** An integer in lo..=hi (a range the bindings give). */
   between: (lo, hi) => number((v) => Number.isSafeInteger(v) && v >= lo && v <= hi, `an integer in ${lo}..${hi}`),
+  /** A number in [lo, hi] (a range the bindings give). */
+  within: (lo, hi) => number((v) => v >= lo && v <= hi, `in [${lo}, ${hi}]`),
   boolean: Object.assign(() => true, { boolean: true }),
   string: (raw, flag) => {
     if (raw === '') throw new UsageError(`--${flag} needs a non-empty value`);
@@ -44,14 +46,16 @@ export const T = {
     if (names.some((n) => n === '')) throw new UsageError(`--${flag} needs a comma-separated list of names, got ${JSON.stringify(raw)}`);
     return names;
   },
-  range: (raw, flag) => {
+  range: (raw, flag) => T.rangeOf(10000)(raw, flag),
+  /** start:stop:step, at most `most` values. */
+  rangeOf: (most) => (raw, flag) => {
     const parts = raw.split(':');
     if (parts.length !== 3) throw new UsageError(`--${flag} needs start:stop:step, got ${JSON.stringify(raw)}`);
     const [a, b, step] = parts.map((p) => number(null)(p, flag));
     if (!(step > 0)) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (step must be > 0)`);
     if (b < a) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (stop must be >= start)`);
     const n = Math.floor((b - a) / step + 1e-9) + 1;
-    if (n > 10000) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (more than 10000 values)`);
+    if (n > most) throw new UsageError(`invalid value for --${flag}: ${shown(raw)} (more than ${most} values)`);
     return Array.from({ length: n }, (_, i) => Number((a + i * step).toPrecision(12)));
   },
 };

@@ -39,7 +39,7 @@ test('values outside the physical range are refused naming the flag or parameter
   assert.match(fails(2, 'predict', '--substrate', 'granular-subsurface', '--depth', '1e308', '--amplitude', '5', '--grid', '11'), /--depth.*\(0, 100\] cm/);
   assert.match(fails(2, 'predict', '--substrate', 'viscous', '--waves', '1e6', '--amplitude', '5'), /--waves/);
   // 20 cm is a burial depth, not a track depth: the surface law's own range refuses it.
-  assert.match(fails(2, 'predict', '--substrate', 'granular-surface', '--depth', '20', '--amplitude', '5', '--grid', '11'), /`depth`: must be in \(0, 10\] cm/);
+  assert.match(fails(2, 'predict', '--substrate', 'granular-surface', '--depth', '20', '--amplitude', '5', '--grid', '11'), /--depth: 20 \(must be in \(0, 10\] cm/);
   assert.match(fails(2, 'predict', '--substrate', 'viscous', '--waves', '4', '--segments', '20', '--amplitude', '5'), /8 per wave/);
 });
 

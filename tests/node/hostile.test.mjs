@@ -85,5 +85,5 @@ test('an amplitude far beyond the body is refused naming it, exit 2', () => {
   // with exit 0); the body crosses itself long before (physics/coiling.rs), and that refusal
   // comes first, before any solve.
   const line = fails(2, 'predict', '--substrate', 'viscous', '--amplitude', '1e300');
-  assert.match(line, /`amplitude`: 1e?0*.*puts the body through itself.*coils above about 13\.\d/);
+  assert.match(line, /--amplitude: 1e?0*.*puts the body through itself.*coils above about 13\.\d/);
 });

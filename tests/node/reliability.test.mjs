@@ -21,8 +21,8 @@ test('Coulomb friction: the connection does not depend on the weight down to 1e-
 });
 
 test('a law with no force left is refused naming its parameter, not solved', () => {
-  assert.match(fails(2, 'connection', '--substrate', 'granular-surface', '--depth', '1e-300', '--weight', '0', '--w1', '1', '--w2', '1'), /`depth`.*no force/);
-  assert.match(fails(2, 'connection', '--substrate', 'coulomb', '--weight', '0', '--w1', '1', '--w2', '1'), /`weight`.*must be > 0/);
+  assert.match(fails(2, 'connection', '--substrate', 'granular-surface', '--depth', '1e-300', '--weight', '0', '--w1', '1', '--w2', '1'), /--depth.*no force/);
+  assert.match(fails(2, 'connection', '--substrate', 'coulomb', '--weight', '0', '--w1', '1', '--w2', '1'), /--weight: 0 \(must be in \(0, 1000\] W/);
 });
 
 /** Runs a command line in-process with every solving binding counted; returns {code, err, solves}. */
@@ -53,19 +53,19 @@ test('a band beyond the work budget is refused before the base prediction is sol
 
 test('--amplitude 1e5 is refused: the body crosses itself, with the limit in the message', () => {
   const line = fails(2, 'predict', '--substrate', 'viscous', '--amplitude', '1e5');
-  assert.match(line, /`amplitude`: 100000 puts the body through itself.*coils above about 13\.\d/);
+  assert.match(line, /--amplitude: 100000 puts the body through itself.*coils above about 13\.\d/);
   // 13.3 for one wave (coiling.rs); 12 is the curve's default end and must still work.
-  assert.match(fails(2, 'curve', '--kind', 'amplitude', '--substrate', 'viscous', '--to', '14', '--grid', '9'), /`to`: 14 puts the body through itself/);
-  assert.match(fails(2, 'optimize', '--objective', 'x', '--substrate', 'viscous', '--bound', '20', '--grid', '9'), /`bound`: 20 puts the body through itself/);
-  assert.match(fails(2, 'sweep', '--substrate', 'viscous', '--amplitudes', '2:20:2', '--grid', '9'), /`amplitudes`: 20 puts the body through itself/);
+  assert.match(fails(2, 'curve', '--kind', 'amplitude', '--substrate', 'viscous', '--to', '14', '--grid', '9'), /--to: 14 puts the body through itself/);
+  assert.match(fails(2, 'optimize', '--objective', 'x', '--substrate', 'viscous', '--bound', '20', '--grid', '9'), /--bound: 20 puts the body through itself/);
+  assert.match(fails(2, 'sweep', '--substrate', 'viscous', '--amplitudes', '2:20:2', '--grid', '9'), /--amplitudes: 20 puts the body through itself/);
 });
 
 test('refusals name the flag the user wrote and its real range', () => {
   const [lo, hi] = OPTIONS.grid_nodes;
   assert.match(fails(2, 'predict', '--substrate', 'viscous', '--amplitude', '4', '--grid', '0'), new RegExp(`--grid.*${lo}\\.\\.${hi}`));
   assert.match(fails(2, 'predict', '--substrate', 'viscous', '--amplitude', '4', '--grid', String(hi + 1)), new RegExp(`--grid.*${lo}\\.\\.${hi}`));
-  assert.match(fails(2, 'predict', '--preset', 'c-elegans', '--vary', 'grid=21:41:4'), /grid` takes whole numbers/);
-  assert.match(fails(2, 'curve', '--kind', 'amplitude', '--substrate', 'viscous', '--to', '0'), /`to`: 0 must be above `from` 1 for an amplitude curve/);
+  assert.match(fails(2, 'predict', '--preset', 'c-elegans', '--vary', 'grid=21:41:4'), /--vary: .*--grid takes whole numbers/);
+  assert.match(fails(2, 'curve', '--kind', 'amplitude', '--substrate', 'viscous', '--to', '0'), /--to: 0 must be above --from 1 for an amplitude curve/);
   assert.match(fails(2, 'curve', '--kind', 'amplitude', '--substrate', 'viscous', '--samples', '1'), /--samples/);
-  assert.match(fails(2, 'sweep', '--substrate', 'viscous', '--amplitudes', '1:3:0.001'), /`amplitudes`: at most 1000 values, got 2001/);
+  assert.match(fails(2, 'sweep', '--substrate', 'viscous', '--amplitudes', '1:3:0.001'), /--amplitudes: 1:3:0.001 \(more than 1000 values\)/);
 });

@@ -13,7 +13,7 @@
 //! 1.5–2.5 of Fig. 6E) are carried by the presets; this module only samples and summarises.
 
 use crate::analysis::predict::Displacement;
-use crate::error::{require_finite, require_range, Error, Result};
+use crate::error::{require_finite, Error, Result};
 use serde::Serialize;
 
 /// Samples per varied parameter when `k` is omitted (both ends and the middle).
@@ -65,7 +65,10 @@ impl Vary {
                 .map_err(|_| bad(&format!("`{s}` is not a count")))?,
             None => DEFAULT_SAMPLES,
         };
-        let k = require_range("vary", k, if hi > lo { 2 } else { 1 }, MAX_RUNS)?;
+        let least = if hi > lo { 2 } else { 1 };
+        if !(least..=MAX_RUNS).contains(&k) {
+            return Err(bad(&format!("k must be in {least}..={MAX_RUNS}, got {k}")));
+        }
         Ok(Vary { name, lo, hi, k })
     }
 

@@ -19,7 +19,7 @@ use crate::error::{Error, Result};
 use crate::physics::params::ModelParams;
 use crate::physics::simulate::{simulate, DEFAULT_STEPS};
 use crate::physics::solve::SolverStats;
-use crate::physics::substrate::param_of;
+use crate::physics::substrate::{param_of, Param};
 use crate::shape::gait::Circle;
 
 /// Samples of f over the range before the root is bracketed.
@@ -100,58 +100,74 @@ fn with(model: &ModelParams, key: &str, value: f64) -> Result<ModelParams> {
     serde_json::from_value(v).map_err(|e| Error::param(key, e.to_string()))
 }
 
+impl CalibrateParams {
+    /// Every check [`calibrate`] makes before its first direct-RFT run: the fitted parameter
+    /// (its catalogue entry), the observation, the template's circle and the search range.
+    pub fn checked(&self) -> Result<(&'static Param, Circle, [f64; 2])> {
+        let substrate = self.model.substrate();
+        let spec = param_of(substrate, &self.fit).map_err(|_| {
+            let keys: Vec<&str> = substrate.spec().params.iter().map(|q| q.key).collect();
+            Error::param(
+                "fit",
+                format!(
+                    "`{}` is not a parameter of {} (its parameters: {})",
+                    self.fit,
+                    substrate.name(),
+                    keys.join(", ")
+                ),
+            )
+        })?;
+        if matches!(self.fit.as_str(), "segments" | "directions") {
+            return Err(Error::param(
+                "fit",
+                format!("`{}` is a count, not a value to fit", self.fit),
+            ));
+        }
+        if !self.observed.is_finite() {
+            return Err(Error::param(
+                "observed",
+                format!(
+                    "must be a forward displacement per cycle in BL, got {}",
+                    self.observed
+                ),
+            ));
+        }
+        if !(self.observed_sd.is_finite() && self.observed_sd >= 0.0) {
+            return Err(Error::param(
+                "observed_sd",
+                format!("must be ≥ 0, got {}", self.observed_sd),
+            ));
+        }
+        let gait = Circle::new(self.amplitude, self.offset)?;
+        let lowest = if spec.min_exclusive {
+            spec.min + (spec.max - spec.min) * OPEN_BOUND_NUDGE
+        } else {
+            spec.min
+        };
+        let [lo, hi] = self.range.unwrap_or([lowest, spec.max]);
+        for x in [lo, hi] {
+            // A given range is refused under its own name, not the parameter's.
+            spec.check(x).map_err(|e| match e {
+                Error::Parameter { message, .. } if self.range.is_some() => {
+                    Error::param("range", format!("{lo}:{hi}: each end {message}"))
+                }
+                e => e,
+            })?;
+        }
+        // Both ends are finite here (`check` refuses NaN and infinities).
+        if lo >= hi {
+            return Err(Error::param(
+                "range",
+                format!("needs lo < hi, got {lo}:{hi}"),
+            ));
+        }
+        Ok((spec, gait, [lo, hi]))
+    }
+}
+
 /// Fits `p.fit` (see the module doc).
 pub fn calibrate(p: &CalibrateParams) -> Result<Calibration> {
-    let substrate = p.model.substrate();
-    let spec = param_of(substrate, &p.fit).map_err(|_| {
-        let keys: Vec<&str> = substrate.spec().params.iter().map(|q| q.key).collect();
-        Error::param(
-            "fit",
-            format!(
-                "`{}` is not a parameter of {} (its parameters: {})",
-                p.fit,
-                substrate.name(),
-                keys.join(", ")
-            ),
-        )
-    })?;
-    if matches!(p.fit.as_str(), "segments" | "directions") {
-        return Err(Error::param(
-            "fit",
-            format!("`{}` is a count, not a value to fit", p.fit),
-        ));
-    }
-    if !p.observed.is_finite() {
-        return Err(Error::param(
-            "observed",
-            format!(
-                "must be a forward displacement per cycle in BL, got {}",
-                p.observed
-            ),
-        ));
-    }
-    if !(p.observed_sd.is_finite() && p.observed_sd >= 0.0) {
-        return Err(Error::param(
-            "observed_sd",
-            format!("must be ≥ 0, got {}", p.observed_sd),
-        ));
-    }
-    let gait = Circle::new(p.amplitude, p.offset)?;
-    let lowest = if spec.min_exclusive {
-        spec.min + (spec.max - spec.min) * OPEN_BOUND_NUDGE
-    } else {
-        spec.min
-    };
-    let [lo, hi] = p.range.unwrap_or([lowest, spec.max]);
-    spec.check(lo)?;
-    spec.check(hi)?;
-    // Both ends are finite here (`check` refuses NaN and infinities).
-    if lo >= hi {
-        return Err(Error::param(
-            "range",
-            format!("needs lo < hi, got {lo}:{hi}"),
-        ));
-    }
+    let (_, gait, [lo, hi]) = p.checked()?;
     let mut evaluations = 0;
     let mut f = |x: f64| -> Result<f64> {
         evaluations += 1;

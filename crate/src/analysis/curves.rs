@@ -151,10 +151,13 @@ pub fn curve(params: &CurveParams) -> Result<Curve> {
     })
 }
 
+/// Accepted points on a curve.
+pub const POINTS: (usize, usize) = (2, 1000);
+
 impl CurveParams {
     /// The abscissae `from..=to` (defaults by kind), checked.
     fn abscissae(&self) -> Result<(f64, f64, Vec<f64>)> {
-        require_range("points", self.points, 2, 1000)?;
+        require_range("points", self.points, POINTS.0, POINTS.1)?;
         let offset_kind = self.kind == CurveKind::Offset;
         let from = require_finite(
             "from",
@@ -170,6 +173,12 @@ impl CurveParams {
             return Err(Error::param(
                 "to",
                 format!("{to} must be above `from` {from} for an {kind} curve"),
+            ));
+        }
+        if !offset_kind && centre == 0.0 && from <= 0.0 {
+            return Err(Error::param(
+                "from",
+                format!("{from:e} must be > 0 (the first gait's amplitude)"),
             ));
         }
         if !offset_kind && from <= centre.abs() {

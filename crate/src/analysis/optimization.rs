@@ -43,13 +43,16 @@ pub struct OptimizeParams {
     pub options: AnalysisOptions,
 }
 
+/// Accepted ascent iterations.
+pub const ITERATIONS: (usize, usize) = (0, 100_000);
+
 impl OptimizeParams {
     /// Every check [`optimize`] makes before its first solve: the bound, the animal's circle
     /// and the grid it samples (the bound with a 5 % margin, since the optimised gait touches it).
     pub fn checked(&self) -> Result<(f64, Circle, Grid)> {
         require_range("order", self.order, 1, MAX_ORDER)?;
         let bound = require_positive("bound", self.bound)?;
-        require_range("iterations", self.iterations, 0, 100_000)?;
+        require_range("iterations", self.iterations, ITERATIONS.0, ITERATIONS.1)?;
         require_steps(self.options.steps)?;
         let animal = Circle::new(self.amplitude, self.offset)?;
         let grid = self.options.grid_with_margin("bound", bound, 1.05)?;

@@ -74,7 +74,12 @@ impl AnalysisOptions {
                 let extent = require_finite(what, extent)?;
                 if margin * extent > MAX_RANGE {
                     let most = MAX_RANGE / margin;
-                    return Err(Error::param(what, format!("{extent:e} is beyond a grid of {margin} × it (at most {most:.3e}; give `range`)")));
+                    return Err(Error::param(
+                        what,
+                        format!(
+                            "{extent:e} is beyond a grid of {margin} × it (at most {most:.3e})"
+                        ),
+                    ));
                 }
                 margin * extent.max(1e-3)
             }

@@ -64,7 +64,20 @@ impl SweepParams {
                 format!("needs at least two ascending, evenly spaced values, got {a:?}"),
             ));
         }
-        // The curve checks its largest gait too, but under the name `to`.
+        // The curve checks these too, but under the names of its abscissae, `from` and `to`.
+        if from <= 0.0 {
+            return Err(Error::param(
+                "amplitudes",
+                format!("must be > 0, got {from}"),
+            ));
+        }
+        if from <= self.offset.abs() {
+            return Err(Error::param(
+                "offset",
+                format!("|offset| {} must be below the smallest of `amplitudes`, {from} (the gait radius is the amplitude minus |offset|)", self.offset.abs()),
+            ));
+        }
+        self.options.grid_for("amplitudes", to)?;
         let basis = self.model.build()?.basis().clone();
         require_uncoiled(&basis, circle_shapes(to, self.offset), "amplitudes", to)?;
         let kind = if self.sidewinding {

@@ -102,7 +102,7 @@ pub(crate) fn optimize_params(json: serde_json::Value) -> Result<OptimizeParams,
 /// `analysis_options()` → the defaults of the options every geometric call shares, `{grid,
 /// range, steps, bracket, mpc, force}`, `range_margin`, the grid half-width per unit of gait
 /// extent used when no range is given, and `work_limit`, the work a run may take without
-/// `force` ([`crate::analysis::budget::WORK_LIMIT`]).
+/// `force` ([`crate::analysis::budget::WORK_LIMIT`]), `grid_nodes` and `ranges` (see [`Ranges`]).
 #[wasm_bindgen]
 pub fn analysis_options() -> Result<JsValue, JsError> {
     use crate::analysis::budget::WORK_LIMIT;
@@ -114,6 +114,7 @@ pub fn analysis_options() -> Result<JsValue, JsError> {
         range_margin: f64,
         work_limit: u64,
         grid_nodes: (usize, usize),
+        ranges: Ranges,
     }
     let grid_nodes = crate::shape::grid::GRID_NODES;
     to_js(&Defaults {
@@ -121,7 +122,73 @@ pub fn analysis_options() -> Result<JsValue, JsError> {
         range_margin: RANGE_MARGIN,
         work_limit: WORK_LIMIT,
         grid_nodes,
+        ranges: Ranges::default(),
     })
+}
+
+/// The accepted `[lo, hi]` (inclusive) of every bounded option outside the substrate
+/// catalogue, each from the constant its check reads, by the binding whose parameter it is
+/// (`steps` for every command that integrates direct RFT; `vary_runs` the runs of one band).
+#[derive(serde::Serialize)]
+struct Ranges {
+    steps: (usize, usize),
+    pca: PcaRanges,
+    curve_points: (usize, usize),
+    sweep_amplitudes: (usize, usize),
+    optimize: OptimizeRanges,
+    world: WorldRanges,
+    vary_runs: (usize, usize),
+}
+
+#[derive(serde::Serialize)]
+struct PcaRanges {
+    points: (usize, usize),
+    modes: (usize, usize),
+    density_grid: (usize, usize),
+    fill_gaps: (usize, usize),
+    smooth: (f64, f64),
+}
+
+#[derive(serde::Serialize)]
+struct OptimizeRanges {
+    order: (usize, usize),
+    iterations: (usize, usize),
+}
+
+#[derive(serde::Serialize)]
+struct WorldRanges {
+    cycles: (usize, usize),
+    frames_per_cycle: (usize, usize),
+    substeps: (usize, usize),
+}
+
+impl Default for Ranges {
+    fn default() -> Self {
+        use crate::kinematics::options as pca;
+        use crate::physics::world;
+        Ranges {
+            steps: crate::physics::simulate::STEPS,
+            pca: PcaRanges {
+                points: pca::POINTS,
+                modes: pca::MODES,
+                density_grid: pca::DENSITY_GRID,
+                fill_gaps: pca::FILL_GAPS,
+                smooth: pca::SMOOTH,
+            },
+            curve_points: crate::analysis::curves::POINTS,
+            sweep_amplitudes: (2, crate::analysis::sweep::MAX_AMPLITUDES),
+            optimize: OptimizeRanges {
+                order: (1, crate::geometry::optimize::MAX_ORDER),
+                iterations: crate::analysis::optimization::ITERATIONS,
+            },
+            world: WorldRanges {
+                cycles: world::CYCLES,
+                frames_per_cycle: world::FRAMES_PER_CYCLE,
+                substeps: world::SUBSTEPS,
+            },
+            vary_runs: (1, crate::analysis::bands::MAX_RUNS),
+        }
+    }
 }
 
 /// `sweep({..model, amplitudes, offset, sidewinding, grid, range, steps, bracket, mpc})` →

@@ -60,16 +60,21 @@ pub fn world_midlines(params: JsValue) -> Result<JsValue, JsError> {
 /// `{fitted: {PARAM: value}, interval, observed, rft, geometric, reachable, range, evaluations}`.
 #[wasm_bindgen]
 pub fn calibrate(params: JsValue) -> Result<JsValue, JsError> {
-    let p: CalibrateParams = from_js(
-        params,
-        &keys(&[
-            "fit",
-            "range",
-            "amplitude",
-            "offset",
-            "observed",
-            "observed_sd",
-        ]),
-    )?;
+    let p: CalibrateParams = from_js(params, &keys(&CALIBRATE_KEYS))?;
     to_js(&fit(&p).map_err(js_error)?)
+}
+
+/// Keys of `calibrate` besides the model's.
+const CALIBRATE_KEYS: [&str; 6] = [
+    "fit",
+    "range",
+    "amplitude",
+    "offset",
+    "observed",
+    "observed_sd",
+];
+
+/// The parameters of `calibrate` from JSON (for `work`).
+pub(crate) fn calibrate_params(json: serde_json::Value) -> Result<CalibrateParams, JsError> {
+    super::from_json(json, &keys(&CALIBRATE_KEYS))
 }

@@ -4,7 +4,7 @@
 //!
 //! The page asks before a run beyond the budget (`www/budget.js`); the CLI's flag fuzzer
 //! (`scripts/fuzz-cli.mjs`) validates every generated command line through it without
-//! solving. `command` is a binding's name: `connection`, `height`, `predict`, `decompose`,
+//! solving. `command` is a binding's name: `calibrate`, `connection`, `height`, `predict`, `decompose`,
 //! `sweep`, `curve`, `gait_integral` or `optimize`, with that binding's parameter object;
 //! with `vary` (`["NAME=lo:hi[:k]", ...]`) it is the band over those runs (`predict_band`,
 //! `curve_band` of `predict` or `curve`): the work of every run together.
@@ -26,7 +26,8 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 /// The commands `work` knows.
-const COMMANDS: [&str; 8] = [
+const COMMANDS: [&str; 9] = [
+    "calibrate",
     "connection",
     "height",
     "predict",
@@ -42,6 +43,13 @@ fn checked(command: &str, json: serde_json::Value) -> Result<Work, JsError> {
     let work = match command {
         "connection" => {
             return ConnectionParams::checked(json).map(|(swimmer, _)| Work::at_shape(&swimmer))
+        }
+        "calibrate" => {
+            // Its direct-RFT runs sample no grid: the work of one shape's balance.
+            let p = super::locomotion::calibrate_params(json)?;
+            p.checked()
+                .and_then(|_| p.model.build())
+                .map(|swimmer| Work::at_shape(&swimmer))
         }
         "height" => {
             let p = height_params(json)?;

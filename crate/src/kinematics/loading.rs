@@ -85,8 +85,10 @@ struct Held {
 }
 
 impl Inputs {
-    /// No file yet; `opts` gives the format and the readers' options.
+    /// No file yet; `opts` gives the format and the readers' options, checked here so that
+    /// a bad option is refused before any file is read.
     pub fn new(opts: &PcaOptions) -> Result<Inputs> {
+        opts.check()?;
         Ok(Inputs {
             format: opts.format,
             ro: read_options(opts),

@@ -9,6 +9,21 @@ use crate::kinematics::curvature::LambdaSMode;
 use crate::kinematics::midline::prep::Head;
 use crate::kinematics::midline::{dlc, Format};
 
+/// Accepted points per resampled midline: 1000 keep the N × N covariance at 8 MB and its
+/// eigen-decomposition fast.
+pub const POINTS: (usize, usize) = (4, 1000);
+/// Accepted modes to report (and never more than the points): 50 bound the sine fits, each a
+/// scan over n.
+pub const MODES: (usize, usize) = (1, 50);
+/// Accepted nodes per axis of the (w₁, w₂) density.
+pub const DENSITY_GRID: (usize, usize) = (2, 1000);
+/// Accepted lengths of a filled gap, in frames: no file holds more frames than midline points
+/// ([`crate::kinematics::midline::limits::LIMITS`]), so a longer gap cannot occur.
+pub const FILL_GAPS: (usize, usize) = (0, crate::kinematics::midline::limits::LIMITS.points);
+/// Accepted Gaussian smoothing σ, body lengths: beyond half the body the kernel flattens the
+/// curvature it is meant to denoise.
+pub const SMOOTH: (f64, f64) = (0.0, 0.5);
+
 /// Options of the `pca` command (the CLI contract; fields are only ever added).
 #[derive(Debug, Clone, serde::Deserialize)]
 #[serde(default)]
@@ -101,17 +116,24 @@ impl PcaOptions {
     /// checked when read); a λ_s mode `user` needs a λ_s.
     pub fn check(&self) -> Result<()> {
         let o = self;
-        // 1000 points keep the N × N covariance at 8 MB and its eigen-decomposition fast; 50
-        // modes bound the sine fits (each is a scan over n).
-        require_range("points", o.points, 4, 1000)?;
-        require_range("modes", o.modes, 1, o.points.min(50))?;
-        require_range("density_grid", o.density_grid, 2, 1000)?;
+        require_range("points", o.points, POINTS.0, POINTS.1)?;
+        require_range("modes", o.modes, MODES.0, o.points.min(MODES.1))?;
+        require_range(
+            "density_grid",
+            o.density_grid,
+            DENSITY_GRID.0,
+            DENSITY_GRID.1,
+        )?;
+        require_range("fill_gaps", o.fill_gaps, FILL_GAPS.0, FILL_GAPS.1)?;
         if let Some(s) = o.smooth {
             require_non_negative("smooth", s)?;
-            if s > 0.5 {
+            if s > SMOOTH.1 {
                 return Err(Error::param(
                     "smooth",
-                    format!("must be ≤ 0.5 body lengths, got {s}"),
+                    format!(
+                        "must be in [{}, {}] body lengths, got {s}",
+                        SMOOTH.0, SMOOTH.1
+                    ),
                 ));
             }
         }

@@ -180,7 +180,15 @@ impl ModelParams {
             None if MU_KEYS.contains(&key) => self.mu.map(|m| MU.check(m)).transpose()?,
             v => v,
         };
-        spec.resolve(given)
+        match spec.resolve(given) {
+            // A coefficient filled by the shorthand is refused under the name the caller gave.
+            Err(Error::Parameter { message, .. })
+                if MU_KEYS.contains(&key) && self.value(key).is_none() && self.mu.is_some() =>
+            {
+                Err(Error::param("mu", format!("sets `{key}`, which {message}")))
+            }
+            r => r,
+        }
     }
 
     /// The substrate (viscous unless given).

@@ -71,10 +71,22 @@ pub struct WorldRun {
     pub stats: SolverStats,
 }
 
+/// Accepted gait cycles of one run.
+pub const CYCLES: (usize, usize) = (1, 10_000);
+/// Accepted frames per cycle.
+pub const FRAMES_PER_CYCLE: (usize, usize) = (4, 100_000);
+/// Accepted RK steps between two frames.
+pub const SUBSTEPS: (usize, usize) = (1, 1000);
+
 fn check(o: &WorldOptions) -> Result<()> {
-    require_range("cycles", o.cycles, 1, 10_000)?;
-    require_range("frames_per_cycle", o.frames_per_cycle, 4, 100_000)?;
-    require_range("substeps", o.substeps, 1, 1000)?;
+    require_range("cycles", o.cycles, CYCLES.0, CYCLES.1)?;
+    require_range(
+        "frames_per_cycle",
+        o.frames_per_cycle,
+        FRAMES_PER_CYCLE.0,
+        FRAMES_PER_CYCLE.1,
+    )?;
+    require_range("substeps", o.substeps, SUBSTEPS.0, SUBSTEPS.1)?;
     require_positive("fps", o.fps)?;
     require_finite("heading", o.heading)?;
     require_non_negative("noise", o.noise)?;

@@ -61,7 +61,7 @@ impl GranularSubsurface {
             return Err(Error::param(
                 "c_l",
                 format!(
-                    "c_f + c_l must be >= 0 (drag must oppose motion), got {}",
+                    "`c_f` + `c_l` must be >= 0 (drag must oppose motion), got {}",
                     c_f + c_l
                 ),
             ));

@@ -127,13 +127,13 @@ const COULOMB: &[Param] = &[
         "Hu et al. 2009 (milk snake)",
     ),
     about(
-        param("mu_transverse", "μ transverse", "", 0.19, (0.0, MU_MAX)),
-        "kinetic friction sliding sideways",
+        positive("mu_transverse", "μ transverse", "", 0.19, MU_MAX),
+        "kinetic friction sliding sideways (> 0: else nothing resists it and the balance has no unique solution)",
         "Hu et al. 2009 (milk snake)",
     ),
     about(
-        param("weight", "weight", "W", 1.0, (0.0, 1e3)),
-        "weight per unit length, in units of W (ξ does not depend on it)",
+        positive("weight", "weight", "W", 1.0, 1e3),
+        "weight per unit length, in units of W (ξ does not depend on it; > 0: without a load there is no friction)",
         "Hu et al. 2009",
     ),
     REGULARIZATION,

@@ -84,10 +84,16 @@ function signOf(flag) {
   return null;
 }
 
-/** Whether `flag` reads numbers: its parser turns a number (or a list or range of them) into numbers. */
+/** Whether `flag` reads numbers: its parser refuses a word as no number, or turns a number (or a
+ *  list or range of them) into numbers. */
 function numeric(flag) {
   const f = FLAGS[flag];
   if (f.type.boolean) return false;
+  try {
+    f.type('word', flag);
+  } catch (e) {
+    if (/needs a number/.test(e.message)) return true;
+  }
   for (const raw of ['1', '5', '0.5', '1:2:1', '0.1:0.2']) {
     try {
       const v = f.type(raw, flag);

@@ -178,7 +178,7 @@ impl CurveParams {
         if !offset_kind && centre == 0.0 && from <= 0.0 {
             return Err(Error::param(
                 "from",
-                format!("{from:e} must be > 0 (the first gait's amplitude)"),
+                format!("{from} must be > 0 (the first gait's amplitude)"),
             ));
         }
         if !offset_kind && from <= centre.abs() {

@@ -36,7 +36,10 @@ for t in $TARGETS; do
           printf '%s' '{"kind":"polyline","points":[[-3,-3],[3,-3],[3,3],[-3,3]]}' > "$corpus/polyline"
           printf '%s' '{"kind":"fourier","center":[0,0],"cos":[[2,0]],"sin":[[0,2]]}' > "$corpus/fourier" ;;
     physics) ;; # structured by arbitrary from raw bytes: no seeds needed
-    hdf5) cp "$DATA"/hdf5_examples/*.h5 "$DATA"/hdf5_examples/*.hdf5 "$DATA"/hdf5_examples/*.slp "$DATA"/hdf5_examples/*.nwb "$corpus/" ;;
+    # hdf5: the shared files up to 256 KiB (DeepLabCut, SLEAP .slp and MATLAB-order analysis,
+    # NWB, both Tierpsy layouts); the larger ones (WormPose, the fly) run at ~1 exec/s.
+    hdf5) find "$DATA"/hdf5_examples -type f \( -name '*.h5' -o -name '*.hdf5' -o -name '*.slp' -o -name '*.nwb' \) \
+            -size -257k -exec cp {} "$corpus/" \; ;;
   esac
   cp regressions/* "$corpus/" 2>/dev/null || true
   rm -f "$corpus"/README.md
@@ -47,8 +50,8 @@ for t in $TARGETS; do
   sanitizer=address; [ "$t" = physics ] && sanitizer=none
   cargo +nightly fuzz build -O -s "$sanitizer" "$t"
   mkdir -p "artifacts/$t"
-  # HDF5 seeds keep their whole structure (metadata sits at both ends of the file): 2 MiB.
-  max_len=4096; [ "$t" = hdf5 ] && max_len=$((2 << 20))
+  # HDF5 seeds keep their whole structure (metadata sits at both ends of the file): 256 KiB.
+  max_len=4096; [ "$t" = hdf5 ] && max_len=$((256 << 10))
   "target/x86_64-unknown-linux-gnu/release/$t" "$corpus" -runs="$RUNS" -max_len="$max_len" \
     -rss_limit_mb=2048 -artifact_prefix="artifacts/$t/" -print_final_stats=1 2>&1 \
     | tee "fuzz-$t.log" | grep -aE '^#[0-9]+ +DONE|Done [0-9]+ runs|ERROR|panicked' || true

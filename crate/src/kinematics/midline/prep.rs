@@ -160,16 +160,16 @@ pub fn bridge(trial: &mut Trial) -> Bridged {
         let p = &mut f.points;
         let m = p.len();
         let isolated = |j: usize| j > 0 && j + 1 < m && p[j - 1].is_some() && p[j + 1].is_some();
-        let gaps: Vec<usize> = (0..m).filter(|&j| p[j].is_none()).collect();
-        if gaps.is_empty() || !gaps.iter().all(|&j| isolated(j)) {
+        let gaps = p.iter().filter(|q| q.is_none()).count();
+        if gaps == 0 || !(0..m).all(|j| p[j].is_some() || isolated(j)) {
             continue;
         }
-        for &j in &gaps {
-            if let (Some(a), Some(b)) = (p[j - 1], p[j + 1]) {
+        for j in 1..m.saturating_sub(1) {
+            if let (Some(a), None, Some(b)) = (p[j - 1], p[j], p[j + 1]) {
                 p[j] = Some([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
             }
         }
-        out.points += gaps.len();
+        out.points += gaps;
         out.frames += 1;
     }
     out

@@ -143,6 +143,18 @@ export function writeReport(results, presets, paper, out) {
   L.push('Relative residual √(Σ|ξ_k − Aα̇_k|²/Σ|ξ_k|²) of the linear fit over 8 shape-velocity directions at every grid node (the paper shows the same',
     'test at one shape per system). The largest values sit at large |w| near the grid edge (e.g. sandfish 70% at w = (0, −14.4)), beyond the',
     'animals\' gaits; the mean along each gait is the "mean residual" column of the decomposition above.', '');
+  L.push('## What the shared recordings show (`observe`)', '');
+  const stat = (x, d = 3, k = 1) => (x ? `${num(k * x.mean, d)} ± ${num(k * x.sd, d)}` : '—');
+  L.push(table(['recording', 'cycles', 'κ_mλ_s, n', 'BL per cycle', 'forward BL per cycle', 'rotation (°/cycle)', 'frequency', 'slip', 'Re in water'],
+    results.observed.map((r) => [r.label, String(r.cycles), r.template ? `${num(r.template.amplitude, 2)}, ${num(r.template.waves, 2)}` : '—',
+      stat(r.displacement), stat(r.forward), stat(r.rotation, 1, 180 / Math.PI), `${stat(r.frequency)} ${r.time_unit === 's' ? 'Hz' : 'per frame'}`,
+      stat(r.slip, 2), r.reynolds ? r.reynolds.value.toExponential(1) : '— (no length unit or no times)'])), '');
+  L.push('Per detected gait cycle, mean ± sd over cycles, from the midlines in camera coordinates (`node cli/geophase.mjs observe FILE`). The worm',
+    'wanders: its net displacement per cycle is several times its forward part, and its rotation varies widely from cycle to cycle, so its',
+    'forward value (what the amplitude curves show) is the one to set beside a prediction. Its two files hold the same skeletons; the Tierpsy',
+    'copy states 30 fps and 4 µm per pixel (illustrative values of the script that wrote it), which give a frequency in Hz and a Reynolds',
+    'number far below 1, where RFT applies. The lamprey swims at a Reynolds number of about 10⁴: inertia dominates, RFT does not apply, and',
+    'the paper\'s geometric prediction is not expected to match it.', '');
   const file = path.join(out, '..', 'REPRODUCTION.md');
   fs.writeFileSync(file, L.join('\n') + '\n');
   return file;

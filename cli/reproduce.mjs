@@ -9,7 +9,7 @@
 // holds only what the paper states about figures the presets do not describe.
 import fs from 'node:fs';
 import path from 'node:path';
-import { plain } from './io.mjs';
+import { plain, readerOf } from './io.mjs';
 import { writeReport } from './report.mjs';
 
 /** Nodes per axis for the height functions and curves (grid 21-121 changes GM by < 2 %). */
@@ -76,6 +76,23 @@ function pcaFigure(g, w) {
     }));
   }
   w.json('fig2_pca', out);
+  return out;
+}
+
+/** What the shared recordings show (`observe`), per gait cycle: the worm in its two files and
+ *  the lamprey. Not in the paper: the comparison it makes, measured on files anyone can get. */
+function observedRecordings(g, w) {
+  const files = [
+    ['C. elegans (WormPose sample, long CSV)', `${DATA}/wormpose_sample_skeletons/skeletons_long.csv`],
+    ['C. elegans (the same skeletons, Tierpsy HDF5)', `${DATA}/hdf5_examples/tierpsy_featuresN.hdf5`],
+    ['sea lamprey (Tytell, WCON)', `${DATA}/lamprey_midline_tytell/lamprey_midline.wcon`],
+  ];
+  const out = files.filter(([, file]) => fs.existsSync(file)).map(([label, file]) => {
+    const r = plain(readerOf(g, {}, [file]).observe());
+    return { label, file, frame: r.frame, cycles: r.cycles, template: r.template, displacement: r.displacement_per_cycle, forward: r.forward_per_cycle,
+      rotation: r.rotation_per_cycle, frequency: r.frequency, time_unit: r.time_unit, slip: r.slip, reynolds: r.reynolds };
+  });
+  w.json('observed', out);
   return out;
 }
 
@@ -206,6 +223,7 @@ export function reproduce(g, out) {
     fig6e: fig6e(g, w, presets),
     sidewinding: sidewinding(g, w, presets),
     worm: wormGap(g, presets, w),
+    observed: observedRecordings(g, w),
     grid: GRID,
   };
   const report = writeReport(results, presets, PAPER, out);

@@ -153,7 +153,7 @@ export function writeReport(results, presets, paper, out) {
     'wanders: its net displacement per cycle is several times its forward part, and its rotation varies widely from cycle to cycle, so its',
     'forward value (what the amplitude curves show) is the one to set beside a prediction. Its two files hold the same skeletons; the Tierpsy',
     'copy states 30 fps and 4 µm per pixel (illustrative values of the script that wrote it), which give a frequency in Hz and a Reynolds',
-    'number far below 1, where RFT applies. The lamprey swims at a Reynolds number of about 10⁴: inertia dominates, RFT does not apply, and',
+    'number far below 1, where RFT applies. The lamprey swims at a Reynolds number of order 10⁴: inertia dominates, RFT does not apply, and',
     'the paper\'s geometric prediction is not expected to match it.', '');
   const file = path.join(out, '..', 'REPRODUCTION.md');
   fs.writeFileSync(file, L.join('\n') + '\n');

@@ -46,6 +46,25 @@ test('calibrate recovers the drag ratio the midlines were simulated with', () =>
   assert.ok(Math.abs(c.rft.dx - c.observed[0]) < 1e-6, `${c.rft.dx} vs ${c.observed[0]}`);
 });
 
+// A frictional closure: dry Coulomb friction (Hu et al. 2009's snake coefficients, the
+// catalogue's defaults), n = 1.5 and kappa_m lambda_s = 6, 3 cycles at a heading of 0.7 rad,
+// noise 0.2 % of the body length. Friction makes the body velocity depend on the shape
+// velocity's direction only, not its size, so this is the case far from viscous linearity.
+test('a frictional closure: observe and calibrate recover a Coulomb swimmer', () => {
+  const coulomb = json('substrates').substrates.find((s) => s.name === 'coulomb');
+  const mu = coulomb.params.find((p) => p.key === 'mu_transverse').default;
+  const file = path.join(dir, 'coulomb.json');
+  const sim = json('simulate', '--substrate', 'coulomb', '--waves', '1.5', '--amplitude', '6',
+    '--export-midlines', file, '--num-cycles', '3', '--heading', '0.7', '--noise', '0.002', '--seed', '3');
+  const o = json('observe', file);
+  // 3 %: as for the viscous swimmer (noise and cycle detection).
+  assert.ok(Math.abs(o.forward_per_cycle.mean / sim.net.dx - 1) < 0.03, `${o.forward_per_cycle.mean} against ${sim.net.dx}`);
+  const c = json('calibrate', file, '--substrate', 'coulomb', '--fit', 'mu_transverse');
+  // 5 %: the measured template carries the noise into the fit, as for the drag ratio.
+  assert.ok(Math.abs(c.fitted.mu_transverse / mu - 1) < 0.05, `${c.fitted.mu_transverse} against ${mu}`);
+  assert.ok(Math.abs(c.rft.dx - c.observed[0]) < 1e-6, `${c.rft.dx} vs ${c.observed[0]}`);
+});
+
 test('a displacement no drag ratio reaches is refused with the reachable range', () => {
   const line = fails(2, 'calibrate', '--substrate', 'viscous', '--fit', 'drag_ratio', '--waves', '0.73',
     '--amplitude', '7.9', '--observed', '5');

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The same 10^5-frame DeepLabCut data as CSV and as the .h5 DeepLabCut writes (pandas
 # `to_hdf(key="df_with_missing", format="table")`), loaded by the CLI's `pca`: wall time and
-# peak memory (GNU time's maximum resident set size) of each.
+# peak memory (GNU time's maximum resident set size) of each; then the page, the same files
+# through its file input in headless Chromium (scripts/bench-hdf5-page.mjs).
 #   bash scripts/bench-hdf5.sh [FRAMES]        default 100000
 # Needs python3 with venv (h5py, pandas and tables are installed from PyPI into a venv under
 # /tmp, never into the repository) and `make build`. The data: an 8-point serpenoid swimmer,
@@ -36,3 +37,5 @@ for f in bench.csv bench.h5; do
   /usr/bin/time -f "$f: $size bytes, %e s, peak RSS %M KiB" node "$ROOT/cli/geophase.mjs" pca "$OUT/$f" --points 8 > "$OUT/$f.json"
   node -e 'const r = JSON.parse(require("fs").readFileSync(process.argv[1])); console.log(`  frames_used ${r.frames_used}, variance ${r.variance_fraction.slice(0, 2).map((v) => v.toFixed(6)).join(" ")}`)' "$OUT/$f.json"
 done
+# The page: the same two files through its file input (load to PCA on screen, Chromium memory).
+node "$ROOT/scripts/bench-hdf5-page.mjs" "$OUT/bench.csv" "$OUT/bench.h5"

@@ -102,7 +102,7 @@ pub(crate) fn optimize_params(json: serde_json::Value) -> Result<OptimizeParams,
 /// `analysis_options()` → the defaults of the options every geometric call shares, `{grid,
 /// range, steps, bracket, mpc, force}`, `range_margin`, the grid half-width per unit of gait
 /// extent used when no range is given, and `work_limit`, the work a run may take without
-/// `force` ([`crate::analysis::budget::WORK_LIMIT`]), `grid_nodes` and `ranges` (see [`Ranges`]).
+/// `force` ([`crate::analysis::budget::WORK_LIMIT`]), `grid_nodes` and `ranges` (the `Ranges` table below).
 #[wasm_bindgen]
 pub fn analysis_options() -> Result<JsValue, JsError> {
     use crate::analysis::budget::WORK_LIMIT;

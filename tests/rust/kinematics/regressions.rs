@@ -7,8 +7,23 @@ use geophase::kinematics::{analyze, PcaOptions};
 use geophase::Error;
 
 /// (file, what its error must start with after the file name).
-const KNOWN_BAD: [(&str, &str); 5] = [
+/// `sleap-bytes-beyond-limit.h5` (written with h5py): 10⁷ × 1 × 2 × 2 unsigned bytes, none
+/// written (fill value), 2 KiB on disk: 40 MB stored, within the 256 MiB read limit, but
+/// 320 MB (305 MiB) as `f64`, beyond it.
+const KNOWN_BAD: [(&str, &str); 8] = [
+    (
+        "sleap-bytes-beyond-limit.h5",
+        ": dataset `/tracks`: holds 40000000 values, 305 MiB as numbers, beyond the read limit of 256 MiB",
+    ),
     ("multibyte-at-4096.wcon", ":1: invalid JSON"),
+    (
+        "nwb-groups-linking-back.nwb",
+        ": more than 4096 groups to search for PoseEstimation, reached at `",
+    ),
+    (
+        "sleap-extent-beyond-maximum.h5",
+        ": dataset `/tracks`: has extent [1, 2, 2, 2097155] beyond its declared maximum [1, 2, 2, 3]",
+    ),
     ("png-named.csv", " is a PNG image, not a midline file"),
     ("overflow-1.5e150.csv", ":3: field `x`: 1.5e150 is beyond"),
     (

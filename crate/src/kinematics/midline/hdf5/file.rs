@@ -11,8 +11,12 @@
 //!
 //! Array layout: [`Array::data`] is row-major (C order) over [`Array::shape`], as stored.
 //! Bounds: a read is refused before allocation when it would decode more than
-//! [`read_limit`] bytes, and the chunk cache is kept small, so that a file cannot make the
-//! reader take more memory than a few times its size (the page's wasm memory is at most 4 GB).
+//! [`read_limit`] bytes, or when its values as `f64` would take more than that (a byte type
+//! takes 8 times its stored size), and the chunk cache is kept small. The limit is at least
+//! 256 MiB even for a small file, since chunks never written are the fill value and take no
+//! space in the file; a dataset whose extent exceeds its own declared maximum is damaged (the
+//! HDF5 library refuses to open it) and is refused before it is read, so that a few changed
+//! bytes cannot turn a small file into the largest read (the page's wasm memory is at most 4 GB).
 
 use crate::error::{Error, Result};
 use hdf5_reader::group::Group;
@@ -40,6 +44,8 @@ pub struct H5 {
     /// The file's name.
     pub file: String,
     inner: Hdf5File,
+    /// [`read_limit`] of the file.
+    limit: usize,
 }
 
 /// A numeric dataset as `f64`, row-major over `shape`.
@@ -73,8 +79,9 @@ impl H5 {
     /// Opens `bytes` (taken, not copied) as an HDF5 file; a damaged or truncated file is
     /// refused with the decoder's reason.
     pub fn open(file: &str, bytes: Vec<u8>) -> Result<H5> {
+        let limit = read_limit(bytes.len());
         let opts = OpenOptions::default()
-            .with_max_read_bytes(read_limit(bytes.len()))
+            .with_max_read_bytes(limit)
             .with_chunk_cache_bytes(CHUNK_CACHE);
         let inner = Hdf5File::from_vec_with_options(bytes, opts).map_err(|e| Error::Parse {
             file: file.to_string(),
@@ -84,6 +91,7 @@ impl H5 {
         Ok(H5 {
             file: file.to_string(),
             inner,
+            limit,
         })
     }
 
@@ -108,9 +116,22 @@ impl H5 {
     }
 
     fn need(&self, path: &str) -> Result<Dataset> {
-        self.inner
+        let ds = self
+            .inner
             .dataset(path)
-            .map_err(|e| self.fail(path, format!("cannot be opened ({e})")))
+            .map_err(|e| self.fail(path, format!("cannot be opened ({e})")))?;
+        if let Some(max) = ds.max_dims() {
+            let shape = ds.shape();
+            if max.len() == shape.len() && shape.iter().zip(max).any(|(d, m)| d > m) {
+                return Err(self.fail(
+                    path,
+                    format!(
+                        "has extent {shape:?} beyond its declared maximum {max:?} (a damaged file)"
+                    ),
+                ));
+            }
+        }
+        Ok(ds)
     }
 
     /// The names of the root group's members (groups, then datasets), for messages.
@@ -138,7 +159,7 @@ impl H5 {
     /// Numeric dataset `path` as `f64` (integers, floats, bitfields, enums).
     pub fn array(&self, path: &str) -> Result<Array> {
         let ds = self.need(path)?;
-        array_of(&self.file, path, &ds)
+        array_of(&self.file, path, &ds, self.limit)
     }
 
     /// Compound dataset `path`.
@@ -208,10 +229,27 @@ impl H5 {
     }
 }
 
-fn array_of(file: &str, path: &str, ds: &Dataset) -> Result<Array> {
+fn array_of(file: &str, path: &str, ds: &Dataset, limit: usize) -> Result<Array> {
     let dt = ds.dtype().clone();
     let width = scalar_width(&dt)
         .ok_or_else(|| fail(file, path, format!("is not numeric ({})", type_name(&dt))))?;
+    let values = ds
+        .shape()
+        .iter()
+        .try_fold(1u64, |n, &d| n.checked_mul(d))
+        .unwrap_or(u64::MAX);
+    let as_f64 = values.saturating_mul(std::mem::size_of::<f64>() as u64);
+    if as_f64 > limit as u64 {
+        return Err(fail(
+            file,
+            path,
+            format!(
+                "holds {values} values, {} MiB as numbers, beyond the read limit of {} MiB for this file",
+                as_f64 >> 20,
+                limit >> 20
+            ),
+        ));
+    }
     let bytes = ds
         .read_raw_bytes()
         .map_err(|e| fail(file, path, format!("cannot be read ({e})")))?;

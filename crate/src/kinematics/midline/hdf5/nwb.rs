@@ -15,16 +15,37 @@ use crate::error::Result;
 
 /// Group nesting searched for `PoseEstimation` containers.
 const MAX_DEPTH: usize = 6;
+/// Groups visited in that search. An NWB file has tens to hundreds; a damaged one whose groups
+/// link back to an ancestor would otherwise make the walk exponential in [`MAX_DEPTH`] (b⁷
+/// visits for b such links: fuzzed 39 KiB files took seconds to be refused).
+const MAX_VISITS: usize = 4096;
 
 fn kind(h5: &H5, path: &str) -> Option<String> {
     h5.attr_string(path, "neurodata_type")
 }
 
-fn containers(h5: &H5, path: &str, depth: usize, out: &mut Vec<String>) {
+fn containers(
+    h5: &H5,
+    path: &str,
+    depth: usize,
+    out: &mut Vec<String>,
+    visits: &mut usize,
+) -> Result<()> {
     if depth > MAX_DEPTH || out.len() > 64 {
-        return;
+        return Ok(());
     }
     for g in h5.child_groups(path) {
+        *visits += 1;
+        if *visits > MAX_VISITS {
+            return Err(crate::error::Error::Parse {
+                file: h5.file.clone(),
+                line: None,
+                message: format!(
+                    "more than {MAX_VISITS} groups to search for PoseEstimation, reached at \
+                     `{path}` (groups that link back to their ancestors, or a damaged file)"
+                ),
+            });
+        }
         let child = if path == "/" {
             format!("/{g}")
         } else {
@@ -33,9 +54,10 @@ fn containers(h5: &H5, path: &str, depth: usize, out: &mut Vec<String>) {
         if kind(h5, &child).as_deref() == Some("PoseEstimation") {
             out.push(child);
         } else if !child.starts_with("/specifications") {
-            containers(h5, &child, depth + 1, out);
+            containers(h5, &child, depth + 1, out, visits)?;
         }
     }
+    Ok(())
 }
 
 /// Skeleton node order of a container, if it names one.
@@ -54,7 +76,7 @@ fn node_order(h5: &H5, pe: &str) -> Vec<String> {
 /// Reads every `PoseEstimation` container.
 pub fn read(h5: &H5) -> Result<Pose> {
     let mut found = Vec::new();
-    containers(h5, "/", 0, &mut found);
+    containers(h5, "/", 0, &mut found, &mut 0)?;
     if found.is_empty() {
         return Err(crate::error::Error::NotMidline {
             file: h5.file.clone(),

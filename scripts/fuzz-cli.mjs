@@ -323,13 +323,32 @@ export async function throughCli(argv, refused) {
     if (lines.length !== 1 || io.stdout.text !== '') return 'exit 2 without one stderr line';
     return judgeMessage(argv, lines[0].replace(/^geophase: /, ''), lines[0], false);
   }
-  if (code !== 0 || io.stderr.text !== '') return `exit ${code}, stderr ${JSON.stringify(io.stderr.text)}`;
+  if (code !== 0) return `exit ${code}, stderr ${JSON.stringify(io.stderr.text)}`;
+  if (argv.includes('--per-file')) return judgePerFile(io.stdout.text, lines);
+  if (io.stderr.text !== '') return `exit 0, stderr ${JSON.stringify(io.stderr.text)}`;
   try {
-    // --per-file prints JSON lines, one document per file (none for an empty shard).
-    if (argv.includes('--per-file')) io.stdout.text.split('\n').filter((l) => l !== '').forEach((l) => JSON.parse(l));
-    else JSON.parse(io.stdout.text);
+    JSON.parse(io.stdout.text);
   } catch {
-    return argv.includes('--per-file') ? 'stdout is not JSON lines' : 'stdout is not one JSON document';
+    return 'stdout is not one JSON document';
+  }
+  return null;
+}
+
+/** `observe --per-file` (README, "A lab's archive"): one JSON line per file (none for an empty
+ *  shard), a `{file, refused}` line for each file it cannot read, and then one stderr line that
+ *  counts them, "geophase: R of N files refused (their lines say why)", only when R > 0. */
+function judgePerFile(stdout, stderrLines) {
+  let docs;
+  try {
+    docs = stdout.split('\n').filter((l) => l !== '').map((l) => JSON.parse(l));
+  } catch {
+    return 'stdout is not JSON lines';
+  }
+  const refused = docs.filter((d) => d && typeof d === 'object' && 'refused' in d).length;
+  if (refused === 0) return stderrLines.length === 0 ? null : `exit 0, stderr ${JSON.stringify(stderrLines)}`;
+  const want = `geophase: ${refused} of ${docs.length} files refused (their lines say why)`;
+  if (stderrLines.length !== 1 || stderrLines[0] !== want) {
+    return `${refused} of ${docs.length} lines refused, stderr ${JSON.stringify(stderrLines)}`;
   }
   return null;
 }

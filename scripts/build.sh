@@ -73,8 +73,15 @@ opt() { # opt FILE
 if [ "${GEOPHASE_NO_WASM_OPT:-0}" = 1 ]; then
   say "GEOPHASE_NO_WASM_OPT=1: skipping wasm-opt"
 elif [ -x "$WASM_OPT" ]; then
-  opt www/pkg/geophase_bg.wasm
-  opt pkg-node/geophase_bg.wasm
+  # Both targets get the same wasm from wasm-bindgen (only the JS glue differs): optimise it
+  # once (a minute and a half on a busy 2-core machine) and copy it.
+  if cmp -s www/pkg/geophase_bg.wasm pkg-node/geophase_bg.wasm; then
+    opt www/pkg/geophase_bg.wasm
+    cp www/pkg/geophase_bg.wasm pkg-node/geophase_bg.wasm
+  else
+    opt www/pkg/geophase_bg.wasm
+    opt pkg-node/geophase_bg.wasm
+  fi
 else
   say "warning: $WASM_OPT not found (run scripts/setup.sh); wasm left unoptimised"
 fi

@@ -66,8 +66,11 @@ have_wb() {
   command -v wasm-bindgen >/dev/null && command -v wasm-bindgen-test-runner >/dev/null \
     && [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" = "$WB_VERSION" ]
 }
-# Not --locked: the CLI's own lock file does not build on current stable.
-step "wasm-bindgen-cli $WB_VERSION" have_wb cargo install wasm-bindgen-cli --version "$WB_VERSION" --force
+# Not --locked: the CLI's own lock file does not build on current stable. No default features:
+# they are TLS for the test runner's downloads (rustls with aws-lc-rs, a C build of its own),
+# which the build does not use and the tests do not need (chromedriver is on localhost, over
+# plain HTTP).
+step "wasm-bindgen-cli $WB_VERSION" have_wb cargo install wasm-bindgen-cli --version "$WB_VERSION" --no-default-features --force
 
 # node packages pinned in package.json (locked in package-lock.json); $1 = the key to check.
 node_ok() {

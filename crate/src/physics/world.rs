@@ -54,9 +54,11 @@ impl Default for WorldOptions {
     }
 }
 
-/// Most frames of one export (cycles × frames per cycle): 10⁶ frames of ~100 points is
-/// already a 2 GB text.
-pub const MAX_FRAMES: usize = 1_000_000;
+/// Most points (frames × backbone nodes) of one export. The document takes up to 48 bytes
+/// of text per point beside the 16 of the frames, so 5·10⁶ points (e.g. 3 cycles of 16 500
+/// frames of the default 101 nodes) stay under 330 MB of wasm memory and a 240 MB string,
+/// below V8's 512 MiB string limit; 10⁶ frames of 101 nodes ran the wasm out of memory.
+pub const MAX_POINTS: usize = 5_000_000;
 
 /// The midlines of a world-frame run.
 #[derive(Debug, Clone)]
@@ -96,12 +98,6 @@ fn check(o: &WorldOptions) -> Result<()> {
             format!("must be ≤ 1 body length, got {}", o.noise),
         ));
     }
-    if o.cycles * o.frames_per_cycle > MAX_FRAMES {
-        return Err(Error::param(
-            "cycles",
-            format!("cycles × frames_per_cycle must be ≤ {MAX_FRAMES}"),
-        ));
-    }
     let steps = o.frames_per_cycle * o.substeps;
     if steps > STEPS.1 {
         return Err(Error::param(
@@ -124,6 +120,19 @@ pub fn world_midlines(
 ) -> Result<WorldRun> {
     check(o)?;
     let gait = Circle::new(amplitude, offset)?;
+    let nodes = swimmer.posture(gait.shape(0.0))?.pos.len();
+    let points = o.cycles * o.frames_per_cycle * nodes;
+    if points > MAX_POINTS {
+        return Err(Error::param(
+            "cycles",
+            format!(
+                "{} cycles of {} frames of {nodes} body points are {points} points, more than \
+                 the {MAX_POINTS} one export holds (about 240 MB of text): fewer cycles or \
+                 frames per cycle",
+                o.cycles, o.frames_per_cycle
+            ),
+        ));
+    }
     let steps = o.frames_per_cycle * o.substeps;
     let mut stats = SolverStats::default();
     let trajectory = simulate(swimmer, &gait, steps, &mut stats)?;
@@ -315,5 +324,26 @@ mod tests {
             },
             "substeps",
         );
+    }
+
+    #[test]
+    fn an_export_past_the_point_limit_is_refused() {
+        let s = swimmer();
+        let nodes = s.posture([0.0, 0.0]).unwrap().pos.len();
+        let frames = MAX_POINTS / nodes;
+        let at = |cycles: usize, frames_per_cycle: usize| WorldOptions {
+            cycles,
+            frames_per_cycle,
+            substeps: 1,
+            ..Default::default()
+        };
+        // One frame past the limit is refused (and 10⁶ frames, which ran out of memory).
+        for o in [at(1, frames + 1), at(1000, 1000)] {
+            let e = world_midlines(&s, 6.0, 0.0, &o).unwrap_err().to_string();
+            assert!(
+                e.contains("cycles") && e.contains(&MAX_POINTS.to_string()),
+                "{e}"
+            );
+        }
     }
 }

@@ -3,6 +3,8 @@
 // and refusals name the flag the user wrote with its real range. Needs `make build`.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import os from 'node:os';
+import path from 'node:path';
 import { fails, json } from './helpers.mjs';
 import { run } from '../../cli/main.mjs';
 import { load, OPTIONS } from '../../cli/bindings.mjs';
@@ -58,6 +60,16 @@ test('--amplitude 1e5 is refused: the body crosses itself, with the limit in the
   assert.match(fails(2, 'curve', '--kind', 'amplitude', '--substrate', 'viscous', '--to', '14', '--grid', '9'), /--to: 14 puts the body through itself/);
   assert.match(fails(2, 'optimize', '--objective', 'x', '--substrate', 'viscous', '--bound', '20', '--grid', '9'), /--bound: 20 puts the body through itself/);
   assert.match(fails(2, 'sweep', '--substrate', 'viscous', '--amplitudes', '2:20:2', '--grid', '9'), /--amplitudes: 20 puts the body through itself/);
+  // A single shape too: the larger coordinate is named.
+  assert.match(fails(2, 'connection', '--substrate', 'viscous', '--w1', '1e308', '--w2', '0'), /--w1: 1e\+?308 puts the body through itself/);
+  assert.match(fails(2, 'connection', '--substrate', 'viscous', '--w1', '1', '--w2', '-30'), /--w2: -30 puts the body through itself/);
+});
+
+test('simulate refuses an export past its point limit before it solves (10^6 frames ran the wasm out of memory)', () => {
+  // 1000 cycles x 1000 frames x 101 body points (100 segments) = 1.01e8 points > 5e6.
+  const line = fails(2, 'simulate', '--substrate', 'viscous', '--amplitude', '6', '--num-cycles', '1000',
+    '--frames-per-cycle', '1000', '--export-midlines', path.join(os.tmpdir(), 'geophase-never-written.json'));
+  assert.match(line, /--num-cycles: 1000 cycles of 1000 frames of 101 body points are 101000000 points, more than the 5000000/);
 });
 
 test('refusals name the flag the user wrote and its real range', () => {

@@ -48,7 +48,16 @@ impl ConnectionParams {
         let p: ConnectionParams = from_json(json, &keys(&["w1", "w2"]))?;
         let swimmer = p.model.build().map_err(js_error)?;
         let finite = |k: &str, v: f64| crate::error::require_finite(k, v).map_err(js_error);
-        Ok((swimmer, [finite("w1", p.w1)?, finite("w2", p.w2)?]))
+        let alpha = [finite("w1", p.w1)?, finite("w2", p.w2)?];
+        // The refusal names the larger coordinate, the one that bent the body through itself.
+        let (flag, value) = if alpha[0].abs() >= alpha[1].abs() {
+            ("w1", alpha[0])
+        } else {
+            ("w2", alpha[1])
+        };
+        crate::physics::coiling::require_uncoiled(swimmer.basis(), [alpha], flag, value)
+            .map_err(js_error)?;
+        Ok((swimmer, alpha))
     }
 }
 

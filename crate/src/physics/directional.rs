@@ -104,8 +104,7 @@
 //! phase, φ₀(−α) = φ₀(α) + π). Units: ξ in BL and rad per unit of shape change; layout of the fields row-major
 //! (i·m + j, i the w₁ index).
 
-use crate::error::{require_range, Error, Result};
-use crate::physics::branches;
+use crate::error::Result;
 use crate::physics::mirror;
 use crate::physics::model::Swimmer;
 use crate::physics::solve::SolverStats;
@@ -115,10 +114,12 @@ use std::f64::consts::TAU;
 mod origin;
 mod repair;
 mod representation;
+mod rows;
 mod weno;
 pub use origin::Origin;
-use repair::repair;
 pub use representation::Representation;
+use rows::Plan;
+pub use rows::DirectionalRows;
 use representation::{halving_error, near};
 
 /// Directions K per node chosen from the measured errors (module doc): the smallest K of those
@@ -167,7 +168,7 @@ impl DirectionalField {
     }
 
     /// [`DirectionalField::sample`] with the directions from `origin` (the axis for a linear
-    /// law, whose two columns are exact).
+    /// law, whose two columns are exact): every solved row in one band ([`rows`]).
     pub fn sample_from(
         swimmer: &Swimmer,
         grid: Grid,
@@ -175,54 +176,25 @@ impl DirectionalField {
         representation: Representation,
         origin: Origin,
     ) -> Result<Self> {
-        let linear = swimmer.law().is_linear();
-        let origin = if linear { Origin::Axis } else { origin };
-        let count = if linear {
-            2
-        } else {
-            require_range("directions", k, DIRECTIONS.0, DIRECTIONS.1)?
-        };
-        if !linear && !count.is_multiple_of(2) {
-            return Err(Error::param(
-                "directions",
-                format!("must be even (odd laws give direction k + K/2 from k), got {count}"),
-            ));
-        }
-        let dirs = |alpha: [f64; 2]| -> Vec<[f64; 2]> {
-            if linear {
-                vec![[1.0, 0.0], [0.0, 1.0]]
-            } else {
-                let o = origin.angle(alpha);
-                (0..count).map(|d| direction(d, count, o)).collect()
-            }
-        };
-        let m = grid.m();
-        let axis = grid.axis();
-        let symmetric = swimmer.law().is_mirror_symmetric() && swimmer.contact_model().is_none();
-        let rows = if symmetric { m / 2..m } else { 0..m };
         let mut stats = SolverStats::default();
-        // values[n][k][r]
-        let mut values = vec![vec![[f64::NAN; 3]; count]; m * m];
-        let mut filled = 0;
-        for i in rows.clone() {
-            let row = branches::sweep_row(swimmer, &axis, axis[i], &dirs, &mut stats)?;
-            for (j, node) in row.iter().enumerate() {
-                if node.converged {
-                    values[i * m + j].copy_from_slice(&node.xis);
-                    continue;
-                }
-                let near = (0..m)
-                    .filter(|&k| row[k].converged)
-                    .min_by_key(|&k| k.abs_diff(j));
-                let guesses = near.map_or(&[][..], |k| row[k].xis.as_slice());
-                let alpha = [axis[i], axis[j]];
-                if let Some((xis, n)) = repair(swimmer, alpha, &dirs(alpha), guesses, &mut stats)? {
-                    values[i * m + j] = xis;
-                    filled += n;
-                }
-            }
-        }
-        for n in 0..rows.start * m {
+        let all = Plan::new(swimmer, k, origin)?.rows(grid.m());
+        let band = Self::sample_rows(swimmer, &grid, k, origin, all, &mut stats)?;
+        Self::from_rows(swimmer, grid, k, representation, origin, &[band], stats)
+    }
+
+    /// The field from the solved rows' `values[n][k]` (NaN elsewhere): the mirror rows filled
+    /// in, the fields built, the representation's error map estimated.
+    fn assemble(
+        plan: &Plan,
+        grid: Grid,
+        representation: Representation,
+        mut values: Vec<Vec<[f64; 3]>>,
+        filled: usize,
+        stats: SolverStats,
+    ) -> Result<Self> {
+        let (linear, origin, count) = (plan.linear, plan.origin, plan.count);
+        let m = grid.m();
+        for n in 0..plan.rows(m).start * m {
             let source = &values[mirror::mirror_node(m, n)];
             let image: Vec<[f64; 3]> = (0..count)
                 .map(|d| {

@@ -3,7 +3,9 @@
 // (crate/src/bindings/analysis.rs). Every geometric result of the page reads that one field:
 // the height maps (x, y, θ of dA and DA, β), the prediction of the current gait, the
 // amplitude (or sidewinding) sweep and the turning sweep. Direct RFT runs afterwards in the
-// pool, one gait per call. Analyses are cached by their parameters (JSON key), so returning
+// pool, one gait per call, and so does the directional connection (bindings `directional.rs`:
+// ξ over every shape-velocity direction, in bands of rows like the grid), from which the
+// dragged gait's directional prediction follows with no solves. Analyses are cached by their parameters (JSON key), so returning
 // to an earlier model is instant; RFT results are cached per gait within an analysis.
 //
 // The grid: `plan('curve', sweep)`, i.e. the grid of `curve --kind amplitude --from 1 --to T
@@ -59,6 +61,7 @@ export class Analyses {
       const [oldKey, old] = this.cache.entries().next().value;
       this.cache.delete(oldKey);
       old.analysis.free();
+    old.directionalField?.free();
     }
     return entry;
   }
@@ -89,4 +92,18 @@ export async function rftOf(pool, entry, spec, { steps, signal }) {
     entry.rft.set(key, { rft: entry.analysis.rft(spec, r.net), solver: r.solver });
   }
   return entry.rft.get(key);
+}
+
+/** The directional connection of an entry, sampled once in bands over the pool and joined
+ *  here (memoised in `entry.directionalField`; a cancelled sampling starts again next time):
+ *  `onProgress(rowsDone, rowsTotal)` after each band; rejects `.cancelled`. The directions
+ *  and the representation are the bindings' defaults (those of `predict --decompose`). */
+export async function directionalOf(gp, pool, entry, { onProgress, signal }) {
+  if (entry.directionalField) return entry.directionalField;
+  const rows = gp.directional_rows(entry.params);
+  const bands = await pool.sampleBands('directional_band', entry.params, rows, { onProgress, signal });
+  await breathe();
+  if (signal?.aborted) throw Object.assign(new Error('cancelled'), { cancelled: true });
+  entry.directionalField ??= new gp.DirectionalField(entry.params, bands);
+  return entry.directionalField;
 }

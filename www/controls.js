@@ -285,6 +285,7 @@ export function createControls({ catalogue, onModel, onGait, onOptions, onPreset
     });
     $('component').addEventListener('change', () => onComponent());
     $('height-quiver').addEventListener('change', () => onComponent());
+    $('height-family').addEventListener('change', () => onComponent());
   }
 
   initialise();

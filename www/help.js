@@ -18,10 +18,16 @@ const TERMS = [
     + 'the frame that makes the connection as small as possible, so the height function predicts best.'],
   ['#amplitude', 'κm λs: the gait amplitude, peak curvature times the wave length along the body; the radius of the circle gait in (w1, w2).'],
   ['#predict-table caption', 'geometric: the displacement per cycle predicted from the height function; direct RFT: the same gait '
-    + 'integrated over time with resistive force theory. dx forward, dy lateral (body lengths), dθ rotation (rad), BL = √(dx² + dy²).'],
+    + 'integrated over time with resistive force theory. dx forward, dy lateral (body lengths), dθ rotation (rad), BL = √(dx² + dy²). '
+    + 'directional: the line integral of the body velocity along the gait, read from the directional connection (the body velocity '
+    + 'for every direction of shape change, not only its linear fit A; sampled once per model, no solves while you drag). '
+    + 'For a viscous medium it is the geometric value; in granular media and on the ground it keeps what the linear fit loses. '
+    + 'direction: the angle of (dx, dy) from the body axis; vs RFT: |Δ − Δ_RFT| / |Δ_RFT|, the error as a vector, '
+    + 'which a length alone hides (sidewinding: lengths agree while directions differ by tens of degrees).'],
   ['#decomposition-run', 'Where the error comes from: the linearity ansatz (the assumption that the body velocity is linear in the shape '
     + 'velocity, ξ = −A(α) α̇, tested by the regression residual) and non-commutativity (adding up small motions that do not '
-    + 'commute, which DA corrects to second order). The bars compare each step with direct RFT.'],
+    + 'commute, which DA corrects to second order). The bars compare each step with direct RFT (averaged over the start phase), '
+    + 'by length, direction and vector error; the directional bar drops the linearity ansatz and keeps the geometry.'],
 ];
 
 /** [panel id, figures of the paper it corresponds to]. */

@@ -1,5 +1,5 @@
 // A pool of compute workers (worker.js, each with its own wasm instance): samples one model's
-// connection grid in bands of rows, and runs direct-RFT integrations (the gait's, and the
+// connection grid (and its directional connection) in bands of rows, and runs direct-RFT integrations (the gait's, and the
 // runs of the calibration search: panels/fit.js), spread over the pool.
 // No SharedArrayBuffer: bands travel back as transferred Float64Arrays, so any static host
 // works (no COOP/COEP headers).
@@ -72,10 +72,17 @@ export class Pool {
   /** Sample the connection of `params` ({..model, range, grid}) on the `rows` [start, end)
    *  (bindings `sampled_rows`): resolves to the `connection_rows` results;
    *  `onProgress(rowsDone, rowsTotal)` after each band. */
-  async sampleGrid(params, rows, { onProgress, signal } = {}) {
+  sampleGrid(params, rows, options = {}) {
+    return this.sampleBands('connection_rows', params, rows, options);
+  }
+
+  /** `method` ({params, start, end} → a band: `connection_rows`, `directional_band`) on bands
+   *  of `rows` [start, end) over the pool: resolves to the bands in row order;
+   *  `onProgress(rowsDone, rowsTotal)` after each. */
+  async sampleBands(method, params, rows, { onProgress, signal } = {}) {
     const total = rows[1] - rows[0];
     let done = 0;
-    return this.each(rowBands(rows, BANDS_PER_WORKER * this.size), ([start, end]) => this.run('connection_rows', { params, start, end }, signal), {
+    return this.each(rowBands(rows, BANDS_PER_WORKER * this.size), ([start, end]) => this.run(method, { params, start, end }, signal), {
       signal,
       onDone: ([start, end]) => {
         done += end - start;

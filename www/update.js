@@ -1,14 +1,15 @@
 // One analysis per model and everything it shows: a model change samples the connection
 // grid once over the pool (analysis.js, cached by its parameters), then the height maps, the
 // gait's prediction, the amplitude (or sidewinding) and turning sweeps, and direct RFT of the
-// gait and of every swept amplitude as they arrive. A newer change cancels older work.
+// gait and of every swept amplitude as they arrive, beside them the directional connection
+// (sampled once per model over the pool) and from it the gait's directional prediction. A newer change cancels older work.
 //
 // createAnalysisView(deps) is called once by main.js; deps: gp (the bindings), pool,
 // analyses, handles (gait-handles.js), state (app.js), work (protocol.js `newest`), views
 // (view.js), band (panels/band.js), controls (controls.js), status (status.js), budget
 // (budget.js).
-import { sweepParams, sweeps, rftOf, breathe } from './analysis.js';
-import { showHeightNumbers, drawHeight, updateComponentChoices } from './panels/height.js';
+import { sweepParams, sweeps, rftOf, breathe, directionalOf } from './analysis.js';
+import { showHeightNumbers, drawHeight, updateComponentChoices, showFamilyNumbers } from './panels/height.js';
 import { showSweepNumbers, showTurning, drawPerformance, showAnimal, animalOf, showPrediction } from './panels/performance.js';
 import { circleOf, circleState } from './gait-handles.js';
 import { percent } from './format.js';
@@ -33,11 +34,47 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
     }
   }
 
+  /** The centre of the gait `spec`: a circle's or an ellipse's, a polyline's mean point. */
+  function centreOf(spec) {
+    if (spec.kind === 'offset') return [spec.offset, 0];
+    if (spec.kind === 'ellipse') return spec.center;
+    const n = spec.points.length;
+    return [0, 1].map((c) => spec.points.reduce((a, p) => a + p[c], 0) / n);
+  }
+
+  /** The family height function about the gait's centre when `#height-family` asks for it and
+   *  the entry can give it: `{centre, maps}` (memoised per centre), or `{note}` saying why not. */
+  function familyOf(entry, spec) {
+    if (!$('height-family').checked) return null;
+    if (entry.maps.frame === 'mpc') return { note: '(not defined in the mpc frame: choose mean or head)' };
+    if (!entry.directionalField) return { note: '(waiting for the directional field)' };
+    const centre = centreOf(spec);
+    const key = JSON.stringify(centre);
+    if (entry.family?.key !== key) entry.family = { key, centre, maps: entry.directionalField.family_height(centre) };
+    return entry.family;
+  }
+
+  /** The family height function's area integral over `spec` in the height panel. */
+  function showFamily(entry, spec) {
+    const family = familyOf(entry, spec);
+    if (!family?.maps) return showFamilyNumbers(null, family?.note);
+    try {
+      const d = entry.directionalField.family_integrate(family.centre, spec);
+      const exact = spec.kind === 'offset' || (spec.kind === 'ellipse' && spec.a === spec.b);
+      showFamilyNumbers(d, exact ? '(a circle of the family: the directional line integral)' : '(not a circle: no prediction)');
+    } catch (e) {
+      showFamilyNumbers(null, `(${e.message})`);
+    }
+  }
+
   function redrawHeight() {
     const entry = state.entry;
     if (!entry) return;
-    const plot = draw('height plot', () => drawHeight(gp, entry.maps, readComponent()));
+    const spec = handles.spec();
+    const family = familyOf(entry, spec);
+    const plot = draw('height plot', () => drawHeight(gp, entry.maps, readComponent(), family?.maps ? family : null));
     if (plot) handles.setPlot(plot);
+    showFamily(entry, spec);
   }
 
   /** The current gait as plot_performance marks it, in the sweep's measure (Δx or Δ). */
@@ -83,12 +120,51 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
         : `${percent(shown.masked)} of the gait's area lies on grid nodes where the force balance failed: the geometric prediction is withheld (direct RFT still runs); move the gait or change the model`);
     state.gaitMark = { amplitude: spec.kind === 'offset' ? spec.amplitude : null, geometric: shown.geometric };
     redrawPerformance();
-    const known = entry.rft.get(JSON.stringify(spec));
+    const rft = entry.rft.get(JSON.stringify(spec))?.rft ?? null;
+    const directional = directionalShown(entry, spec);
+    const estimate = (d) => d && gp.compare(d, rft ?? d);
     showPrediction({
-      ...circleOf(spec), ...shown, rft: known?.rft ?? null, frame: entry.maps.frame, bracket, solver: entry.maps.solver,
+      ...circleOf(spec), ...shown, rft, frame: entry.maps.frame, bracket, solver: entry.maps.solver,
+      directional, estimates: { gm: estimate(shown.geometric), dir: estimate(directional.value), rft: estimate(rft) },
     });
     $('height-canvas').dataset.gait = JSON.stringify(spec);
+    showFamily(entry, spec);
     return true;
+  }
+
+  /** The directional prediction of `spec` from the entry's sampled field (interpolation
+   *  only, on every move), or why there is none yet. */
+  function directionalShown(entry, spec) {
+    const field = entry.directionalField;
+    if (!field) return { value: null, ...(entry.directionalState ?? { state: 'none', note: '–' }) };
+    try {
+      return { value: entry.analysis.directional(field, spec), state: 'ready' };
+    } catch (e) {
+      return { value: null, state: 'error', note: `not available: ${e.message}` };
+    }
+  }
+
+  /** Sample the entry's directional connection over the pool (once per model; its progress in
+   *  the table's directional row), then show the gait's directional prediction. */
+  async function runDirectional(entry, signal) {
+    if (entry.directionalField) return;
+    const show = () => state.entry === entry && showGeometric(entry, handles.spec());
+    const sampling = (note) => {
+      entry.directionalState = { state: 'sampling', note };
+      show();
+    };
+    sampling('sampling the directional field…');
+    try {
+      await directionalOf(gp, pool, entry, {
+        signal, onProgress: (done, total) => sampling(`sampling the directional field… ${done}/${total} rows`),
+      });
+      entry.directionalState = null;
+      warnFailures('directional', entry.directionalField.info().solver);
+      if (state.entry === entry && $('height-family').checked) redrawHeight();
+    } catch (e) {
+      entry.directionalState = isCancelled(e) ? null : { state: 'error', note: `not available: ${e.message}` };
+    }
+    show();
   }
 
   /** Direct RFT of the gait `spec` (after the geometric picture, cancellable). */
@@ -229,8 +305,11 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
       end(isCancelled(e) ? undefined : e);
       return;
     }
+    const directional = runDirectional(entry, run.signal);
     await runSweepRft(entry, sweep, run.signal);
     if (work.current('analysis', run)) timing('update', performance.now() - t0);
+    await directional;
+    if (work.current('analysis', run) && entry.directionalField) timing('directional', performance.now() - t0);
   }
 
   function refreshPresetNote() {

@@ -22,6 +22,8 @@ const methods = {
   animation: (p) => gp.animation(p),
   /** One band of the connection grid (pool.js): `{start, end, values, solver}`. */
   connection_rows: ({ params, start, end }) => gp.connection_rows(params, start, end),
+  /** One band of the directional connection (analysis.js): `{start, end, values, filled, solver}`. */
+  directional_band: ({ params, start, end }) => gp.directional_band(params, start, end),
   /** Cold solves at grid nodes for the ambiguity search (assemble.js): `{probes, solver}`. */
   cold_probes: ({ params, nodes }) => gp.cold_probes(params, nodes),
   /** Direct RFT over one cycle, in the posture frame: `{net, solver}`. */

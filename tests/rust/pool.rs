@@ -155,6 +155,52 @@ mod bindings {
     }
 
     #[wasm_bindgen_test]
+    fn directional_bands_through_the_exports_give_the_core_line_integral() {
+        // The pool's way (directional_band → DirectionalField, connection_rows → Analysis) and
+        // the core's serial field on the same grid: the same numbers, to rounding.
+        use geophase::physics::{DirectionalField, Representation, DEFAULT_DIRECTIONS};
+        let json = r#"{"substrate": "granular-subsurface", "range": 6, "grid": 7}"#;
+        let rows = bindings::directional_rows(params(json)).unwrap();
+        assert_eq!(rows, [3, 7], "no handedness: the upper half");
+        let (dir, conn) = (Array::new(), Array::new());
+        for (s, e) in [(5, 7), (3, 5)] {
+            dir.push(&bindings::directional_band(params(json), s, e).unwrap());
+            conn.push(&bindings::connection_rows(params(json), s, e).unwrap());
+        }
+        let field = bindings::DirectionalField::new(params(json), dir).unwrap();
+        let analysis = bindings::Analysis::new(params(json), conn).unwrap();
+        let gait = params(r#"{"kind": "offset", "amplitude": 4, "offset": 1}"#);
+        let got = analysis.directional(&field, gait).unwrap();
+        let model: geophase::physics::ModelParams =
+            serde_json::from_str(r#"{"substrate": "granular-subsurface"}"#).unwrap();
+        let grid = geophase::shape::Grid::symmetric(6.0, 7).unwrap();
+        let sampled = super::pooled(&model, grid);
+        let core = DirectionalField::sample(
+            &sampled.swimmer,
+            grid,
+            DEFAULT_DIRECTIONS,
+            Representation::default(),
+        )
+        .unwrap();
+        let circle = geophase::shape::Circle::new(4.0, 1.0).unwrap();
+        let want = geophase::analysis::directional_integral(&sampled, &core, &circle, 200).unwrap();
+        for (k, w) in ["dx", "dy", "dtheta"].iter().zip(want) {
+            let v = Reflect::get(&got, &(*k).into()).unwrap().as_f64().unwrap();
+            assert!((v - w).abs() <= 1e-12 * want[0].abs(), "{k}: {v} vs {w}");
+        }
+        // compare: (1, 1) against (1, 0) is at 45°, |(0, 1)| / 1 = 1 off, √2 − 1 longer.
+        let e = bindings::compare(
+            params(r#"{"dx": 1, "dy": 1, "dtheta": 0}"#),
+            params(r#"{"dx": 1, "dy": 0, "dtheta": 0}"#),
+        )
+        .unwrap();
+        let num = |k: &str| Reflect::get(&e, &k.into()).unwrap().as_f64().unwrap();
+        assert!((num("direction") - 45.0).abs() < 1e-12);
+        assert!((num("vector_error") - 1.0).abs() < 1e-15);
+        assert!((num("length_error") - (2f64.sqrt() - 1.0)).abs() < 1e-15);
+    }
+
+    #[wasm_bindgen_test]
     fn a_missing_or_image_band_is_a_js_error_naming_the_row() {
         let json = r#"{"drag_ratio": 2, "range": 6, "grid": 5}"#;
         let message = |band: (usize, usize)| {

@@ -5,9 +5,11 @@
 // the bracket-corrected height function) and `beta.x|y|theta` (the mpc frame offset β,
 // frame `mpc` only). plot_height reads `obj.w1` and `obj[c]` for c in x|y|theta (and crosses
 // `obj.ambiguous_nodes`), so grouped components are drawn from a small {w1, x, y, theta} view object.
+// With `#height-family` checked the map is instead the family height function of the circles
+// about the gait's centre (bindings `DirectionalField.family_height`), row c of the component.
 import { fitCanvas } from '../canvas.js';
 import { fmt, solverText } from '../format.js';
-import { $, setText } from '../dom.js';
+import { $, setNumber, setText } from '../dom.js';
 
 const canvas = () => $('height-canvas');
 const options = () => ({ quiver: $('height-quiver').checked });
@@ -74,13 +76,43 @@ export function showHeightNumbers(height, range) {
     : '');
 }
 
+/** What the family height function is, in one sentence. */
+export function describeFamily(component, centre) {
+  const s = SYMBOL[split(component)[1]] ?? '';
+  return `family height function (${s}) of the circles about (${fmt(centre[0], 3)}, ${fmt(centre[1], 3)}): `
+    + 'its area integral over any circle about this centre equals the directional line integral of that circle; '
+    + 'it is not the curl of a connection, and for other gaits it predicts nothing';
+}
+
 /** Draw the heatmap alone (the gait handles draw the gait on top); returns its plot area
- *  `{left, top, width, height, w1, w2}` (CSS px of the canvas), as plot_height measures it. */
-export function drawHeight(gp, height, component) {
+ *  `{left, top, width, height, w1, w2}` (CSS px of the canvas), as plot_height measures it.
+ *  `family` ({centre, maps}) draws the family height function instead. */
+export function drawHeight(gp, height, component, family) {
+  fitCanvas(canvas());
+  if (family) {
+    const c = split(component)[1];
+    setText('height-label', describeFamily(component, family.centre));
+    return gp.plot_height(canvas(), family.maps, c, null, `Family height function (${SYMBOL[c] ?? c})`, { quiver: false });
+  }
   const [view, c] = heightView(height, component);
   setText('height-label', describe(component));
-  fitCanvas(canvas());
   return gp.plot_height(canvas(), view, c, null, shortTitle(component), options());
+}
+
+/** The family height function's area integral over the gait (`d` {dx, dy, dtheta} or null)
+ *  and the note beside it. */
+export function showFamilyNumbers(d, note) {
+  const box = $('family-numbers');
+  box.hidden = !d && !note;
+  for (const k of ['dx', 'dy', 'dtheta']) {
+    const id = `family-${k}`;
+    if (d) setNumber(id, d[k]);
+    else {
+      setText(id, '–');
+      $(id).dataset.value = '';
+    }
+  }
+  setText('family-note', note ?? '');
 }
 
 /** The SVG text of the height plot with the circle `gait` ({amplitude, offset}), for the export. */

@@ -17,7 +17,10 @@ const PARTIAL = '†';
 
 /** The prediction of the current gait: `amplitude`/`offset` (circles only), `geometric`
  *  (with `masked` the share of its area on failed nodes: a value from the sound part, or null
- *  when the engine withholds it), and `rft` (null while the direct RFT check is computing). */
+ *  when the engine withholds it), `rft` (null while the direct RFT check is computing),
+ *  `directional` ({value, note}: the directional line integral, or null with a note while the
+ *  field samples or when it cannot be read) and `estimates` ({gm, dir, rft}: bindings
+ *  `compare` of each against direct RFT, or against itself while RFT computes). */
 export function showPrediction(p) {
   for (const k of ['amplitude', 'offset']) {
     if (p[k] === undefined) {
@@ -51,6 +54,8 @@ export function showPrediction(p) {
       ? `${PARTIAL} geometric value from the sound part: ${percent(p.masked)} of the gait's area lies on failed nodes`
       : `geometric value withheld: ${percent(p.masked)} of the gait's area lies on failed nodes`)
     : '');
+  showDirectional(p.directional);
+  showEstimates(p.estimates ?? {}, Boolean(p.rft));
   setText('gm-label', p.bracket ? 'geometric (DA)' : 'geometric');
   $('gm-label').title = p.bracket
     ? 'surface integral of the bracket-corrected height function DA = dA + [A₁, A₂]'
@@ -58,6 +63,39 @@ export function showPrediction(p) {
   setText('predict-frame', p.frame ?? '–');
   setText('predict-solver', solverText(p.solver));
   $('predict-solver').classList.toggle('warn', failures(p.solver) > 0);
+}
+
+/** The directional row: its value, or the note of why there is none yet. */
+function showDirectional(dir) {
+  const row = $('dir-row');
+  row.dataset.state = dir?.value ? 'ready' : (dir?.state ?? 'none');
+  for (const k of ['dx', 'dy', 'dtheta', 'bl']) {
+    const id = `dir-${k}`;
+    if (dir?.value) setNumber(id, dir.value[k]);
+    else {
+      setText(id, k === 'dx' ? (dir?.note ?? '–') : '');
+      $(id).dataset.value = '';
+    }
+  }
+}
+
+/** Direction (degrees from the body axis) of each row, and its vector error against direct
+ *  RFT once RFT is in. */
+function showEstimates(estimates, rftKnown) {
+  for (const prefix of ['gm', 'dir', 'rft']) {
+    const e = estimates[prefix];
+    const id = `${prefix}-direction`;
+    if (e) setNumber(id, e.direction, 3);
+    else {
+      setText(id, '–');
+      $(id).dataset.value = '';
+    }
+    if (prefix === 'rft') continue;
+    const v = $(`${prefix}-vector`);
+    const shown = e && rftKnown && Number.isFinite(e.vector_error);
+    v.textContent = shown ? percent(e.vector_error) : '–';
+    v.dataset.value = shown ? String(e.vector_error) : '';
+  }
 }
 
 /** Sweep read-outs: amplitudes, solver counts, how it was computed and the optimum. */

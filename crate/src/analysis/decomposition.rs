@@ -75,7 +75,8 @@ pub struct Estimate {
 }
 
 impl Estimate {
-    fn new(d: [f64; 3], reference: [f64; 3]) -> Self {
+    /// `d` with its direction and its errors against `reference` (both `[dx, dy, dθ]`).
+    pub fn new(d: [f64; 3], reference: [f64; 3]) -> Self {
         let Displacement { dx, dy, dtheta, bl } = Displacement::from(d);
         let ref_bl = reference[0].hypot(reference[1]);
         let rel = |x: f64| if ref_bl > 0.0 { x / ref_bl } else { f64::NAN };
@@ -373,19 +374,27 @@ fn circle_centre(gait: &dyn Gait, samples: &[f64]) -> Option<[f64; 2]> {
 /// law).
 pub fn decompose_work(p: &PredictParams) -> Result<Work> {
     let swimmer = p.model.build()?;
-    let grid = p.sample_grid()?;
+    Ok(p.work()?
+        .plus(directional_work(&swimmer, &p.sample_grid()?)))
+}
+
+/// The work of sampling the directional field of `swimmer` on `grid`: grid² × K × segments with
+/// K = [`DEFAULT_DIRECTIONS`] (2 for a linear law).
+pub fn directional_work(
+    swimmer: &crate::physics::model::Swimmer,
+    grid: &crate::shape::grid::Grid,
+) -> Work {
     let k = if swimmer.law().is_linear() {
         2
     } else {
         DEFAULT_DIRECTIONS
     };
     let (m, n) = (grid.m() as u64, swimmer.basis().segments());
-    let directional = Work {
+    Work {
         grids: 1,
         grid: grid.m(),
         directions: k,
         segments: n,
         estimate: (m * m).saturating_mul(k as u64).saturating_mul(n as u64),
-    };
-    Ok(p.work()?.plus(directional))
+    }
 }

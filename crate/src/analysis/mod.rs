@@ -42,7 +42,7 @@ pub use curves::{
 };
 pub use decomposition::{
     body_velocity_integral, decompose, decompose_with, decompose_work, directional_integral,
-    mean_residual, Decomposition, DirectionalCost, ErrorBudget, Estimate,
+    directional_work, mean_residual, Decomposition, DirectionalCost, ErrorBudget, Estimate,
 };
 pub use maps::{
     gait_integral, height_map, GaitIntegral, GaitIntegralParams, GaitSpec, HeightMap, HeightParams,

@@ -173,6 +173,11 @@ pub struct Analysis {
 }
 
 impl Analysis {
+    /// The sampled model every result of this analysis reads.
+    pub(super) fn model(&self) -> &SampledModel {
+        &self.model
+    }
+
     /// The analysis of a checked field (the mpc gauge solved for frame `mpc`).
     pub(super) fn from_parts(
         swimmer: Swimmer,

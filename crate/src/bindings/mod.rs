@@ -8,12 +8,14 @@
 //!
 //! Sub-modules mirror the page's panels: `kinematics` (data, PCA), `physics` (connection,
 //! height function, predictions), `geometry` (gait integrals, curves, the optimiser),
-//! `animation` (the body along the direct RFT trajectory) and `plots` (the figures of
+//! `animation` (the body along the direct RFT trajectory), `directional` (the directional
+//! connection sampled by the pool, read while a gait is dragged) and `plots` (the figures of
 //! [`crate::figure`] on the page's canvases on the main thread, or to SVG).
 
 mod analysis;
 mod animation;
 mod assembly;
+mod directional;
 mod geometry;
 mod kinematics;
 mod locomotion;
@@ -27,6 +29,7 @@ mod work;
 pub use analysis::{connection_rows, plan, rft_net, sampled_rows, Analysis};
 pub use animation::animation;
 pub use assembly::{cold_probes, Assembly};
+pub use directional::{compare, directional_band, directional_rows, DirectionalField};
 pub use geometry::{analysis_options, curve, gait_integral, optimize, sweep, HeightField};
 pub use kinematics::{
     example_csv, midline_kind, observed_path, pca, preset_example, reader_limits, PcaReader,

@@ -65,7 +65,7 @@ fn probes_array(probes: &[Probe]) -> Float64Array {
     Float64Array::from(flat.as_slice())
 }
 
-fn field(value: &JsValue, what: &str, k: &str) -> Result<JsValue, JsError> {
+pub(super) fn field(value: &JsValue, what: &str, k: &str) -> Result<JsValue, JsError> {
     Reflect::get(value, &k.into()).map_err(|_| JsError::new(&format!("invalid {what}: no `{k}`")))
 }
 

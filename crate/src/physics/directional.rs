@@ -118,9 +118,9 @@ mod rows;
 mod weno;
 pub use origin::Origin;
 pub use representation::Representation;
-use rows::Plan;
-pub use rows::DirectionalRows;
 use representation::{halving_error, near};
+pub use rows::DirectionalRows;
+use rows::Plan;
 
 /// Directions K per node chosen from the measured errors (module doc): the smallest K of those
 /// measured that brings the line integral within 2 % of the body-velocity integral for every

@@ -52,7 +52,9 @@ pub use branches::{cold_probes, Probe};
 pub use connection::ConnectionField;
 pub use contact::{offset_for_mean_contact, SidewindingContact};
 pub use contact_fraction::{mean_contact_fraction, ContactFraction};
-pub use directional::{DirectionalField, Origin, Representation, DEFAULT_DIRECTIONS};
+pub use directional::{
+    DirectionalField, DirectionalRows, Origin, Representation, DEFAULT_DIRECTIONS,
+};
 pub use examples::{example_names, preset_example, preset_example_csv};
 pub use model::Swimmer;
 pub use node::{local_connection, LocalConnection};

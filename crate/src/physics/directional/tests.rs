@@ -66,14 +66,17 @@ fn bands_in_any_order_join_into_the_serial_field_bit_for_bit() {
         let (k, rep, origin) = (8, Representation::LocalCubic, Origin::of(&s));
         let serial = DirectionalField::sample_from(&s, grid, k, rep, origin).unwrap();
         let rows = DirectionalField::sampled_rows(&s, 7, k).unwrap();
-        assert_eq!(rows, 3..7, "{substrate:?}: mirror-symmetric, from the centre up");
+        assert_eq!(
+            rows,
+            3..7,
+            "{substrate:?}: mirror-symmetric, from the centre up"
+        );
         let mut stats = SolverStats::default();
         let mut band = |r: std::ops::Range<usize>| {
             DirectionalField::sample_rows(&s, &grid, k, origin, r, &mut stats).unwrap()
         };
         let bands = [band(5..7), band(3..4), band(4..5)];
-        let joined =
-            DirectionalField::from_rows(&s, grid, k, rep, origin, &bands, stats).unwrap();
+        let joined = DirectionalField::from_rows(&s, grid, k, rep, origin, &bands, stats).unwrap();
         assert_eq!(joined.stats.solves, serial.stats.solves);
         for (a, b) in joined.xi.iter().zip(&serial.xi) {
             for r in 0..3 {
@@ -87,7 +90,12 @@ fn bands_in_any_order_join_into_the_serial_field_bit_for_bit() {
         assert_eq!(joined.error.values(), serial.error.values());
         let short = DirectionalField::from_rows(&s, grid, k, rep, origin, &bands[..2], stats);
         assert!(short.is_err(), "row 4 missing");
-        let twice = [bands[0].clone(), bands[0].clone(), bands[1].clone(), bands[2].clone()];
+        let twice = [
+            bands[0].clone(),
+            bands[0].clone(),
+            bands[1].clone(),
+            bands[2].clone(),
+        ];
         assert!(DirectionalField::from_rows(&s, grid, k, rep, origin, &twice, stats).is_err());
         let mut st = SolverStats::default();
         assert!(DirectionalField::sample_rows(&s, &grid, k, origin, 1..4, &mut st).is_err());

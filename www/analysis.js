@@ -100,10 +100,13 @@ export async function rftOf(pool, entry, spec, { steps, signal }) {
  *  and the representation are the bindings' defaults (those of `predict --decompose`). */
 export async function directionalOf(gp, pool, entry, { onProgress, signal }) {
   if (entry.directionalField) return entry.directionalField;
-  const rows = gp.directional_rows(entry.params);
-  const bands = await pool.sampleBands('directional_band', entry.params, rows, { onProgress, signal });
+  // Without the analysis' `force`: agreeing to the linear grid's work is not agreeing to the
+  // directional field's (K directions per node), so beyond the budget the row says so.
+  const { force, ...params } = entry.params;
+  const rows = gp.directional_rows(params);
+  const bands = await pool.sampleBands('directional_band', params, rows, { onProgress, signal });
   await breathe();
   if (signal?.aborted) throw Object.assign(new Error('cancelled'), { cancelled: true });
-  entry.directionalField ??= new gp.DirectionalField(entry.params, bands);
+  entry.directionalField ??= new gp.DirectionalField(params, bands);
   return entry.directionalField;
 }

@@ -372,6 +372,7 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
     const prediction = e && {
       ...circleOf(spec), ...e.analysis.geometric(spec, readOptions().bracket),
       rft: e.rft.get(JSON.stringify(spec))?.rft ?? null, frame: e.maps.frame, solver: e.maps.solver,
+      directional: directionalShown(e, spec).value,
     };
     return { pca: state.pca, height: e?.maps, heightRange: e?.params.range, sweep: state.shownSweep, prediction };
   }

@@ -107,7 +107,7 @@ test('agreed, each worker panel beyond the budget asks for itself and shows its 
   // (24, DEFAULT_DIRECTIONS) on the same grid: 251² × 100 × (8 + 24) = 2.02e8.
   assert.match(asked('decomposition')[0], /2 grids of up to 251² grid nodes × 24 directions × 100 segments = 2\.02e8 units of work .*Run it anyway\?/);
   assert.doesNotMatch(await errors(), /curve|optimiser|decomposition/, 'the workers accepted every forced run');
-  assert.equal(await page.$$eval('[data-testid^="decomposition-"].decomposition-row', (rows) => rows.length), 5, 'the five estimates shown');
+  assert.equal(await page.$$eval('[data-testid^="decomposition-"].decomposition-row', (rows) => rows.length), 7, 'the seven estimates shown');
 });
 
 test('declined, each worker panel says "not started" and runs nothing', async () => {

@@ -19,15 +19,14 @@ import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium, startServer } from './browser.mjs';
+import { openPage, startBrowser } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const SETTLE_MS = 600_000;
 
-let server;
-let browser;
+let session;
 let page;
-const pageErrors = [];
+let pageErrors;
 
 /** Every job ended, the directional row ready and direct RFT of the gait in. */
 async function settle() {
@@ -73,18 +72,12 @@ async function assertEstimates(prefix) {
 }
 
 before(async () => {
-  server = await startServer(ROOT);
-  browser = await launchChromium();
-  page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  page.on('pageerror', (e) => pageErrors.push(e.message));
-  await page.goto(server.url);
+  session = await startBrowser(ROOT);
+  ({ page, errors: pageErrors } = await openPage(session, { context: { viewport: { width: 1280, height: 1000 } } }));
   await settle();
 });
 
-after(async () => {
-  await browser?.close();
-  server?.child.kill();
-});
+after(() => session?.close());
 
 test('viscous: the directional prediction is the linear one', async () => {
   assert.equal(await page.$eval('#substrate', (el) => el.value), 'viscous');

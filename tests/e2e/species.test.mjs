@@ -44,12 +44,12 @@ test('the species view draws five height functions and five curves', { timeout: 
   assert.deepEqual(errors, []);
 });
 
-test('the decomposition button draws the five estimates and says which error dominates', { timeout: TIMEOUT }, async () => {
+test('the decomposition button draws the seven estimates and says which error dominates', { timeout: TIMEOUT }, async () => {
   await page.waitForFunction(() => document.body.dataset.state === 'idle', null, { timeout: TIMEOUT, polling: 200 });
   await page.click('[data-testid=decomposition-run]');
   await page.waitForFunction(() => ['done', 'error'].includes(document.getElementById('decomposition-run').dataset.state), null, { timeout: TIMEOUT, polling: 200 });
   assert.equal(await page.getAttribute('[data-testid=decomposition-run]', 'data-state'), 'done');
-  for (const key of ['linear_curl', 'linear_total', 'exp_map', 'body_velocity_integral', 'rft']) {
+  for (const key of ['linear_curl', 'linear_total', 'exp_map', 'directional', 'next_order', 'body_velocity_integral', 'rft']) {
     assert.equal(await page.locator(`[data-testid=decomposition-${key}]`).count(), 1, key);
   }
   assert.match(await page.textContent('[data-testid=decomposition-summary]'), /dominates/);

@@ -1,4 +1,5 @@
-// Performance panel: the prediction of the current gait (GM and direct RFT) as text,
+// Performance panel: the prediction of the current gait (GM, directional and direct RFT, each
+// with its direction and vector error against RFT) as text,
 // the preset animal's measured displacement beside them, and the displacement-per-cycle curve
 // of the amplitude sweep (with the animal's mean ± sd when a preset is chosen; direct-RFT
 // markers appear as they arrive), the uncertainty band behind it when one is chosen

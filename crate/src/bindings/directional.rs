@@ -22,7 +22,7 @@
 
 use super::analysis::Analysis;
 use super::geometry::gait_of;
-use super::wire::{field, grid_params, stats_of};
+use super::wire::{band_index, band_values, grid_params, stats_of};
 use super::{js_error, to_js};
 use crate::analysis::decomposition::{directional_integral, directional_work, Estimate};
 use crate::analysis::predict::Displacement;
@@ -89,20 +89,10 @@ pub fn directional_band(params: JsValue, start: usize, end: usize) -> Result<JsV
 
 /// One `directional_band` result and its solver tally.
 fn band_of(value: &JsValue) -> Result<(DirectionalRows, SolverStats), JsError> {
-    let index = |k: &str| -> Result<usize, JsError> {
-        field(value, "band", k)?
-            .as_f64()
-            .filter(|v| v.fract() == 0.0 && *v >= 0.0)
-            .map(|v| v as usize)
-            .ok_or_else(|| JsError::new(&format!("invalid band: `{k}` is not a count")))
-    };
-    let values: Float64Array = field(value, "band", "values")?
-        .dyn_into()
-        .map_err(|_| JsError::new("invalid band: `values` is not a Float64Array"))?;
     let rows = DirectionalRows {
-        rows: index("start")?..index("end")?,
-        values: values.to_vec(),
-        filled: index("filled")?,
+        rows: band_index(value, "start")?..band_index(value, "end")?,
+        values: band_values(value)?,
+        filled: band_index(value, "filled")?,
     };
     Ok((rows, stats_of(value, "band")?))
 }

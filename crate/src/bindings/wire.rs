@@ -65,7 +65,7 @@ fn probes_array(probes: &[Probe]) -> Float64Array {
     Float64Array::from(flat.as_slice())
 }
 
-pub(super) fn field(value: &JsValue, what: &str, k: &str) -> Result<JsValue, JsError> {
+fn field(value: &JsValue, what: &str, k: &str) -> Result<JsValue, JsError> {
     Reflect::get(value, &k.into()).map_err(|_| JsError::new(&format!("invalid {what}: no `{k}`")))
 }
 
@@ -115,21 +115,32 @@ pub(super) fn stats_of(value: &JsValue, what: &str) -> Result<SolverStats, JsErr
     })
 }
 
-/// One `connection_rows` result.
-fn band(value: &JsValue) -> Result<(ConnectionRows, SolverStats), JsError> {
-    let index = |k: &str| -> Result<usize, JsError> {
-        field(value, "band", k)?
-            .as_f64()
-            .filter(|v| v.fract() == 0.0 && *v >= 0.0)
-            .map(|v| v as usize)
-            .ok_or_else(|| JsError::new(&format!("invalid band: `{k}` is not a row index")))
-    };
+/// The count `k` (a row index, a tally) of a band.
+pub(super) fn band_index(value: &JsValue, k: &str) -> Result<usize, JsError> {
+    field(value, "band", k)?
+        .as_f64()
+        .filter(|v| v.fract() == 0.0 && *v >= 0.0)
+        .map(|v| v as usize)
+        .ok_or_else(|| {
+            JsError::new(&format!(
+                "invalid band: `{k}` is not a non-negative integer"
+            ))
+        })
+}
+
+/// The `values` of a band.
+pub(super) fn band_values(value: &JsValue) -> Result<Vec<f64>, JsError> {
     let values: Float64Array = field(value, "band", "values")?
         .dyn_into()
         .map_err(|_| JsError::new("invalid band: `values` is not a Float64Array"))?;
+    Ok(values.to_vec())
+}
+
+/// One `connection_rows` result.
+fn band(value: &JsValue) -> Result<(ConnectionRows, SolverStats), JsError> {
     let rows = ConnectionRows {
-        rows: index("start")?..index("end")?,
-        values: values.to_vec(),
+        rows: band_index(value, "start")?..band_index(value, "end")?,
+        values: band_values(value)?,
         probes: probes_of(value, "band")?,
     };
     Ok((rows, stats_of(value, "band")?))

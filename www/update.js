@@ -42,13 +42,15 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
     return [0, 1].map((c) => spec.points.reduce((a, p) => a + p[c], 0) / n);
   }
 
-  /** The family height function about the gait's centre when `#height-family` asks for it and
-   *  the entry can give it: `{centre, maps}` (memoised per centre), or `{note}` saying why not. */
-  function familyOf(entry, spec) {
+  /** The family about the gait's centre when `#height-family` asks for it and the entry can
+   *  give it: `{centre}`, with `maps` (memoised per centre) when `withMaps`, or `{note}`
+   *  saying why not. The numbers on every move need no maps (one height function less). */
+  function familyOf(entry, spec, withMaps) {
     if (!$('height-family').checked) return null;
     if (entry.maps.frame === 'mpc') return { note: '(not defined in the mpc frame: choose mean or head)' };
     if (!entry.directionalField) return { note: '(waiting for the directional field)' };
     const centre = centreOf(spec);
+    if (!withMaps) return { centre };
     const key = JSON.stringify(centre);
     if (entry.family?.key !== key) entry.family = { key, centre, maps: entry.directionalField.family_height(centre) };
     return entry.family;
@@ -56,8 +58,8 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
 
   /** The family height function's area integral over `spec` in the height panel. */
   function showFamily(entry, spec) {
-    const family = familyOf(entry, spec);
-    if (!family?.maps) return showFamilyNumbers(null, family?.note);
+    const family = familyOf(entry, spec, false);
+    if (!family?.centre) return showFamilyNumbers(null, family?.note);
     try {
       const d = entry.directionalField.family_integrate(family.centre, spec);
       const exact = spec.kind === 'offset' || (spec.kind === 'ellipse' && spec.a === spec.b);
@@ -71,7 +73,7 @@ export function createAnalysisView({ gp, pool, analyses, handles, state, work, v
     const entry = state.entry;
     if (!entry) return;
     const spec = handles.spec();
-    const family = familyOf(entry, spec);
+    const family = familyOf(entry, spec, true);
     const plot = draw('height plot', () => drawHeight(gp, entry.maps, readComponent(), family?.maps ? family : null));
     if (plot) handles.setPlot(plot);
     showFamily(entry, spec);

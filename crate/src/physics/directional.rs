@@ -104,7 +104,7 @@
 //! phase, φ₀(−α) = φ₀(α) + π). Units: ξ in BL and rad per unit of shape change; layout of the fields row-major
 //! (i·m + j, i the w₁ index).
 
-use crate::error::Result;
+use crate::error::{require_range, Error, Result};
 use crate::physics::mirror;
 use crate::physics::model::Swimmer;
 use crate::physics::solve::SolverStats;
@@ -120,7 +120,7 @@ pub use origin::Origin;
 pub use representation::Representation;
 use representation::{halving_error, near};
 pub use rows::DirectionalRows;
-use rows::Plan;
+use rows::{direction, join, Plan};
 
 /// Directions K per node chosen from the measured errors (module doc): the smallest K of those
 /// measured that brings the line integral within 2 % of the body-velocity integral for every
@@ -149,10 +149,30 @@ pub struct DirectionalField {
     pub stats: SolverStats,
 }
 
-/// The unit shape velocity of direction k of K from the origin φ₀.
-fn direction(k: usize, count: usize, origin: f64) -> [f64; 2] {
-    let phi = origin + TAU * k as f64 / count as f64;
-    [phi.cos(), phi.sin()]
+impl Plan {
+    /// K directions (2 columns for a linear law, whose origin is then the axis), checked.
+    fn new(swimmer: &Swimmer, k: usize, origin: Origin) -> Result<Plan> {
+        let linear = swimmer.law().is_linear();
+        let origin = if linear { Origin::Axis } else { origin };
+        let count = if linear {
+            2
+        } else {
+            require_range("directions", k, DIRECTIONS.0, DIRECTIONS.1)?
+        };
+        if !linear && !count.is_multiple_of(2) {
+            return Err(Error::param(
+                "directions",
+                format!("must be even (odd laws give direction k + K/2 from k), got {count}"),
+            ));
+        }
+        let symmetric = swimmer.law().is_mirror_symmetric() && swimmer.contact_model().is_none();
+        Ok(Plan {
+            linear,
+            origin,
+            count,
+            symmetric,
+        })
+    }
 }
 
 impl DirectionalField {
@@ -180,6 +200,41 @@ impl DirectionalField {
         let all = Plan::new(swimmer, k, origin)?.rows(grid.m());
         let band = Self::sample_rows(swimmer, &grid, k, origin, all, &mut stats)?;
         Self::from_rows(swimmer, grid, k, representation, origin, &[band], stats)
+    }
+
+    /// The rows of an m × m grid a field of `swimmer` with K = `k` solves (the rest are mirror
+    /// images).
+    pub fn sampled_rows(swimmer: &Swimmer, m: usize, k: usize) -> Result<std::ops::Range<usize>> {
+        Ok(Plan::new(swimmer, k, Origin::of(swimmer))?.rows(m))
+    }
+
+    /// The band `rows` of the field of [`DirectionalField::sample_from`] ([`rows`] for the
+    /// layout), its solves counted in `stats`.
+    pub fn sample_rows(
+        swimmer: &Swimmer,
+        grid: &Grid,
+        k: usize,
+        origin: Origin,
+        rows: std::ops::Range<usize>,
+        stats: &mut SolverStats,
+    ) -> Result<DirectionalRows> {
+        rows::sample(swimmer, grid, &Plan::new(swimmer, k, origin)?, rows, stats)
+    }
+
+    /// The field from `bands` that cover the [`DirectionalField::sampled_rows`] once each (any
+    /// order), `stats` their solves.
+    pub fn from_rows(
+        swimmer: &Swimmer,
+        grid: Grid,
+        k: usize,
+        representation: Representation,
+        origin: Origin,
+        bands: &[DirectionalRows],
+        stats: SolverStats,
+    ) -> Result<Self> {
+        let plan = Plan::new(swimmer, k, origin)?;
+        let (values, filled) = join(&plan, &grid, bands)?;
+        Self::assemble(&plan, grid, representation, values, filled, stats)
     }
 
     /// The field from the solved rows' `values[n][k]` (NaN elsewhere): the mirror rows filled

@@ -188,7 +188,7 @@ impl DirectionalField {
     }
 
     /// [`DirectionalField::sample`] with the directions from `origin` (the axis for a linear
-    /// law, whose two columns are exact): every solved row in one band ([`rows`]).
+    /// law, whose two columns are exact): every solved row in one band ([`Self::from_rows`]).
     pub fn sample_from(
         swimmer: &Swimmer,
         grid: Grid,
@@ -208,8 +208,8 @@ impl DirectionalField {
         Ok(Plan::new(swimmer, k, Origin::of(swimmer))?.rows(m))
     }
 
-    /// The band `rows` of the field of [`DirectionalField::sample_from`] ([`rows`] for the
-    /// layout), its solves counted in `stats`.
+    /// The band `rows` of the field of [`DirectionalField::sample_from`] (the layout:
+    /// [`DirectionalRows`]), its solves counted in `stats`.
     pub fn sample_rows(
         swimmer: &Swimmer,
         grid: &Grid,
